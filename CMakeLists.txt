@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.18)
+project(stsopt VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(STSOPT_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(STSOPT_BUILD_BENCHMARKS "Build the Google Benchmark timings" ON)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.2 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_library(stsopt
+  src/scenario.cpp
+  src/solve.cpp
+  src/solve_summary.cpp
+  src/solve_options.cpp
+  src/model/crane_model.cpp
+  src/transcription/gauss_legendre.cpp
+  src/transcription/lagrange_basis.cpp
+  src/transcription/grid.cpp
+  src/transcription/collocation_problem.cpp
+  src/transcription/initial_guess.cpp
+  src/solver/ipopt_solver.cpp
+  src/io/scenario_json.cpp
+  src/io/solution_json.cpp
+  src/io/atomic_file.cpp
+)
+target_include_directories(stsopt
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(stsopt PUBLIC Eigen3::Eigen PRIVATE PkgConfig::IPOPT nlohmann_json::nlohmann_json)
+target_compile_options(stsopt PRIVATE -Wall -Wextra)
+
+add_executable(stsopt_cli app/main.cpp)
+set_target_properties(stsopt_cli PROPERTIES OUTPUT_NAME stsopt)
+target_link_libraries(stsopt_cli PRIVATE stsopt CLI11::CLI11)
+target_compile_options(stsopt_cli PRIVATE -Wall -Wextra)
+
+if(STSOPT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(STSOPT_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,41 @@
+// Timings of the paper solve. Run: make bench (or build/bench/stsopt_bench).
+#include <benchmark/benchmark.h>
+
+#include "stsopt/scenario.h"
+#include "stsopt/solve.h"
+
+namespace {
+
+void PaperSolve(benchmark::State& state, int intervals, int degree, double alpha) {
+  stsopt::Scenario scenario = stsopt::PaperScenario();
+  scenario.alpha = alpha;
+  scenario.discretization.intervals = intervals;
+  scenario.discretization.degree = degree;
+  stsopt::SolveOptions options;
+  stsopt::SolveSummary last;
+  for (auto _ : state) {
+    const stsopt::Solution solution = stsopt::Solve(scenario, options);
+    if (!solution.summary.converged()) {
+      state.SkipWithError("solve did not converge");
+      break;
+    }
+    last = solution.summary;
+  }
+  state.counters["iterations"] = last.iterations;
+  state.counters["evaluation_s"] = last.evaluation_time;
+  state.counters["solver_s"] = last.solver_time;
+  state.counters["objective"] = last.objective;
+}
+
+void BM_PaperN100D1Alpha05(benchmark::State& state) { PaperSolve(state, 100, 1, 0.5); }
+BENCHMARK(BM_PaperN100D1Alpha05)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+void BM_PaperN100D1Alpha099(benchmark::State& state) { PaperSolve(state, 100, 1, 0.99); }
+BENCHMARK(BM_PaperN100D1Alpha099)->Unit(benchmark::kMillisecond);
+
+void BM_PaperN100D1Alpha001(benchmark::State& state) { PaperSolve(state, 100, 1, 0.01); }
+BENCHMARK(BM_PaperN100D1Alpha001)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

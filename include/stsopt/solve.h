@@ -1,0 +1,82 @@
+// Solving one crane transfer: options, the summary of the run, the trajectory found.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "stsopt/scenario.h"
+
+namespace stsopt {
+
+struct SolveOptions {
+  int max_iterations = 3000;
+  double tolerance = 1e-8;       // IPOPT `tol`
+  int print_level = 0;           // IPOPT `print_level` (0 = silent, 5 = IPOPT's default)
+  // Expert settings passed to IPOPT verbatim, after ours (so they win): name -> value.
+  // The type (integer, number, text) is taken from the value's spelling.
+  std::map<std::string, std::string> ipopt_options;
+
+  bool IsValid(std::string* error) const;
+};
+
+enum class SolveStatus { kConverged, kInfeasible, kIterationLimit, kFailed };
+const char* ToString(SolveStatus status);
+
+// What a run of the NLP solver did, in the spirit of Ceres' Solver::Summary.
+struct SolveSummary {
+  SolveStatus status = SolveStatus::kFailed;
+  std::string solver_status;  // the backend's own status name, e.g. "Solve_Succeeded"
+  std::string message;        // a one-line diagnosis when not converged
+  int iterations = 0;
+  double objective = 0.0;
+  double wall_time = 0.0;        // [s] whole solve, set-up included
+  double evaluation_time = 0.0;  // [s] model, constraints and their derivatives
+  double solver_time = 0.0;      // [s] the rest of the NLP solver (linear algebra mostly)
+  int num_variables = 0;
+  int num_constraints = 0;
+  int jacobian_nonzeros = 0;
+  int hessian_nonzeros = 0;
+
+  bool converged() const { return status == SolveStatus::kConverged; }
+  std::string BriefReport() const;
+  std::string FullReport() const;
+};
+
+// One row per interval end and collocation point, in order of x_p.
+struct TrajectoryPoint {
+  double x_p = 0, t = 0, dx_p = 0, y_p = 0, dy_p = 0, l = 0, dl = 0, theta = 0, dtheta = 0;
+  double E_T = 0, E_H = 0;    // epigraph energies integrated so far [J]
+  double F_T = 0, F_H = 0;    // inputs of the interval the point belongs to [N]
+  double P_T = 0, P_H = 0;    // drive powers [W]
+  double z_T = 0, z_H = 0;    // epigraph variables (upper bounds of the consumed power) [W]
+  double stack_height = 0;    // s(x_p) [m]
+  double clearance = 0;       // h - s(x_p) - y_p [m]
+  bool is_interval_end = false;
+  int interval = 0;           // interval index (the last node belongs to the last interval)
+};
+
+// The NLP's primal and dual point, so that a neighbouring problem can start from it.
+struct NlpIterate {
+  std::vector<double> x, bound_multipliers_lower, bound_multipliers_upper, constraint_multipliers;
+  bool empty() const { return x.empty(); }
+};
+
+struct Solution {
+  Scenario scenario;  // as used (with the alpha and discretization of this solve)
+  SolveSummary summary;
+  double final_time = 0.0;
+  double energy_trolley = 0.0;
+  double energy_hoist = 0.0;
+  double energy_total() const { return energy_trolley + energy_hoist; }
+  std::vector<TrajectoryPoint> trajectory;
+  NlpIterate iterate;
+};
+
+// Solves the spatial-coordinate time/energy problem of the paper for `scenario`.
+// `warm_start`, when given and of the right size, is the starting point (primal and dual).
+// Invalid input is reported through summary.status = kFailed and summary.message.
+Solution Solve(const Scenario& scenario, const SolveOptions& options,
+               const NlpIterate* warm_start = nullptr);
+
+}  // namespace stsopt

@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Installs the Debian packages stsopt builds and runs with; does nothing when all are there.
+set -euo pipefail
+packages=(
+  build-essential cmake pkg-config
+  coinor-libipopt-dev   # IPOPT 3.11 with MUMPS
+  libeigen3-dev         # linear algebra and AutoDiff
+  nlohmann-json3-dev    # scenario and solution files
+  libcli11-dev          # command line
+  libgtest-dev libbenchmark-dev
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]} == 0)); then
+  exit 0
+fi
+echo "install-deps: installing ${missing[*]}"
+sudo_cmd=()
+if [[ $(id -u) -ne 0 ]]; then sudo_cmd=(sudo); fi
+export DEBIAN_FRONTEND=noninteractive
+"${sudo_cmd[@]}" apt-get update -qq
+"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"

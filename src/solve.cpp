@@ -1,0 +1,56 @@
+#include "stsopt/solve.h"
+
+#include <chrono>
+
+#include "solver/ipopt_solver.h"
+#include "transcription/collocation_problem.h"
+
+namespace stsopt {
+
+Solution Solve(const Scenario& scenario, const SolveOptions& options,
+               const NlpIterate* warm_start) {
+  const auto start = std::chrono::steady_clock::now();
+  Solution solution;
+  solution.scenario = scenario;
+  SolveSummary& summary = solution.summary;
+  std::string error;
+  if (!scenario.IsValid(&error) || !options.IsValid(&error)) {
+    summary.status = SolveStatus::kFailed;
+    summary.solver_status = "Invalid_Input";
+    summary.message = error;
+    return solution;
+  }
+
+  const transcription::CollocationProblem problem(scenario);
+  summary.num_variables = problem.num_variables();
+  summary.num_constraints = problem.num_constraints();
+  summary.jacobian_nonzeros = problem.JacobianPattern().size();
+  summary.hessian_nonzeros = problem.HessianPattern().size();
+
+  solver::IpoptSettings settings;
+  settings.max_iterations = options.max_iterations;
+  settings.tolerance = options.tolerance;
+  settings.print_level = options.print_level;
+  settings.options = options.ipopt_options;
+  solver::IpoptResult result = solver::SolveWithIpopt(problem, settings, warm_start);
+
+  summary.status = result.status;
+  summary.solver_status = result.status_name;
+  summary.message = result.message;
+  summary.iterations = result.iterations;
+  summary.objective = result.objective;
+  summary.evaluation_time = result.evaluation_time;
+  summary.solver_time = result.total_time - result.evaluation_time;
+  if (!result.solution.empty()) {
+    const double* x = result.solution.x.data();
+    solution.final_time = problem.FinalTime(x);
+    solution.energy_trolley = problem.FinalEnergy(x, model::kTrolleyDrive);
+    solution.energy_hoist = problem.FinalEnergy(x, model::kHoistDrive);
+    solution.trajectory = problem.Trajectory(x);
+    solution.iterate = std::move(result.solution);
+  }
+  summary.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return solution;
+}
+
+}  // namespace stsopt

@@ -1,0 +1,57 @@
+#include <cstdarg>
+#include <cstdio>
+#include <string>
+
+#include "stsopt/solve.h"
+
+namespace stsopt {
+
+const char* ToString(SolveStatus status) {
+  switch (status) {
+    case SolveStatus::kConverged: return "converged";
+    case SolveStatus::kInfeasible: return "infeasible";
+    case SolveStatus::kIterationLimit: return "iteration_limit";
+    case SolveStatus::kFailed: return "failed";
+  }
+  return "failed";
+}
+
+namespace {
+std::string Format(const char* format, ...) __attribute__((format(printf, 1, 2)));
+std::string Format(const char* format, ...) {
+  char buffer[512];
+  va_list args;
+  va_start(args, format);
+  std::vsnprintf(buffer, sizeof buffer, format, args);
+  va_end(args);
+  return buffer;
+}
+}  // namespace
+
+std::string SolveSummary::BriefReport() const {
+  return Format("%s (%s), objective %.6g, %d iterations, %.3f s", ToString(status),
+                solver_status.c_str(), objective, iterations, wall_time);
+}
+
+std::string SolveSummary::FullReport() const {
+  std::string r;
+  r += Format("Status              %s (IPOPT: %s)\n", ToString(status), solver_status.c_str());
+  if (!message.empty()) r += Format("Message             %s\n", message.c_str());
+  r += Format("Objective           %.10g\n", objective);
+  r += Format("Iterations          %d\n", iterations);
+  r += Format("Problem             %d variables, %d constraints\n", num_variables, num_constraints);
+  r += Format("                    %d Jacobian and %d Hessian non-zeros\n", jacobian_nonzeros,
+              hessian_nonzeros);
+  const double share = wall_time > 0 ? 100.0 / wall_time : 0.0;
+  r += Format("Time                %.4f s\n", wall_time);
+  r += Format("  evaluation        %.4f s (%4.1f %%) model, constraints, derivatives\n",
+              evaluation_time, evaluation_time * share);
+  r += Format("  solver            %.4f s (%4.1f %%) IPOPT and its linear solver\n", solver_time,
+              solver_time * share);
+  const double other = wall_time - evaluation_time - solver_time;
+  r += Format("  set-up            %.4f s (%4.1f %%) transcription, sparsity\n", other,
+              other * share);
+  return r;
+}
+
+}  // namespace stsopt

@@ -1,0 +1,300 @@
+#include "solver/ipopt_solver.h"
+
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
+#include <IpTNLP.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+namespace stsopt::solver {
+namespace {
+
+using Ipopt::Index;
+using Ipopt::Number;
+using Clock = std::chrono::steady_clock;
+
+// IPOPT's default nlp_lower_bound_inf / nlp_upper_bound_inf are -1e19 / 1e19.
+double ToIpoptBound(double value) {
+  if (value == -INFINITY) return -1e20;
+  if (value == INFINITY) return 1e20;
+  return value;
+}
+
+class TnlpAdapter : public Ipopt::TNLP {
+ public:
+  TnlpAdapter(const nlp::Problem& problem, const NlpIterate* warm_start, IpoptResult* result)
+      : problem_(problem), warm_start_(warm_start), result_(result) {}
+
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
+                    IndexStyleEnum& index_style) override {
+    n = problem_.num_variables();
+    m = problem_.num_constraints();
+    nnz_jac_g = problem_.JacobianPattern().size();
+    nnz_h_lag = problem_.HessianPattern().size();
+    index_style = C_STYLE;
+    return true;
+  }
+
+  bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Number* g_l,
+                       Number* g_u) override {
+    problem_.VariableBounds(x_l, x_u);
+    problem_.ConstraintBounds(g_l, g_u);
+    for (Index i = 0; i < n; ++i) x_l[i] = ToIpoptBound(x_l[i]), x_u[i] = ToIpoptBound(x_u[i]);
+    for (Index j = 0; j < m; ++j) g_l[j] = ToIpoptBound(g_l[j]), g_u[j] = ToIpoptBound(g_u[j]);
+    return true;
+  }
+
+  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number* z_L, Number* z_U,
+                          Index m, bool init_lambda, Number* lambda) override {
+    const bool warm = warm_start_ != nullptr;
+    if (init_x) {
+      if (warm) std::copy(warm_start_->x.begin(), warm_start_->x.end(), x);
+      else problem_.InitialPoint(x);
+    }
+    if (init_z || init_lambda) {
+      if (!warm || warm_start_->bound_multipliers_lower.size() != static_cast<size_t>(n) ||
+          warm_start_->constraint_multipliers.size() != static_cast<size_t>(m))
+        return false;
+      if (init_z) {
+        std::copy(warm_start_->bound_multipliers_lower.begin(),
+                  warm_start_->bound_multipliers_lower.end(), z_L);
+        std::copy(warm_start_->bound_multipliers_upper.begin(),
+                  warm_start_->bound_multipliers_upper.end(), z_U);
+      }
+      if (init_lambda)
+        std::copy(warm_start_->constraint_multipliers.begin(),
+                  warm_start_->constraint_multipliers.end(), lambda);
+    }
+    return true;
+  }
+
+  bool eval_f(Index, const Number* x, bool, Number& obj_value) override {
+    const Timer timer(this);
+    obj_value = problem_.Objective(x);
+    return std::isfinite(obj_value);
+  }
+
+  bool eval_grad_f(Index, const Number* x, bool, Number* grad_f) override {
+    const Timer timer(this);
+    problem_.ObjectiveGradient(x, grad_f);
+    return true;
+  }
+
+  bool eval_g(Index, const Number* x, bool, Index m, Number* g) override {
+    const Timer timer(this);
+    problem_.Constraints(x, g);
+    for (Index j = 0; j < m; ++j)
+      if (!std::isfinite(g[j])) return false;  // IPOPT then backtracks
+    return true;
+  }
+
+  bool eval_jac_g(Index, const Number* x, bool, Index, Index nele_jac, Index* iRow, Index* jCol,
+                  Number* values) override {
+    const Timer timer(this);
+    if (values == nullptr) {
+      const nlp::SparsityPattern& p = problem_.JacobianPattern();
+      for (Index k = 0; k < nele_jac; ++k) iRow[k] = p.rows[k], jCol[k] = p.cols[k];
+    } else {
+      problem_.JacobianValues(x, values);
+    }
+    return true;
+  }
+
+  bool eval_h(Index, const Number* x, bool, Number obj_factor, Index, const Number* lambda, bool,
+              Index nele_hess, Index* iRow, Index* jCol, Number* values) override {
+    const Timer timer(this);
+    if (values == nullptr) {
+      const nlp::SparsityPattern& p = problem_.HessianPattern();
+      for (Index k = 0; k < nele_hess; ++k) iRow[k] = p.rows[k], jCol[k] = p.cols[k];
+    } else {
+      problem_.HessianValues(x, obj_factor, lambda, values);
+    }
+    return true;
+  }
+
+  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number* z_L,
+                         const Number* z_U, Index m, const Number*, const Number* lambda,
+                         Number obj_value, const Ipopt::IpoptData*,
+                         Ipopt::IpoptCalculatedQuantities*) override {
+    NlpIterate& s = result_->solution;
+    s.x.assign(x, x + n);
+    s.bound_multipliers_lower.assign(z_L, z_L + n);
+    s.bound_multipliers_upper.assign(z_U, z_U + n);
+    s.constraint_multipliers.assign(lambda, lambda + m);
+    result_->objective = obj_value;
+  }
+
+  double evaluation_seconds() const { return evaluation_seconds_; }
+
+ private:
+  struct Timer {
+    explicit Timer(TnlpAdapter* owner) : owner(owner), start(Clock::now()) {}
+    ~Timer() { owner->evaluation_seconds_ += std::chrono::duration<double>(Clock::now() - start).count(); }
+    TnlpAdapter* owner;
+    Clock::time_point start;
+  };
+
+  const nlp::Problem& problem_;
+  const NlpIterate* warm_start_;
+  IpoptResult* result_;
+  double evaluation_seconds_ = 0.0;
+};
+
+const char* StatusName(Ipopt::ApplicationReturnStatus status) {
+  switch (status) {
+    case Ipopt::Solve_Succeeded: return "Solve_Succeeded";
+    case Ipopt::Solved_To_Acceptable_Level: return "Solved_To_Acceptable_Level";
+    case Ipopt::Infeasible_Problem_Detected: return "Infeasible_Problem_Detected";
+    case Ipopt::Search_Direction_Becomes_Too_Small: return "Search_Direction_Becomes_Too_Small";
+    case Ipopt::Diverging_Iterates: return "Diverging_Iterates";
+    case Ipopt::User_Requested_Stop: return "User_Requested_Stop";
+    case Ipopt::Feasible_Point_Found: return "Feasible_Point_Found";
+    case Ipopt::Maximum_Iterations_Exceeded: return "Maximum_Iterations_Exceeded";
+    case Ipopt::Restoration_Failed: return "Restoration_Failed";
+    case Ipopt::Error_In_Step_Computation: return "Error_In_Step_Computation";
+    case Ipopt::Maximum_CpuTime_Exceeded: return "Maximum_CpuTime_Exceeded";
+    case Ipopt::Not_Enough_Degrees_Of_Freedom: return "Not_Enough_Degrees_Of_Freedom";
+    case Ipopt::Invalid_Problem_Definition: return "Invalid_Problem_Definition";
+    case Ipopt::Invalid_Option: return "Invalid_Option";
+    case Ipopt::Invalid_Number_Detected: return "Invalid_Number_Detected";
+    case Ipopt::Unrecoverable_Exception: return "Unrecoverable_Exception";
+    case Ipopt::NonIpopt_Exception_Thrown: return "NonIpopt_Exception_Thrown";
+    case Ipopt::Insufficient_Memory: return "Insufficient_Memory";
+    case Ipopt::Internal_Error: return "Internal_Error";
+  }
+  return "Unknown_Status";
+}
+
+void Classify(Ipopt::ApplicationReturnStatus status, IpoptResult* result) {
+  switch (status) {
+    case Ipopt::Solve_Succeeded:
+      result->status = SolveStatus::kConverged;
+      break;
+    case Ipopt::Solved_To_Acceptable_Level:
+      result->status = SolveStatus::kConverged;
+      result->message = "converged to IPOPT's acceptable (looser) tolerances only";
+      break;
+    case Ipopt::Infeasible_Problem_Detected:
+      result->status = SolveStatus::kInfeasible;
+      result->message =
+          "IPOPT converged to a point of locally minimal infeasibility: the limits, stacks and "
+          "end points may admit no motion; check that the free band above every stack is "
+          "reachable within the rope and sway limits";
+      break;
+    case Ipopt::Maximum_Iterations_Exceeded:
+    case Ipopt::Maximum_CpuTime_Exceeded:
+      result->status = SolveStatus::kIterationLimit;
+      result->message = "iteration limit reached before convergence: raise --ipopt-option "
+                        "max_iter=..., or refine the problem gradually";
+      break;
+    default:
+      result->status = SolveStatus::kFailed;
+      result->message = "IPOPT stopped without a solution";
+      break;
+  }
+}
+
+// Parses `text` whole as T; false when anything is left over.
+template <class T>
+bool ParseWhole(const std::string& text, T* value) {
+  std::istringstream in(text);
+  in >> *value;
+  return !in.fail() && (in >> std::ws).eof();
+}
+
+bool ApplyOption(Ipopt::IpoptApplication& app, const std::string& name, const std::string& value,
+                 std::string* error) {
+  Ipopt::SmartPtr<const Ipopt::RegisteredOption> option = app.RegOptions()->GetOption(name);
+  if (!Ipopt::IsValid(option)) {
+    *error = "ipopt option '" + name + "': no such IPOPT option";
+    return false;
+  }
+  bool ok = false;
+  switch (option->Type()) {
+    case Ipopt::OT_Number: {
+      double number;
+      ok = ParseWhole(value, &number) && app.Options()->SetNumericValue(name, number);
+      break;
+    }
+    case Ipopt::OT_Integer: {
+      long integer;
+      ok = ParseWhole(value, &integer) && app.Options()->SetIntegerValue(name, Index(integer));
+      break;
+    }
+    default:
+      ok = app.Options()->SetStringValue(name, value);
+      break;
+  }
+  if (!ok) *error = "ipopt option '" + name + "': invalid value '" + value + "'";
+  return ok;
+}
+
+Ipopt::SmartPtr<Ipopt::IpoptApplication> MakeApplication() {
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  app->RethrowNonIpoptException(false);
+  return app;
+}
+
+}  // namespace
+
+bool ValidateIpoptOptions(const std::map<std::string, std::string>& options, std::string* error) {
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = MakeApplication();
+  app->Options()->SetIntegerValue("print_level", 0);
+  for (const auto& [name, value] : options)
+    if (!ApplyOption(*app, name, value, error)) return false;
+  return true;
+}
+
+IpoptResult SolveWithIpopt(const nlp::Problem& problem, const IpoptSettings& settings,
+                           const NlpIterate* warm_start) {
+  IpoptResult result;
+  if (warm_start != nullptr && warm_start->x.size() != static_cast<size_t>(problem.num_variables()))
+    warm_start = nullptr;  // a different discretization: start cold
+
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = MakeApplication();
+  Ipopt::OptionsList& options = *app->Options();
+  options.SetStringValue("sb", "yes");  // no banner
+  options.SetIntegerValue("print_level", settings.print_level);
+  options.SetIntegerValue("max_iter", settings.max_iterations);
+  options.SetNumericValue("tol", settings.tolerance);
+  options.SetStringValue("hessian_approximation", "exact");
+  options.SetStringValue("linear_solver", "mumps");
+  options.SetStringValue("mu_strategy", "adaptive");
+  if (warm_start != nullptr) {
+    // Continuation from a neighbouring solution: keep the iterate where it is.
+    options.SetStringValue("warm_start_init_point", "yes");
+    options.SetNumericValue("warm_start_bound_push", 1e-9);
+    options.SetNumericValue("warm_start_bound_frac", 1e-9);
+    options.SetNumericValue("warm_start_slack_bound_push", 1e-9);
+    options.SetNumericValue("warm_start_slack_bound_frac", 1e-9);
+    options.SetNumericValue("warm_start_mult_bound_push", 1e-9);
+    options.SetStringValue("mu_strategy", "monotone");
+    options.SetNumericValue("mu_init", 1e-6);
+  }
+  for (const auto& [name, value] : settings.options) {
+    if (!ApplyOption(*app, name, value, &result.message)) {
+      result.status_name = "Invalid_Option";
+      return result;
+    }
+  }
+  if (app->Initialize() != Ipopt::Solve_Succeeded) {
+    result.status_name = "Invalid_Option";
+    result.message = "IPOPT could not be initialized with these options";
+    return result;
+  }
+
+  Ipopt::SmartPtr<TnlpAdapter> adapter = new TnlpAdapter(problem, warm_start, &result);
+  const Clock::time_point start = Clock::now();
+  const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(GetRawPtr(adapter));
+  result.total_time = std::chrono::duration<double>(Clock::now() - start).count();
+  result.evaluation_time = adapter->evaluation_seconds();
+  result.status_name = StatusName(status);
+  Classify(status, &result);
+  if (Ipopt::IsValid(app->Statistics())) result.iterations = app->Statistics()->IterationCount();
+  return result;
+}
+
+}  // namespace stsopt::solver

@@ -1,0 +1,38 @@
+// Solves an nlp::Problem with IPOPT. The only file that knows IPOPT exists.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "nlp/problem.h"
+#include "stsopt/solve.h"
+
+namespace stsopt::solver {
+
+struct IpoptSettings {
+  int max_iterations = 3000;
+  double tolerance = 1e-8;
+  int print_level = 0;
+  std::map<std::string, std::string> options;  // expert options, applied last
+};
+
+struct IpoptResult {
+  SolveStatus status = SolveStatus::kFailed;
+  std::string status_name;  // IPOPT's ApplicationReturnStatus, spelled as IPOPT does
+  std::string message;
+  int iterations = 0;
+  double objective = 0.0;
+  double total_time = 0.0;       // inside IpoptApplication::OptimizeTNLP
+  double evaluation_time = 0.0;  // in our callbacks
+  NlpIterate solution;           // primal and dual at the end
+};
+
+// Checks that every expert option exists and its value parses as the option's type.
+bool ValidateIpoptOptions(const std::map<std::string, std::string>& options, std::string* error);
+
+// `warm_start`, if not null and of the problem's size, starts IPOPT there (primal and dual).
+IpoptResult SolveWithIpopt(const nlp::Problem& problem, const IpoptSettings& settings,
+                           const NlpIterate* warm_start);
+
+}  // namespace stsopt::solver

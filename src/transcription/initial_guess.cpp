@@ -1,0 +1,106 @@
+#include "transcription/initial_guess.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace stsopt::transcription {
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+constexpr int kTableSize = 4001;
+}  // namespace
+
+InitialGuess::InitialGuess(const Scenario& scenario) : scenario_(scenario) {
+  const double length = scenario.end.x - scenario.start.x;
+  const CraneParameters& crane = scenario.crane;
+  // Trolley and payload accelerate together at about F / (m1 + m2); keep the cosine profile's
+  // peak acceleration at 80 % of what the weaker direction of the trolley drive allows.
+  const Range& force = scenario.limits.trolley_force;
+  const double usable_force = std::max(std::min(std::fabs(force.min), std::fabs(force.max)),
+                                       0.1 * std::max(std::fabs(force.min), std::fabs(force.max)));
+  const double peak_acceleration = 0.8 * usable_force / (crane.trolley_mass + crane.payload_mass);
+  transfer_time_ = kPi * std::sqrt(length / (2.0 * peak_acceleration));
+
+  // Energies: integrate max(P, gamma P) in time along the guess.
+  table_x_.resize(kTableSize);
+  table_trolley_energy_.assign(kTableSize, 0.0);
+  table_hoist_energy_.assign(kTableSize, 0.0);
+  GuessPoint previous = Pointwise(scenario.start.x);
+  table_x_[0] = scenario.start.x;
+  for (int i = 1; i < kTableSize; ++i) {
+    table_x_[i] = scenario.start.x + length * i / (kTableSize - 1);
+    const GuessPoint current = Pointwise(table_x_[i]);
+    const double dt = current.state[model::kTime] - previous.state[model::kTime];
+    table_trolley_energy_[i] = table_trolley_energy_[i - 1] +
+        0.5 * dt * (current.aux[model::kTrolleyDrive] + previous.aux[model::kTrolleyDrive]);
+    table_hoist_energy_[i] = table_hoist_energy_[i - 1] +
+        0.5 * dt * (current.aux[model::kHoistDrive] + previous.aux[model::kHoistDrive]);
+    previous = current;
+  }
+}
+
+double InitialGuess::Depth(double x) const {
+  const Scenario& s = scenario_;
+  const double length = s.end.x - s.start.x;
+  const double u = (x - s.start.x) / length;
+  double depth = s.start.depth + u * (s.end.depth - s.start.depth);
+  // Each stack asks for the middle of the free band above it, and nearby the depth may fall
+  // off from that with a steep but finite slope, so the payload is lifted before the stack.
+  const double slope = 4.0 * (s.rail_height - s.limits.min_depth) / length;
+  for (const Stack& stack : s.stacks) {
+    const double band_middle = 0.5 * (s.limits.min_depth + s.rail_height - stack.height);
+    const double distance = std::max({stack.from - x, x - stack.to, 0.0});
+    depth = std::min(depth, band_middle + slope * distance);
+  }
+  return std::max(depth, s.limits.min_depth);
+}
+
+GuessPoint InitialGuess::Pointwise(double x) const {
+  const Scenario& s = scenario_;
+  const CraneParameters& crane = s.crane;
+  const double length = s.end.x - s.start.x;
+  const double u = std::clamp((x - s.start.x) / length, 0.0, 1.0);
+  const double T = transfer_time_;
+  // x_p(t) = x_start + L (1 - cos(pi t / T)) / 2, written in x_p.
+  const double time = T / kPi * std::acos(1.0 - 2.0 * u);
+  const double speed = length * kPi / T * std::sqrt(u * (1.0 - u));
+  const double acceleration = length * kPi * kPi / (2.0 * T * T) * (1.0 - 2.0 * u);
+
+  const double h = 1e-6 * length;
+  const double depth = Depth(x);
+  const double depth_slope = (Depth(std::min(x + h, s.end.x)) - Depth(std::max(x - h, s.start.x))) /
+                             (std::min(x + h, s.end.x) - std::max(x - h, s.start.x));
+  const double depth_rate = depth_slope * speed;
+
+  GuessPoint g{};
+  g.state[model::kTime] = time;
+  g.state[model::kSpatialSpeed] = speed;
+  g.state[model::kSpatialDepth] = depth;
+  g.state[model::kSpatialDepthRate] = depth_rate;
+  g.state[model::kSpatialRope] = std::clamp(depth, s.limits.rope_length.min, s.limits.rope_length.max);
+  g.state[model::kSpatialRopeRate] = depth_rate;
+  g.state[model::kSpatialSway] = 0.0;
+  g.state[model::kSpatialSwayRate] = 0.0;
+  g.input[model::kTrolleyForce] =
+      std::clamp((crane.trolley_mass + crane.payload_mass) * acceleration,
+                 s.limits.trolley_force.min, s.limits.trolley_force.max);
+  g.input[model::kHoistForce] = std::clamp(crane.payload_mass * crane.gravity,
+                                           s.limits.hoist_force.min, s.limits.hoist_force.max);
+  double power[model::kNumDrives];
+  model::SpatialPowers(g.state, g.input, power);
+  g.aux[model::kTrolleyDrive] = model::SuppliedPower(power[model::kTrolleyDrive], s.regeneration.trolley);
+  g.aux[model::kHoistDrive] = model::SuppliedPower(power[model::kHoistDrive], s.regeneration.hoist);
+  return g;
+}
+
+GuessPoint InitialGuess::At(double x) const {
+  GuessPoint g = Pointwise(x);
+  const double length = scenario_.end.x - scenario_.start.x;
+  const double position = std::clamp((x - scenario_.start.x) / length, 0.0, 1.0) * (kTableSize - 1);
+  const int i = std::min(static_cast<int>(position), kTableSize - 2);
+  const double w = position - i;
+  g.state[model::kTrolleyEnergy] = (1 - w) * table_trolley_energy_[i] + w * table_trolley_energy_[i + 1];
+  g.state[model::kHoistEnergy] = (1 - w) * table_hoist_energy_[i] + w * table_hoist_energy_[i + 1];
+  return g;
+}
+
+}  // namespace stsopt::transcription
