@@ -263,6 +263,9 @@ IpoptResult SolveWithIpopt(const nlp::Problem& problem, const IpoptSettings& set
   options.SetStringValue("hessian_approximation", "exact");
   options.SetStringValue("linear_solver", "mumps");
   options.SetStringValue("mu_strategy", "adaptive");
+  // The guess is already well inside its bounds; pushing it further (default 1e-2) costs the
+  // paper problem a third more iterations.
+  options.SetNumericValue("bound_push", 1e-4);
   if (warm_start != nullptr) {
     // Continuation from a neighbouring solution: keep the iterate where it is.
     options.SetStringValue("warm_start_init_point", "yes");

@@ -71,20 +71,28 @@ GuessPoint InitialGuess::Pointwise(double x) const {
                              (std::min(x + h, s.end.x) - std::max(x - h, s.start.x));
   const double depth_rate = depth_slope * speed;
 
+  // The payload hangs at the quasi-static sway of a pendulum whose pivot accelerates at a:
+  // tan(theta) = -a / g, and the drives supply what that steady swing needs.
+  const double sway = std::clamp(-std::atan(acceleration / crane.gravity), -s.limits.sway_angle,
+                                 s.limits.sway_angle);
+  const double jerk = -length * kPi * kPi * kPi / (2.0 * T * T * T) * std::sin(kPi * time / T);
+  const double sway_rate = -jerk / crane.gravity / (1.0 + std::pow(acceleration / crane.gravity, 2));
   GuessPoint g{};
   g.state[model::kTime] = time;
   g.state[model::kSpatialSpeed] = speed;
   g.state[model::kSpatialDepth] = depth;
   g.state[model::kSpatialDepthRate] = depth_rate;
-  g.state[model::kSpatialRope] = std::clamp(depth, s.limits.rope_length.min, s.limits.rope_length.max);
+  g.state[model::kSpatialRope] = std::clamp(depth / std::cos(sway), s.limits.rope_length.min,
+                                            s.limits.rope_length.max);
   g.state[model::kSpatialRopeRate] = depth_rate;
-  g.state[model::kSpatialSway] = 0.0;
-  g.state[model::kSpatialSwayRate] = 0.0;
+  g.state[model::kSpatialSway] = sway;
+  g.state[model::kSpatialSwayRate] = sway_rate;
   g.input[model::kTrolleyForce] =
       std::clamp((crane.trolley_mass + crane.payload_mass) * acceleration,
                  s.limits.trolley_force.min, s.limits.trolley_force.max);
-  g.input[model::kHoistForce] = std::clamp(crane.payload_mass * crane.gravity,
-                                           s.limits.hoist_force.min, s.limits.hoist_force.max);
+  g.input[model::kHoistForce] =
+      std::clamp(crane.payload_mass * std::hypot(crane.gravity, acceleration),
+                 s.limits.hoist_force.min, s.limits.hoist_force.max);
   double power[model::kNumDrives];
   model::SpatialPowers(g.state, g.input, power);
   g.aux[model::kTrolleyDrive] = model::SuppliedPower(power[model::kTrolleyDrive], s.regeneration.trolley);
