@@ -1,0 +1,157 @@
+// The solve's outputs: solution.json (summary, scenario, trajectory) and trajectory.csv.
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <system_error>
+
+#include <nlohmann/json.hpp>
+
+#include "stsopt/io.h"
+
+namespace stsopt {
+
+namespace {
+
+using Ordered = nlohmann::ordered_json;  // keeps the documented field order
+
+struct Column {
+  const char* name;
+  double TrajectoryPoint::*field;
+};
+
+// One table for both files, so their columns cannot drift apart.
+constexpr Column kColumns[] = {
+    {"x_p", &TrajectoryPoint::x_p},
+    {"t", &TrajectoryPoint::t},
+    {"dx_p", &TrajectoryPoint::dx_p},
+    {"y_p", &TrajectoryPoint::y_p},
+    {"dy_p", &TrajectoryPoint::dy_p},
+    {"l", &TrajectoryPoint::l},
+    {"dl", &TrajectoryPoint::dl},
+    {"theta", &TrajectoryPoint::theta},
+    {"dtheta", &TrajectoryPoint::dtheta},
+    {"E_T", &TrajectoryPoint::E_T},
+    {"E_H", &TrajectoryPoint::E_H},
+    {"F_T", &TrajectoryPoint::F_T},
+    {"F_H", &TrajectoryPoint::F_H},
+    {"P_T", &TrajectoryPoint::P_T},
+    {"P_H", &TrajectoryPoint::P_H},
+    {"z_T", &TrajectoryPoint::z_T},
+    {"z_H", &TrajectoryPoint::z_H},
+    {"stack_height", &TrajectoryPoint::stack_height},
+    {"clearance", &TrajectoryPoint::clearance},
+};
+constexpr int kNumColumns = sizeof(kColumns) / sizeof(kColumns[0]);
+
+// %.17g: enough digits for every double to read back exactly.
+void AppendNumber(double value, std::string* out) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.17g", value);
+  *out += buffer;
+}
+
+}  // namespace
+
+const char* const* TrajectoryColumns(int* count) {
+  static const std::array<const char*, kNumColumns> names = [] {
+    std::array<const char*, kNumColumns> column_names{};
+    for (int i = 0; i < kNumColumns; ++i) column_names[i] = kColumns[i].name;
+    return column_names;
+  }();
+  if (count != nullptr) *count = kNumColumns;
+  return names.data();
+}
+
+std::string SolutionToJson(const Solution& solution, int indent) {
+  const SolveSummary& summary = solution.summary;
+  Ordered columns = Ordered::array();
+  for (const Column& column : kColumns) columns.push_back(column.name);
+  Ordered rows = Ordered::array();
+  for (const TrajectoryPoint& point : solution.trajectory) {
+    Ordered row = Ordered::array();
+    for (const Column& column : kColumns) row.push_back(point.*column.field);
+    rows.push_back(std::move(row));
+  }
+
+  Ordered json;
+  json["status"] = ToString(summary.status);
+  json["solver_status"] = summary.solver_status;
+  json["message"] = summary.message;
+  json["alpha"] = solution.scenario.alpha;
+  json["objective"] = summary.objective;
+  json["final_time"] = solution.final_time;
+  json["energy"] = {{"trolley", solution.energy_trolley},
+                    {"hoist", solution.energy_hoist},
+                    {"total", solution.energy_total()}};
+  json["iterations"] = summary.iterations;
+  json["timing"] = {{"wall_s", summary.wall_time},
+                    {"evaluation_s", summary.evaluation_time},
+                    {"solver_s", summary.solver_time}};
+  json["problem_size"] = {{"variables", summary.num_variables},
+                          {"constraints", summary.num_constraints},
+                          {"jacobian_nonzeros", summary.jacobian_nonzeros},
+                          {"hessian_nonzeros", summary.hessian_nonzeros}};
+  // Exactly the scenario file schema, so the solution's scenario can be fed back in.
+  json["scenario"] = Ordered::parse(ScenarioToJson(solution.scenario, -1));
+  const auto dump = [](const Ordered& value, int spaces) {
+    return value.dump(spaces, ' ', false, Ordered::error_handler_t::replace);
+  };
+  if (indent < 0) {
+    json["trajectory"] = {{"columns", std::move(columns)}, {"rows", std::move(rows)}};
+    return dump(json, indent);
+  }
+  // The trajectory goes last with one row per line: nlohmann would put every number on a line
+  // of its own, some 4000 lines for the paper's grid.
+  std::string text = dump(json, indent);
+  text.erase(text.size() - 2);  // the closing "\n}"
+  const std::string pad(indent, ' ');
+  const std::string pad2 = pad + pad;
+  text += ",\n" + pad + "\"trajectory\": {\n" + pad2 + "\"columns\": " + dump(columns, -1) +
+          ",\n" + pad2 + "\"rows\": [";
+  for (size_t i = 0; i < rows.size(); ++i) {
+    text += (i == 0 ? "\n" : ",\n") + pad2 + pad + dump(rows[i], -1);
+  }
+  text += (rows.empty() ? "]\n" : "\n" + pad2 + "]\n") + pad + "}\n}";
+  return text;
+}
+
+std::string TrajectoryToCsv(const Solution& solution) {
+  std::string csv;
+  for (int i = 0; i < kNumColumns; ++i) {
+    if (i > 0) csv += ',';
+    csv += kColumns[i].name;
+  }
+  csv += '\n';
+  for (const TrajectoryPoint& point : solution.trajectory) {
+    for (int i = 0; i < kNumColumns; ++i) {
+      if (i > 0) csv += ',';
+      AppendNumber(point.*kColumns[i].field, &csv);
+    }
+    csv += '\n';
+  }
+  return csv;
+}
+
+bool WriteSolution(const std::string& directory, const Solution& solution, std::string* error) {
+  const auto fail = [&](const std::string& message) {
+    if (error != nullptr) *error = message;
+    return false;
+  };
+  // A failed solve must never leave behind something that looks like a solution.
+  if (!solution.summary.converged()) {
+    return fail(std::string("not writing a solution: the solve did not converge (status ") +
+                ToString(solution.summary.status) + ")");
+  }
+  const std::filesystem::path folder = directory.empty() ? "." : directory;
+  std::error_code code;
+  std::filesystem::create_directories(folder, code);
+  if (code) return fail("cannot create directory \"" + folder.string() + "\": " + code.message());
+  // The CSV first: a complete solution.json then means both files are from this solve.
+  return WriteFileAtomically((folder / "trajectory.csv").string(), TrajectoryToCsv(solution),
+                             error) &&
+         WriteFileAtomically((folder / "solution.json").string(),
+                             SolutionToJson(solution) + "\n", error);
+}
+
+}  // namespace stsopt

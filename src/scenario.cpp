@@ -1,0 +1,222 @@
+#include "stsopt/scenario.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace stsopt {
+
+namespace {
+
+// Shortest spelling that reads back as the same double, so that a message never shows two
+// different numbers as equal (0.30000000000000004 vs 0.3).
+std::string FormatNumber(double value) {
+  char buffer[32];
+  for (int precision = 1; precision <= 17; ++precision) {
+    std::snprintf(buffer, sizeof(buffer), "%.*g", precision, value);
+    if (!std::isfinite(value) || std::strtod(buffer, nullptr) == value) break;
+  }
+  return buffer;
+}
+
+bool Fail(std::string* error, const std::string& message) {
+  if (error != nullptr) *error = message;
+  return false;
+}
+
+std::string Got(double value) { return " (got " + FormatNumber(value) + ")"; }
+
+std::string StackPath(size_t index) { return "stacks[" + std::to_string(index) + "]"; }
+
+// A rest point must be reachable: inside the free space below the rail and within the rope
+// limits, since at rest the rope hangs straight down (rope length = depth).
+bool CheckRestPoint(const Scenario& scenario, const RestPoint& point, const std::string& path,
+                    std::string* error) {
+  const std::string where = " at x = " + FormatNumber(point.x);
+  const double max_depth = scenario.MaxDepthAt(point.x);
+  if (point.depth > max_depth) {
+    return Fail(error, path + ".depth: deeper than the stack top" + where + ": depth " +
+                           FormatNumber(point.depth) + " > rail_height - stack height = " +
+                           FormatNumber(max_depth));
+  }
+  if (point.depth < scenario.limits.min_depth) {
+    return Fail(error, path + ".depth: shallower than limits.min_depth (" +
+                           FormatNumber(point.depth) + " < " +
+                           FormatNumber(scenario.limits.min_depth) + ")");
+  }
+  const Range& rope = scenario.limits.rope_length;
+  if (point.depth < rope.min || point.depth > rope.max) {
+    return Fail(error, "limits.rope_length: rope bounds exclude the " + path + " depth (" +
+                           FormatNumber(point.depth) + " not in [" + FormatNumber(rope.min) +
+                           ", " + FormatNumber(rope.max) +
+                           "]; at rest the rope length equals the depth)");
+  }
+  return true;
+}
+
+}  // namespace
+
+bool Scenario::IsValid(std::string* error) const {
+  // Finiteness first: every comparison below is meaningless on NaN.
+  std::vector<std::pair<std::string, double>> numbers = {
+      {"crane.trolley_mass", crane.trolley_mass},
+      {"crane.payload_mass", crane.payload_mass},
+      {"crane.gravity", crane.gravity},
+      {"regeneration.trolley", regeneration.trolley},
+      {"regeneration.hoist", regeneration.hoist},
+      {"rail_height", rail_height},
+      {"start.x", start.x},
+      {"start.depth", start.depth},
+      {"end.x", end.x},
+      {"end.depth", end.depth},
+      {"limits.min_depth", limits.min_depth},
+      {"limits.rope_length[0]", limits.rope_length.min},
+      {"limits.rope_length[1]", limits.rope_length.max},
+      {"limits.sway_angle", limits.sway_angle},
+      {"limits.trolley_force[0]", limits.trolley_force.min},
+      {"limits.trolley_force[1]", limits.trolley_force.max},
+      {"limits.hoist_force[0]", limits.hoist_force.min},
+      {"limits.hoist_force[1]", limits.hoist_force.max},
+      {"alpha", alpha},
+  };
+  for (size_t i = 0; i < stacks.size(); ++i) {
+    numbers.emplace_back(StackPath(i) + ".from", stacks[i].from);
+    numbers.emplace_back(StackPath(i) + ".to", stacks[i].to);
+    numbers.emplace_back(StackPath(i) + ".height", stacks[i].height);
+  }
+  for (const auto& [path, value] : numbers) {
+    if (!std::isfinite(value)) return Fail(error, path + ": must be a finite number" + Got(value));
+  }
+
+  if (!(crane.trolley_mass > 0)) {
+    return Fail(error, "crane.trolley_mass: must be > 0" + Got(crane.trolley_mass));
+  }
+  if (!(crane.payload_mass > 0)) {
+    return Fail(error, "crane.payload_mass: must be > 0" + Got(crane.payload_mass));
+  }
+  if (!(crane.gravity > 0)) return Fail(error, "crane.gravity: must be > 0" + Got(crane.gravity));
+  const std::pair<const char*, double> gammas[] = {{"regeneration.trolley", regeneration.trolley},
+                                                    {"regeneration.hoist", regeneration.hoist}};
+  for (const auto& [path, gamma] : gammas) {
+    if (gamma < 0 || gamma > 1) {
+      return Fail(error, std::string(path) + ": must be in [0, 1]" + Got(gamma));
+    }
+  }
+  if (alpha == 0) {
+    return Fail(error, "alpha: must be in (0, 1]; at alpha = 0 only energy counts and moving "
+                       "slower is always cheaper, so there is no optimum (got 0)");
+  }
+  if (alpha < 0 || alpha > 1) return Fail(error, "alpha: must be in (0, 1]" + Got(alpha));
+
+  if (discretization.intervals < 2) {
+    return Fail(error, "discretization.intervals: must be >= 2 (got " +
+                           std::to_string(discretization.intervals) + ")");
+  }
+  if (discretization.degree < 1 || discretization.degree > 5) {
+    return Fail(error, "discretization.degree: must be in 1..5 (got " +
+                           std::to_string(discretization.degree) + ")");
+  }
+  if (discretization.aux_degree < 0 || discretization.aux_degree > 3) {
+    return Fail(error, "discretization.aux_degree: must be in 0..3 (got " +
+                           std::to_string(discretization.aux_degree) + ")");
+  }
+
+  if (!(rail_height > 0)) return Fail(error, "rail_height: must be > 0" + Got(rail_height));
+  if (!(start.x < end.x)) {
+    return Fail(error, "end.x: must be > start.x, the transfer runs in +x (got start.x = " +
+                           FormatNumber(start.x) + ", end.x = " + FormatNumber(end.x) + ")");
+  }
+
+  for (size_t i = 0; i < stacks.size(); ++i) {
+    const Stack& stack = stacks[i];
+    const std::string path = StackPath(i);
+    if (!(stack.from < stack.to)) {
+      return Fail(error, path + ".to: must be > from (got from = " + FormatNumber(stack.from) +
+                             ", to = " + FormatNumber(stack.to) + ")");
+    }
+    if (stack.height < 0) return Fail(error, path + ".height: must be >= 0" + Got(stack.height));
+    if (stack.from < start.x || stack.to > end.x) {
+      return Fail(error, path + ": [" + FormatNumber(stack.from) + ", " + FormatNumber(stack.to) +
+                             "] is outside [start.x, end.x] = [" + FormatNumber(start.x) + ", " +
+                             FormatNumber(end.x) + "]");
+    }
+    if (i > 0) {
+      const Stack& previous = stacks[i - 1];
+      if (stack.from < previous.from) {
+        return Fail(error, path + ".from: stacks must be sorted by from (" +
+                               FormatNumber(stack.from) + " comes after " +
+                               FormatNumber(previous.from) + ")");
+      }
+      // Touching edges are fine: there StackHeightAt takes the higher stack.
+      if (stack.from < previous.to) {
+        return Fail(error, path + ": overlaps " + StackPath(i - 1) + " (from " +
+                               FormatNumber(stack.from) + " < previous to " +
+                               FormatNumber(previous.to) + ")");
+      }
+    }
+  }
+
+  if (limits.min_depth < 0) {
+    return Fail(error, "limits.min_depth: must be >= 0" + Got(limits.min_depth));
+  }
+  if (limits.rope_length.min < 0) {
+    return Fail(error, "limits.rope_length: min must be >= 0" + Got(limits.rope_length.min));
+  }
+  if (limits.rope_length.min > limits.rope_length.max) {
+    return Fail(error, "limits.rope_length: min must be <= max (got [" +
+                           FormatNumber(limits.rope_length.min) + ", " +
+                           FormatNumber(limits.rope_length.max) + "])");
+  }
+  if (!(limits.sway_angle > 0)) {
+    return Fail(error, "limits.sway_angle: must be > 0" + Got(limits.sway_angle));
+  }
+  const std::pair<const char*, Range> force_ranges[] = {
+      {"limits.trolley_force", limits.trolley_force}, {"limits.hoist_force", limits.hoist_force}};
+  for (const auto& [path, range] : force_ranges) {
+    if (!(range.min < range.max)) {
+      return Fail(error, std::string(path) + ": empty range, min must be < max (got [" +
+                             FormatNumber(range.min) + ", " + FormatNumber(range.max) + "])");
+    }
+  }
+
+  if (!CheckRestPoint(*this, start, "start", error)) return false;
+  if (!CheckRestPoint(*this, end, "end", error)) return false;
+
+  // A stack reaching up to within min_depth of the rail leaves no depth the payload may pass at.
+  for (size_t i = 0; i < stacks.size(); ++i) {
+    const double room = rail_height - stacks[i].height;
+    if (room < limits.min_depth) {
+      return Fail(error, StackPath(i) + ".height: the payload cannot pass over it: " +
+                             "rail_height - height = " + FormatNumber(room) +
+                             " is less than limits.min_depth = " + FormatNumber(limits.min_depth));
+    }
+  }
+  return true;
+}
+
+double Scenario::StackHeightAt(double x) const {
+  // Stacks are closed intervals, so on a shared edge both match and the higher one wins.
+  double height = 0.0;
+  bool found = false;
+  for (const Stack& stack : stacks) {
+    if (x >= stack.from && x <= stack.to) {
+      height = found ? std::max(height, stack.height) : stack.height;
+      found = true;
+    }
+  }
+  return height;
+}
+
+Scenario PaperScenario() {
+  Scenario s;
+  s.name = "paper";
+  s.stacks = {{0.0, 0.1, 0.30}, {0.1, 0.3, 0.35}, {0.3, 0.5, 0.40},
+              {0.5, 0.7, 0.50}, {0.7, 0.9, 0.55}, {0.9, 1.0, 0.30}};
+  return s;
+}
+
+}  // namespace stsopt

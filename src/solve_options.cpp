@@ -1,0 +1,44 @@
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "stsopt/solve.h"
+
+namespace stsopt {
+
+namespace {
+
+bool Fail(std::string* error, const std::string& message) {
+  if (error != nullptr) *error = message;
+  return false;
+}
+
+std::string FormatNumber(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%g", value);
+  return buffer;
+}
+
+}  // namespace
+
+bool SolveOptions::IsValid(std::string* error) const {
+  if (max_iterations < 1) {
+    return Fail(error, "max_iterations: must be >= 1 (got " + std::to_string(max_iterations) + ")");
+  }
+  if (!std::isfinite(tolerance) || !(tolerance > 0)) {
+    return Fail(error, "tolerance: must be a finite number > 0 (got " + FormatNumber(tolerance) +
+                           ")");
+  }
+  // IPOPT's own range for print_level.
+  if (print_level < 0 || print_level > 12) {
+    return Fail(error, "print_level: must be in 0..12 (got " + std::to_string(print_level) + ")");
+  }
+  for (const auto& [name, value] : ipopt_options) {
+    if (name.empty()) return Fail(error, "ipopt_options: an option name is empty");
+    // An empty value would reach IPOPT as an empty string option, which it rejects obscurely.
+    if (value.empty()) return Fail(error, "ipopt_options." + name + ": the value is empty");
+  }
+  return true;
+}
+
+}  // namespace stsopt

@@ -1,0 +1,599 @@
+// Scenario files in and solution files out: the schema, every bad input, atomic writes.
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "stsopt/io.h"
+#include "stsopt/scenario.h"
+#include "stsopt/solve.h"
+
+namespace stsopt {
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+
+void ExpectScenariosEqual(const Scenario& a, const Scenario& b) {
+  EXPECT_EQ(a.name, b.name);
+  EXPECT_EQ(a.crane.trolley_mass, b.crane.trolley_mass);
+  EXPECT_EQ(a.crane.payload_mass, b.crane.payload_mass);
+  EXPECT_EQ(a.crane.gravity, b.crane.gravity);
+  EXPECT_EQ(a.regeneration.trolley, b.regeneration.trolley);
+  EXPECT_EQ(a.regeneration.hoist, b.regeneration.hoist);
+  EXPECT_EQ(a.rail_height, b.rail_height);
+  EXPECT_EQ(a.start.x, b.start.x);
+  EXPECT_EQ(a.start.depth, b.start.depth);
+  EXPECT_EQ(a.end.x, b.end.x);
+  EXPECT_EQ(a.end.depth, b.end.depth);
+  ASSERT_EQ(a.stacks.size(), b.stacks.size());
+  for (size_t i = 0; i < a.stacks.size(); ++i) {
+    EXPECT_EQ(a.stacks[i].from, b.stacks[i].from) << "stack " << i;
+    EXPECT_EQ(a.stacks[i].to, b.stacks[i].to) << "stack " << i;
+    EXPECT_EQ(a.stacks[i].height, b.stacks[i].height) << "stack " << i;
+  }
+  EXPECT_EQ(a.limits.min_depth, b.limits.min_depth);
+  EXPECT_EQ(a.limits.rope_length.min, b.limits.rope_length.min);
+  EXPECT_EQ(a.limits.rope_length.max, b.limits.rope_length.max);
+  EXPECT_EQ(a.limits.sway_angle, b.limits.sway_angle);
+  EXPECT_EQ(a.limits.trolley_force.min, b.limits.trolley_force.min);
+  EXPECT_EQ(a.limits.trolley_force.max, b.limits.trolley_force.max);
+  EXPECT_EQ(a.limits.hoist_force.min, b.limits.hoist_force.min);
+  EXPECT_EQ(a.limits.hoist_force.max, b.limits.hoist_force.max);
+  EXPECT_EQ(a.discretization.intervals, b.discretization.intervals);
+  EXPECT_EQ(a.discretization.degree, b.discretization.degree);
+  EXPECT_EQ(a.discretization.aux_degree, b.discretization.aux_degree);
+  EXPECT_EQ(a.alpha, b.alpha);
+}
+
+std::string ReadFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// A fresh directory per test, removed afterwards.
+class TemporaryDirectoryTest : public testing::Test {
+ protected:
+  void SetUp() override {
+    std::random_device entropy;
+    directory_ = fs::temp_directory_path() /
+                 ("stsopt_test_" + std::to_string(getpid()) + "_" + std::to_string(entropy()));
+    ASSERT_TRUE(fs::create_directories(directory_));
+  }
+  void TearDown() override {
+    std::error_code ignored;
+    fs::remove_all(directory_, ignored);
+  }
+  std::vector<std::string> FileNames(const fs::path& folder) const {
+    std::vector<std::string> names;
+    for (const auto& entry : fs::directory_iterator(folder)) {
+      names.push_back(entry.path().filename().string());
+    }
+    std::sort(names.begin(), names.end());
+    return names;
+  }
+
+  fs::path directory_;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Reading scenarios
+
+TEST(ScenarioJson, ShippedPaperFileEqualsTheBuiltInScenario) {
+  Scenario scenario;
+  std::string error;
+  ASSERT_TRUE(LoadScenario(STSOPT_SOURCE_DIR "/scenarios/paper.json", &scenario, &error))
+      << error;
+  ExpectScenariosEqual(scenario, PaperScenario());
+}
+
+TEST(ScenarioJson, PaperNameGivesTheBuiltInScenarioWithoutAFile) {
+  Scenario scenario;
+  scenario.name = "something else";
+  std::string error;
+  ASSERT_TRUE(LoadScenario("paper", &scenario, &error)) << error;
+  ExpectScenariosEqual(scenario, PaperScenario());
+}
+
+TEST(ScenarioJson, RoundTripsThroughScenarioToJson) {
+  Scenario original = PaperScenario();
+  original.name = "round \"trip\" \xc3\xa9";
+  original.crane = {2.5, 0.1 + 0.2, 9.80665};  // 0.30000000000000004 must survive
+  original.regeneration = {0.0, 1.0};
+  original.rail_height = 1.0 / 0.75;
+  original.start = {-0.25, 0.3};
+  original.end = {1.5, 0.2};
+  original.stacks = {{-0.25, 0.1, 0.3}, {0.1, 1.0 / 3.0, 0.0}, {0.6, 1.5, 0.5}};
+  original.limits.rope_length = {0.1, 0.9};
+  original.limits.hoist_force = {-2.0, 12.0};
+  original.discretization = {37, 4, 3};
+  original.alpha = 1e-3;
+  std::string error;
+  ASSERT_TRUE(original.IsValid(&error)) << error;
+  for (int indent : {-1, 0, 2}) {
+    Scenario parsed;
+    ASSERT_TRUE(ParseScenario(ScenarioToJson(original, indent), &parsed, &error)) << error;
+    ExpectScenariosEqual(parsed, original);
+  }
+}
+
+TEST(ScenarioJson, WritesTheSchemaFieldsInOrder) {
+  const Json json = Json::parse(ScenarioToJson(PaperScenario()));
+  EXPECT_EQ(json.at("limits").at("rope_length"), Json::array({0.0, 0.75}));
+  EXPECT_EQ(json.at("discretization").at("intervals"), 100);
+  EXPECT_TRUE(json.at("discretization").at("degree").is_number_integer());
+  const std::string text = ScenarioToJson(PaperScenario(), -1);
+  EXPECT_LT(text.find("\"name\""), text.find("\"crane\""));
+  EXPECT_LT(text.find("\"stacks\""), text.find("\"limits\""));
+  EXPECT_LT(text.find("\"limits\""), text.find("\"alpha\""));
+}
+
+Json PaperJson() { return Json::parse(ScenarioToJson(PaperScenario())); }
+
+TEST(ScenarioJson, DiscretizationAndAlphaAreOptional) {
+  Json json = PaperJson();
+  json.erase("discretization");
+  json.erase("alpha");
+  Scenario scenario;
+  std::string error;
+  ASSERT_TRUE(ParseScenario(json.dump(), &scenario, &error)) << error;
+  EXPECT_EQ(scenario.alpha, Scenario().alpha);
+  EXPECT_EQ(scenario.discretization.intervals, Discretization().intervals);
+  EXPECT_EQ(scenario.discretization.degree, Discretization().degree);
+  EXPECT_EQ(scenario.discretization.aux_degree, Discretization().aux_degree);
+}
+
+TEST(ScenarioJson, EachDiscretizationKeyIsOptional) {
+  Json json = PaperJson();
+  json["discretization"] = {{"degree", 3}};
+  Scenario scenario;
+  std::string error;
+  ASSERT_TRUE(ParseScenario(json.dump(), &scenario, &error)) << error;
+  EXPECT_EQ(scenario.discretization.degree, 3);
+  EXPECT_EQ(scenario.discretization.intervals, Discretization().intervals);
+  EXPECT_EQ(scenario.discretization.aux_degree, Discretization().aux_degree);
+
+  json["discretization"] = Json::object();
+  ASSERT_TRUE(ParseScenario(json.dump(), &scenario, &error)) << error;
+  EXPECT_EQ(scenario.discretization.degree, Discretization().degree);
+}
+
+TEST(ScenarioJson, IntegralFloatsCountAsIntegersAndIntegersAsNumbers) {
+  Json json = PaperJson();
+  json["discretization"]["intervals"] = 50.0;
+  json["rail_height"] = 1;
+  Scenario scenario;
+  std::string error;
+  ASSERT_TRUE(ParseScenario(json.dump(), &scenario, &error)) << error;
+  EXPECT_EQ(scenario.discretization.intervals, 50);
+  EXPECT_EQ(scenario.rail_height, 1.0);
+}
+
+TEST(ScenarioJson, StacksMayBeEmpty) {
+  Json json = PaperJson();
+  json["stacks"] = Json::array();
+  Scenario scenario;
+  std::string error;
+  ASSERT_TRUE(ParseScenario(json.dump(), &scenario, &error)) << error;
+  EXPECT_TRUE(scenario.stacks.empty());
+  EXPECT_EQ(scenario.StackHeightAt(0.5), 0.0);
+}
+
+TEST(ScenarioJson, LeavesTheScenarioUntouchedOnError) {
+  Json json = PaperJson();
+  json["crane"]["gravity"] = -1;
+  Scenario scenario;
+  scenario.name = "untouched";
+  std::string error;
+  ASSERT_FALSE(ParseScenario(json.dump(), &scenario, &error));
+  EXPECT_EQ(scenario.name, "untouched");
+}
+
+struct BadInput {
+  const char* name;
+  std::string text;
+  const char* expected;  // the message starts with this
+};
+
+void PrintTo(const BadInput& input, std::ostream* os) { *os << input.name; }
+
+// The paper scenario changed by `edit`.
+std::string Edited(const std::function<void(Json&)>& edit) {
+  Json json = PaperJson();
+  edit(json);
+  return json.dump(2);
+}
+
+// The paper scenario with one value replaced by literal text JSON cannot build (e.g. 1e400).
+std::string WithLiteral(const std::function<Json&(Json&)>& field, const std::string& literal) {
+  const std::string marker = "\"@literal@\"";
+  Json json = PaperJson();
+  field(json) = "@literal@";
+  std::string text = json.dump(2);
+  text.replace(text.find(marker), marker.size(), literal);
+  return text;
+}
+
+class BadScenarioInput : public testing::TestWithParam<BadInput> {};
+
+TEST_P(BadScenarioInput, IsRejectedWithAClearMessage) {
+  const BadInput& input = GetParam();
+  Scenario scenario;
+  std::string error;
+  ASSERT_FALSE(ParseScenario(input.text, &scenario, &error)) << input.text;
+  EXPECT_EQ(error.rfind(input.expected, 0), 0u) << "message: " << error;
+}
+
+const std::vector<BadInput> kBadInputs = {
+    {"SyntaxError", "{\n  \"name\": \"x\",\n  \"crane\": {,\n}",
+     "invalid JSON at line 3, column 13"},
+    {"Truncated", "{\"name\": \"x\"", "invalid JSON at line 1, column 13"},
+    {"Empty", "", "invalid JSON at line 1, column 1"},
+    {"TrailingGarbage", Edited([](Json&) {}) + "\n}", "invalid JSON at line "},
+    {"NaNLiteral", WithLiteral([](Json& j) -> Json& { return j["alpha"]; }, "NaN"),
+     "invalid JSON at line "},
+    {"NewlineInString", "{\"name\": \"a\nb\"}", "invalid JSON at line 1, column 12"},
+    {"TopLevelArray", "[1, 2]", "top level: expected an object, got array"},
+    {"UnknownTopLevelField", Edited([](Json& j) { j["colour"] = "red"; }),
+     "colour: unknown field"},
+    {"UnknownLimitsField", Edited([](Json& j) { j["limits"]["sway"] = 0.1; }),
+     "limits.sway: unknown field"},
+    {"UnknownStackField", Edited([](Json& j) { j["stacks"][1]["width"] = 1; }),
+     "stacks[1].width: unknown field"},
+    {"UnknownDiscretizationField",
+     Edited([](Json& j) { j["discretization"]["order"] = 2; }),
+     "discretization.order: unknown field"},
+    {"DuplicateField", "{\"name\": \"a\", \"name\": \"b\"}", "name: duplicate field"},
+    {"DuplicateNestedField",
+     WithLiteral([](Json& j) -> Json& { return j["crane"]["gravity"]; }, "9.81, \"gravity\": 1"),
+     "crane.gravity: duplicate field"},
+    {"MissingGravity", Edited([](Json& j) { j["crane"].erase("gravity"); }),
+     "crane.gravity: missing"},
+    {"MissingName", Edited([](Json& j) { j.erase("name"); }), "name: missing"},
+    {"MissingLimits", Edited([](Json& j) { j.erase("limits"); }), "limits: missing"},
+    {"MissingStacks", Edited([](Json& j) { j.erase("stacks"); }), "stacks: missing"},
+    {"MissingStackHeight", Edited([](Json& j) { j["stacks"][4].erase("height"); }),
+     "stacks[4].height: missing"},
+    {"MissingEndDepth", Edited([](Json& j) { j["end"].erase("depth"); }), "end.depth: missing"},
+    {"MissingRopeLength", Edited([](Json& j) { j["limits"].erase("rope_length"); }),
+     "limits.rope_length: missing"},
+    {"RailHeightString", Edited([](Json& j) { j["rail_height"] = "0.75"; }),
+     "rail_height: expected a number, got string"},
+    {"AlphaBoolean", Edited([](Json& j) { j["alpha"] = true; }),
+     "alpha: expected a number, got boolean"},
+    {"GravityNull", Edited([](Json& j) { j["crane"]["gravity"] = nullptr; }),
+     "crane.gravity: expected a number, got null"},
+    {"NameNumber", Edited([](Json& j) { j["name"] = 3; }), "name: expected a string, got number"},
+    {"CraneNotObject", Edited([](Json& j) { j["crane"] = 1.2; }),
+     "crane: expected an object, got number"},
+    {"StacksNotArray", Edited([](Json& j) { j["stacks"] = Json::object(); }),
+     "stacks: expected an array, got object"},
+    {"StackNotObject", Edited([](Json& j) { j["stacks"][0] = Json::array({0, 0.1, 0.3}); }),
+     "stacks[0]: expected an object, got array"},
+    {"RangeOfOne", Edited([](Json& j) { j["limits"]["rope_length"] = {0.0}; }),
+     "limits.rope_length: expected an array of two numbers [min, max], got an array of 1"},
+    {"RangeOfThree", Edited([](Json& j) { j["limits"]["trolley_force"] = {-1, 0, 1}; }),
+     "limits.trolley_force: expected an array of two numbers [min, max], got an array of 3"},
+    {"RangeNumber", Edited([](Json& j) { j["limits"]["hoist_force"] = 8.0; }),
+     "limits.hoist_force: expected an array of two numbers [min, max], got number"},
+    {"RangeOfStrings", Edited([](Json& j) { j["limits"]["rope_length"] = {"0", "1"}; }),
+     "limits.rope_length[0]: expected a number, got string"},
+    {"IntervalsFractional", Edited([](Json& j) { j["discretization"]["intervals"] = 1.5; }),
+     "discretization.intervals: expected an integer, got 1.5"},
+    {"DegreeString", Edited([](Json& j) { j["discretization"]["degree"] = "2"; }),
+     "discretization.degree: expected an integer, got string"},
+    {"AuxDegreeHuge", Edited([](Json& j) { j["discretization"]["aux_degree"] = 10000000000; }),
+     "discretization.aux_degree: out of range"},
+    {"IntervalsNegativeHuge",
+     Edited([](Json& j) { j["discretization"]["intervals"] = -10000000000; }),
+     "discretization.intervals: out of range"},
+    {"RailHeightOverflows", WithLiteral([](Json& j) -> Json& { return j["rail_height"]; }, "1e400"),
+     "rail_height: not a finite number"},
+    {"RopeMaxOverflows",
+     WithLiteral([](Json& j) -> Json& { return j["limits"]["rope_length"][1]; }, "-1e400"),
+     "limits.rope_length[1]: not a finite number"},
+    {"StackHeightOverflows",
+     WithLiteral([](Json& j) -> Json& { return j["stacks"][2]["height"]; }, "1e999"),
+     "stacks[2].height: not a finite number"},
+    // Parsed fine, then rejected by Scenario::IsValid.
+    {"GravityNegative", Edited([](Json& j) { j["crane"]["gravity"] = -9.81; }),
+     "crane.gravity: must be > 0"},
+    {"AlphaZero", Edited([](Json& j) { j["alpha"] = 0; }), "alpha: must be in (0, 1]"},
+    {"IntervalsOne", Edited([](Json& j) { j["discretization"]["intervals"] = 1; }),
+     "discretization.intervals: must be >= 2"},
+    {"StacksOverlap", Edited([](Json& j) { j["stacks"][1]["from"] = 0.05; }),
+     "stacks[1]: overlaps stacks[0]"},
+    {"EmptyForceRange", Edited([](Json& j) { j["limits"]["trolley_force"] = {0.5, 0.5}; }),
+     "limits.trolley_force: empty range"},
+};
+
+INSTANTIATE_TEST_SUITE_P(EachCase, BadScenarioInput, testing::ValuesIn(kBadInputs),
+                         [](const testing::TestParamInfo<BadInput>& info) {
+                           return std::string(info.param.name);
+                         });
+
+TEST(ScenarioJson, AlphaZeroExplainsWhyThereIsNoOptimum) {
+  Scenario scenario;
+  std::string error;
+  ASSERT_FALSE(ParseScenario(Edited([](Json& j) { j["alpha"] = 0.0; }), &scenario, &error));
+  EXPECT_NE(error.find("slower is always cheaper"), std::string::npos) << error;
+}
+
+TEST(ScenarioJson, UnknownFieldListsTheKnownOnes) {
+  Scenario scenario;
+  std::string error;
+  ASSERT_FALSE(
+      ParseScenario(Edited([](Json& j) { j["limits"]["sway"] = 0.1; }), &scenario, &error));
+  EXPECT_NE(error.find("sway_angle"), std::string::npos) << error;
+}
+
+class LoadScenarioFile : public TemporaryDirectoryTest {};
+
+TEST_F(LoadScenarioFile, MissingFileNamesThePathAndTheReason) {
+  const std::string path = (directory_ / "no_such_scenario.json").string();
+  Scenario scenario;
+  std::string error;
+  ASSERT_FALSE(LoadScenario(path, &scenario, &error));
+  EXPECT_NE(error.find(path), std::string::npos) << error;
+  EXPECT_NE(error.find(std::strerror(ENOENT)), std::string::npos) << error;
+}
+
+TEST_F(LoadScenarioFile, DirectoryIsUnreadable) {
+  Scenario scenario;
+  std::string error;
+  ASSERT_FALSE(LoadScenario(directory_.string(), &scenario, &error));
+  EXPECT_NE(error.find(directory_.string()), std::string::npos) << error;
+  EXPECT_NE(error.find(std::strerror(EISDIR)), std::string::npos) << error;
+}
+
+TEST_F(LoadScenarioFile, ErrorsInAFileStartWithItsPath) {
+  const fs::path path = directory_ / "bad.json";
+  std::ofstream(path) << "{\n  \"name\": \"bad\"\n  \"crane\": {}\n}\n";
+  Scenario scenario;
+  std::string error;
+  ASSERT_FALSE(LoadScenario(path.string(), &scenario, &error));
+  // The missing comma shows at the end of the token after it, the last byte the parser read.
+  EXPECT_EQ(error.rfind(path.string() + ": invalid JSON at line 3, column 9", 0), 0u) << error;
+}
+
+TEST_F(LoadScenarioFile, ReadsAValidFile) {
+  const fs::path path = directory_ / "flat.json";
+  Scenario flat = PaperScenario();
+  flat.name = "flat";
+  flat.stacks.clear();
+  std::ofstream(path) << ScenarioToJson(flat);
+  Scenario scenario;
+  std::string error;
+  ASSERT_TRUE(LoadScenario(path.string(), &scenario, &error)) << error;
+  ExpectScenariosEqual(scenario, flat);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Writing files
+
+class AtomicFile : public TemporaryDirectoryTest {};
+
+TEST_F(AtomicFile, WritesAndReplacesLeavingNoTemporaryFile) {
+  const fs::path path = directory_ / "out.txt";
+  std::string error;
+  ASSERT_TRUE(WriteFileAtomically(path.string(), "first version, longer\n", &error)) << error;
+  EXPECT_EQ(ReadFile(path), "first version, longer\n");
+  ASSERT_TRUE(WriteFileAtomically(path.string(), "second\n", &error)) << error;
+  EXPECT_EQ(ReadFile(path), "second\n");
+  ASSERT_TRUE(WriteFileAtomically(path.string(), "", &error)) << error;
+  EXPECT_EQ(ReadFile(path), "");
+  EXPECT_EQ(FileNames(directory_), std::vector<std::string>{"out.txt"});
+}
+
+TEST_F(AtomicFile, FailureNamesThePathAndLeavesNothing) {
+  const fs::path path = directory_ / "missing_folder" / "out.txt";
+  std::string error;
+  ASSERT_FALSE(WriteFileAtomically(path.string(), "data", &error));
+  EXPECT_NE(error.find(path.string()), std::string::npos) << error;
+  EXPECT_NE(error.find(std::strerror(ENOENT)), std::string::npos) << error;
+  EXPECT_TRUE(FileNames(directory_).empty());
+}
+
+TEST_F(AtomicFile, RenameOntoADirectoryFailsAndRemovesTheTemporaryFile) {
+  const fs::path path = directory_ / "taken";
+  fs::create_directory(path);
+  std::string error;
+  ASSERT_FALSE(WriteFileAtomically(path.string(), "data", &error));
+  EXPECT_NE(error.find(path.string()), std::string::npos) << error;
+  EXPECT_EQ(FileNames(directory_), std::vector<std::string>{"taken"});
+}
+
+Solution DummySolution() {
+  Solution solution;
+  solution.scenario = PaperScenario();
+  solution.scenario.discretization.intervals = 2;
+  solution.summary.status = SolveStatus::kConverged;
+  solution.summary.solver_status = "Solve_Succeeded";
+  solution.summary.iterations = 42;
+  solution.summary.objective = 1.474;
+  solution.summary.wall_time = 0.25;
+  solution.summary.evaluation_time = 0.05;
+  solution.summary.solver_time = 0.2;
+  solution.summary.num_variables = 123;
+  solution.summary.num_constraints = 100;
+  solution.summary.jacobian_nonzeros = 456;
+  solution.summary.hessian_nonzeros = 789;
+  solution.final_time = 2.75;
+  solution.energy_trolley = 0.125;
+  solution.energy_hoist = 0.0703125;
+  for (int i = 0; i < 3; ++i) {
+    TrajectoryPoint point;
+    point.x_p = 0.5 * i;
+    point.t = 1.375 * i;
+    point.dx_p = i == 1 ? 0.1 + 0.2 : 0.0;  // needs all 17 digits
+    point.y_p = 0.3;
+    point.l = 0.3;
+    point.theta = i == 1 ? -1.0 / 3.0 : 0.0;
+    point.E_T = 0.0625 * i;
+    point.E_H = 0.03515625 * i;
+    point.F_T = 1.0 - i;
+    point.F_H = 5.886;
+    point.z_T = 1e-300;
+    point.stack_height = solution.scenario.StackHeightAt(point.x_p);
+    point.clearance = solution.scenario.MaxDepthAt(point.x_p) - point.y_p;
+    point.is_interval_end = true;
+    point.interval = i < 2 ? i : 1;
+    solution.trajectory.push_back(point);
+  }
+  return solution;
+}
+
+const std::vector<std::string> kExpectedColumns = {
+    "x_p", "t",   "dx_p", "y_p", "dy_p", "l",   "dl",  "theta",        "dtheta",   "E_T",
+    "E_H", "F_T", "F_H",  "P_T", "P_H",  "z_T", "z_H", "stack_height", "clearance"};
+
+TEST(SolutionJson, ColumnsAreTheDocumentedOnes) {
+  int count = 0;
+  const char* const* columns = TrajectoryColumns(&count);
+  ASSERT_EQ(count, static_cast<int>(kExpectedColumns.size()));
+  for (int i = 0; i < count; ++i) EXPECT_EQ(columns[i], kExpectedColumns[i]);
+}
+
+TEST(SolutionJson, IsTheSameDocumentAtEveryIndent) {
+  Solution solution = DummySolution();
+  Solution longer = solution;
+  longer.trajectory.resize(10, solution.trajectory.back());
+  const auto lines = [](const std::string& text) {
+    return std::count(text.begin(), text.end(), '\n');
+  };
+  const Json compact = Json::parse(SolutionToJson(solution, -1));
+  for (int indent : {0, 2, 4}) {
+    const std::string text = SolutionToJson(solution, indent);
+    EXPECT_EQ(Json::parse(text), compact) << "indent " << indent;
+    // One line per trajectory row, not one per number.
+    EXPECT_EQ(lines(SolutionToJson(longer, indent)) - lines(text), 7) << text;
+  }
+  solution.trajectory.clear();
+  EXPECT_TRUE(Json::parse(SolutionToJson(solution)).at("trajectory").at("rows").empty());
+  EXPECT_EQ(TrajectoryToCsv(solution).find('\n'), TrajectoryToCsv(solution).size() - 1);
+}
+
+class WriteSolutionFiles : public TemporaryDirectoryTest {};
+
+TEST_F(WriteSolutionFiles, RefusesASolveThatDidNotConverge) {
+  for (SolveStatus status :
+       {SolveStatus::kInfeasible, SolveStatus::kIterationLimit, SolveStatus::kFailed}) {
+    Solution solution = DummySolution();
+    solution.summary.status = status;
+    const fs::path out = directory_ / "out";
+    std::string error;
+    EXPECT_FALSE(WriteSolution(out.string(), solution, &error));
+    EXPECT_NE(error.find("did not converge"), std::string::npos) << error;
+    EXPECT_FALSE(fs::exists(out / "solution.json"));
+    EXPECT_FALSE(fs::exists(out / "trajectory.csv"));
+  }
+  EXPECT_TRUE(FileNames(directory_).empty());
+}
+
+TEST_F(WriteSolutionFiles, WritesBothFilesCreatingTheDirectory) {
+  const Solution solution = DummySolution();
+  const fs::path out = directory_ / "nested" / "run";
+  std::string error;
+  ASSERT_TRUE(WriteSolution(out.string(), solution, &error)) << error;
+  EXPECT_EQ(FileNames(out), (std::vector<std::string>{"solution.json", "trajectory.csv"}));
+
+  // trajectory.csv: the header, then one exactly round-tripping row per point.
+  std::istringstream csv(ReadFile(out / "trajectory.csv"));
+  std::string line;
+  ASSERT_TRUE(std::getline(csv, line));
+  std::string header;
+  for (const std::string& column : kExpectedColumns) header += (header.empty() ? "" : ",") + column;
+  EXPECT_EQ(line, header);
+  size_t rows = 0;
+  while (std::getline(csv, line)) {
+    ASSERT_LT(rows, solution.trajectory.size());
+    std::vector<double> values;
+    std::istringstream cells(line);
+    std::string cell;
+    while (std::getline(cells, cell, ',')) values.push_back(std::strtod(cell.c_str(), nullptr));
+    ASSERT_EQ(values.size(), kExpectedColumns.size()) << line;
+    const TrajectoryPoint& point = solution.trajectory[rows];
+    EXPECT_EQ(values[0], point.x_p);
+    EXPECT_EQ(values[2], point.dx_p);
+    EXPECT_EQ(values[7], point.theta);
+    EXPECT_EQ(values[15], point.z_T);
+    EXPECT_EQ(values[18], point.clearance);
+    ++rows;
+  }
+  EXPECT_EQ(rows, solution.trajectory.size());
+
+  const Json json = Json::parse(ReadFile(out / "solution.json"));
+  EXPECT_EQ(json.at("status"), ToString(SolveStatus::kConverged));
+  EXPECT_EQ(json.at("solver_status"), "Solve_Succeeded");
+  EXPECT_EQ(json.at("message"), "");
+  EXPECT_EQ(json.at("alpha"), 0.5);
+  EXPECT_EQ(json.at("objective"), 1.474);
+  EXPECT_EQ(json.at("final_time"), 2.75);
+  EXPECT_EQ(json.at("energy").at("trolley"), 0.125);
+  EXPECT_EQ(json.at("energy").at("hoist"), 0.0703125);
+  EXPECT_EQ(json.at("energy").at("total"), 0.1953125);
+  EXPECT_EQ(json.at("iterations"), 42);
+  EXPECT_EQ(json.at("timing").at("wall_s"), 0.25);
+  EXPECT_EQ(json.at("timing").at("evaluation_s"), 0.05);
+  EXPECT_EQ(json.at("timing").at("solver_s"), 0.2);
+  EXPECT_EQ(json.at("problem_size").at("variables"), 123);
+  EXPECT_EQ(json.at("problem_size").at("constraints"), 100);
+  EXPECT_EQ(json.at("problem_size").at("jacobian_nonzeros"), 456);
+  EXPECT_EQ(json.at("problem_size").at("hessian_nonzeros"), 789);
+
+  Scenario scenario;
+  ASSERT_TRUE(ParseScenario(json.at("scenario").dump(), &scenario, &error)) << error;
+  ExpectScenariosEqual(scenario, solution.scenario);
+
+  const Json& trajectory = json.at("trajectory");
+  EXPECT_EQ(trajectory.at("columns").get<std::vector<std::string>>(), kExpectedColumns);
+  const Json& json_rows = trajectory.at("rows");
+  ASSERT_EQ(json_rows.size(), solution.trajectory.size());
+  for (size_t i = 0; i < json_rows.size(); ++i) {
+    ASSERT_EQ(json_rows[i].size(), kExpectedColumns.size());
+    EXPECT_EQ(json_rows[i][0], solution.trajectory[i].x_p);
+    EXPECT_EQ(json_rows[i][2], solution.trajectory[i].dx_p);
+    EXPECT_EQ(json_rows[i][7], solution.trajectory[i].theta);
+    EXPECT_EQ(json_rows[i][12], solution.trajectory[i].F_H);
+    EXPECT_EQ(json_rows[i][17], solution.trajectory[i].stack_height);
+  }
+}
+
+TEST_F(WriteSolutionFiles, OverwritesAnEarlierSolution) {
+  const fs::path out = directory_ / "run";
+  Solution solution = DummySolution();
+  std::string error;
+  ASSERT_TRUE(WriteSolution(out.string(), solution, &error)) << error;
+  solution.trajectory.resize(1);
+  solution.final_time = 3.5;
+  ASSERT_TRUE(WriteSolution(out.string(), solution, &error)) << error;
+  EXPECT_EQ(Json::parse(ReadFile(out / "solution.json")).at("final_time"), 3.5);
+  const std::string csv = ReadFile(out / "trajectory.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 2);
+  EXPECT_EQ(FileNames(out), (std::vector<std::string>{"solution.json", "trajectory.csv"}));
+}
+
+TEST_F(WriteSolutionFiles, FailsWhenTheDirectoryIsAFile) {
+  const fs::path out = directory_ / "occupied";
+  std::ofstream(out) << "not a directory";
+  std::string error;
+  EXPECT_FALSE(WriteSolution(out.string(), DummySolution(), &error));
+  EXPECT_NE(error.find(out.string()), std::string::npos) << error;
+}
+
+}  // namespace
+}  // namespace stsopt

@@ -1,0 +1,259 @@
+// Scenario::IsValid and SolveOptions::IsValid: every rejected input names its field and why.
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "stsopt/scenario.h"
+#include "stsopt/solve.h"
+
+namespace stsopt {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+TEST(ScenarioValidation, PaperScenarioIsValid) {
+  std::string error;
+  EXPECT_TRUE(PaperScenario().IsValid(&error)) << error;
+}
+
+TEST(ScenarioValidation, DefaultScenarioWithoutStacksIsValid) {
+  std::string error;
+  EXPECT_TRUE(Scenario().IsValid(&error)) << error;
+}
+
+TEST(ScenarioValidation, AcceptsANullErrorPointer) {
+  Scenario scenario = PaperScenario();
+  scenario.crane.gravity = -1;
+  EXPECT_FALSE(scenario.IsValid(nullptr));
+}
+
+TEST(ScenarioValidation, BoundaryValuesAreValid) {
+  Scenario scenario = PaperScenario();
+  scenario.regeneration = {0.0, 1.0};
+  scenario.alpha = 1.0;
+  scenario.discretization = {2, 5, 0};
+  scenario.limits.min_depth = 0.0;
+  std::string error;
+  EXPECT_TRUE(scenario.IsValid(&error)) << error;
+  scenario.discretization = {2, 1, 3};
+  EXPECT_TRUE(scenario.IsValid(&error)) << error;
+  // Zero-height stacks and a depth exactly at the stack top or at the rope bounds are allowed.
+  // (Binary-exact numbers, so that "exactly at" holds without rounding.)
+  scenario.stacks = {{0.0, 0.5, 0.0}, {0.5, 1.0, 0.5}};
+  scenario.end.depth = 0.25;
+  scenario.limits.rope_length = {0.25, 0.3};
+  EXPECT_TRUE(scenario.IsValid(&error)) << error;
+}
+
+struct InvalidCase {
+  const char* name;
+  std::function<void(Scenario&)> break_it;
+  const char* field;   // the message must start with this path
+  const char* reason;  // and contain this
+};
+
+void PrintTo(const InvalidCase& c, std::ostream* os) { *os << c.name; }
+
+class InvalidScenario : public testing::TestWithParam<InvalidCase> {};
+
+TEST_P(InvalidScenario, IsRejectedNamingTheField) {
+  const InvalidCase& c = GetParam();
+  Scenario scenario = PaperScenario();
+  c.break_it(scenario);
+  std::string error;
+  ASSERT_FALSE(scenario.IsValid(&error));
+  EXPECT_EQ(error.rfind(c.field, 0), 0u) << "message: " << error;
+  EXPECT_NE(error.find(c.reason), std::string::npos) << "message: " << error;
+}
+
+const std::vector<InvalidCase> kInvalidCases = {
+    {"TrolleyMassZero", [](Scenario& s) { s.crane.trolley_mass = 0; }, "crane.trolley_mass",
+     "must be > 0 (got 0)"},
+    {"TrolleyMassNegative", [](Scenario& s) { s.crane.trolley_mass = -1; }, "crane.trolley_mass",
+     "must be > 0 (got -1)"},
+    {"PayloadMassZero", [](Scenario& s) { s.crane.payload_mass = 0; }, "crane.payload_mass",
+     "must be > 0"},
+    {"GravityZero", [](Scenario& s) { s.crane.gravity = 0; }, "crane.gravity", "must be > 0"},
+    {"GravityNegative", [](Scenario& s) { s.crane.gravity = -9.81; }, "crane.gravity",
+     "must be > 0"},
+    {"TrolleyMassNaN", [](Scenario& s) { s.crane.trolley_mass = kNaN; }, "crane.trolley_mass",
+     "finite"},
+    {"RailHeightInfinite", [](Scenario& s) { s.rail_height = kInf; }, "rail_height", "finite"},
+    {"StackHeightNaN", [](Scenario& s) { s.stacks[2].height = kNaN; }, "stacks[2].height",
+     "finite"},
+    {"RopeMaxInfinite", [](Scenario& s) { s.limits.rope_length.max = kInf; },
+     "limits.rope_length[1]", "finite"},
+    {"AlphaNaN", [](Scenario& s) { s.alpha = kNaN; }, "alpha", "finite"},
+    {"StartXNegativeInfinite", [](Scenario& s) { s.start.x = -kInf; }, "start.x", "finite"},
+    {"TrolleyGammaNegative", [](Scenario& s) { s.regeneration.trolley = -0.1; },
+     "regeneration.trolley", "[0, 1]"},
+    {"HoistGammaAboveOne", [](Scenario& s) { s.regeneration.hoist = 1.5; }, "regeneration.hoist",
+     "[0, 1]"},
+    {"AlphaZero", [](Scenario& s) { s.alpha = 0; }, "alpha", "slower is always cheaper"},
+    {"AlphaNegative", [](Scenario& s) { s.alpha = -0.5; }, "alpha", "(0, 1]"},
+    {"AlphaAboveOne", [](Scenario& s) { s.alpha = 1.01; }, "alpha", "(0, 1]"},
+    {"OneInterval", [](Scenario& s) { s.discretization.intervals = 1; },
+     "discretization.intervals", ">= 2 (got 1)"},
+    {"NegativeIntervals", [](Scenario& s) { s.discretization.intervals = -4; },
+     "discretization.intervals", ">= 2"},
+    {"DegreeZero", [](Scenario& s) { s.discretization.degree = 0; }, "discretization.degree",
+     "1..5"},
+    {"DegreeSix", [](Scenario& s) { s.discretization.degree = 6; }, "discretization.degree",
+     "1..5"},
+    {"AuxDegreeNegative", [](Scenario& s) { s.discretization.aux_degree = -1; },
+     "discretization.aux_degree", "0..3"},
+    {"AuxDegreeFour", [](Scenario& s) { s.discretization.aux_degree = 4; },
+     "discretization.aux_degree", "0..3"},
+    {"RailHeightZero", [](Scenario& s) { s.rail_height = 0; }, "rail_height", "must be > 0"},
+    {"ReversedStartEnd",
+     [](Scenario& s) {
+       s.start.x = 1.0;
+       s.end.x = 0.0;
+       s.stacks.clear();
+     },
+     "end.x", "must be > start.x"},
+    {"EmptyTransfer",
+     [](Scenario& s) {
+       s.end.x = s.start.x;
+       s.stacks.clear();
+     },
+     "end.x", "must be > start.x"},
+    {"StackFromAfterTo", [](Scenario& s) { s.stacks[1] = {0.3, 0.1, 0.35}; }, "stacks[1].to",
+     "must be > from"},
+    {"StackEmpty", [](Scenario& s) { s.stacks[1].to = s.stacks[1].from; }, "stacks[1].to",
+     "must be > from"},
+    {"StackHeightNegative", [](Scenario& s) { s.stacks[3].height = -0.1; }, "stacks[3].height",
+     "must be >= 0"},
+    {"StacksUnsorted", [](Scenario& s) { std::swap(s.stacks[1], s.stacks[2]); },
+     "stacks[2].from", "sorted"},
+    {"StacksOverlap", [](Scenario& s) { s.stacks[2].from = 0.25; }, "stacks[2]",
+     "overlaps stacks[1]"},
+    {"StackBeforeStart", [](Scenario& s) { s.stacks[0].from = -0.1; }, "stacks[0]",
+     "outside [start.x, end.x]"},
+    {"StackAfterEnd", [](Scenario& s) { s.stacks[5].to = 1.2; }, "stacks[5]",
+     "outside [start.x, end.x]"},
+    {"StackTooTallToPass",
+     [](Scenario& s) { s.stacks[3].height = s.rail_height - s.limits.min_depth / 2; },
+     "stacks[3].height", "cannot pass"},
+    {"MinDepthNegative", [](Scenario& s) { s.limits.min_depth = -0.01; }, "limits.min_depth",
+     "must be >= 0"},
+    {"RopeMinNegative", [](Scenario& s) { s.limits.rope_length.min = -0.1; },
+     "limits.rope_length", "min must be >= 0"},
+    {"RopeMinAboveMax", [](Scenario& s) { s.limits.rope_length = {0.8, 0.7}; },
+     "limits.rope_length", "min must be <= max"},
+    {"SwayAngleZero", [](Scenario& s) { s.limits.sway_angle = 0; }, "limits.sway_angle",
+     "must be > 0"},
+    {"TrolleyForceEmpty", [](Scenario& s) { s.limits.trolley_force = {1.0, 1.0}; },
+     "limits.trolley_force", "empty range"},
+    {"TrolleyForceReversed", [](Scenario& s) { s.limits.trolley_force = {1.0, -1.0}; },
+     "limits.trolley_force", "empty range"},
+    {"HoistForceEmpty", [](Scenario& s) { s.limits.hoist_force = {8.0, 0.0}; },
+     "limits.hoist_force", "empty range"},
+    {"StartDeeperThanStackTop", [](Scenario& s) { s.start.depth = 0.5; }, "start.depth",
+     "deeper than the stack top"},
+    {"EndDeeperThanStackTop", [](Scenario& s) { s.end.depth = 0.46; }, "end.depth",
+     "deeper than the stack top"},
+    {"StartShallowerThanMinDepth", [](Scenario& s) { s.start.depth = 0.1; }, "start.depth",
+     "shallower than limits.min_depth"},
+    {"EndShallowerThanMinDepth", [](Scenario& s) { s.end.depth = 0.14; }, "end.depth",
+     "shallower than limits.min_depth"},
+    {"RopeMaxBelowStartDepth", [](Scenario& s) { s.limits.rope_length.max = 0.25; },
+     "limits.rope_length", "rope bounds exclude the start depth"},
+    {"RopeMinAboveStartDepth", [](Scenario& s) { s.limits.rope_length.min = 0.35; },
+     "limits.rope_length", "rope bounds exclude the start depth"},
+    {"RopeExcludesOnlyEnd",
+     [](Scenario& s) {
+       s.end.depth = 0.2;
+       s.limits.rope_length.min = 0.25;
+     },
+     "limits.rope_length", "rope bounds exclude the end depth"},
+};
+
+INSTANTIATE_TEST_SUITE_P(EachBadField, InvalidScenario, testing::ValuesIn(kInvalidCases),
+                         [](const testing::TestParamInfo<InvalidCase>& info) {
+                           return std::string(info.param.name);
+                         });
+
+TEST(ScenarioValidation, TouchingStacksAreValid) {
+  Scenario scenario = PaperScenario();
+  for (size_t i = 1; i < scenario.stacks.size(); ++i) {
+    ASSERT_EQ(scenario.stacks[i].from, scenario.stacks[i - 1].to);
+  }
+  std::string error;
+  EXPECT_TRUE(scenario.IsValid(&error)) << error;
+}
+
+TEST(ScenarioValidation, StartDepthUnderATallStackNamesThePlace) {
+  Scenario scenario = PaperScenario();
+  scenario.start.depth = 0.46;  // rail 0.75 - stack 0.30 = 0.45 at x = 0
+  std::string error;
+  ASSERT_FALSE(scenario.IsValid(&error));
+  EXPECT_NE(error.find("at x = 0"), std::string::npos) << error;
+  EXPECT_NE(error.find("0.45"), std::string::npos) << error;
+}
+
+TEST(StackHeightAt, OnAnEdgeBetweenStacksTakesTheHigher) {
+  const Scenario scenario = PaperScenario();
+  EXPECT_EQ(scenario.StackHeightAt(0.1), 0.35);  // 0.30 | 0.35
+  EXPECT_EQ(scenario.StackHeightAt(0.5), 0.50);  // 0.40 | 0.50
+  EXPECT_EQ(scenario.StackHeightAt(0.9), 0.55);  // 0.55 | 0.30
+  EXPECT_EQ(scenario.StackHeightAt(0.05), 0.30);
+  EXPECT_EQ(scenario.StackHeightAt(1.0), 0.30);
+  EXPECT_DOUBLE_EQ(scenario.MaxDepthAt(0.8), 0.75 - 0.55);
+}
+
+TEST(StackHeightAt, IsZeroWhereNoStackIs) {
+  Scenario scenario;
+  scenario.stacks = {{0.2, 0.4, 0.3}};
+  EXPECT_EQ(scenario.StackHeightAt(0.1), 0.0);
+  EXPECT_EQ(scenario.StackHeightAt(0.2), 0.3);
+  EXPECT_EQ(scenario.StackHeightAt(0.4), 0.3);
+  EXPECT_EQ(scenario.StackHeightAt(0.41), 0.0);
+  EXPECT_EQ(scenario.MaxDepthAt(0.9), scenario.rail_height);
+  scenario.stacks.clear();
+  EXPECT_EQ(scenario.StackHeightAt(0.5), 0.0);
+}
+
+TEST(SolveOptionsValidation, DefaultsAreValid) {
+  std::string error;
+  EXPECT_TRUE(SolveOptions().IsValid(&error)) << error;
+  SolveOptions options;
+  options.max_iterations = 1;
+  options.print_level = 12;
+  options.ipopt_options = {{"mu_strategy", "adaptive"}, {"acceptable_tol", "1e-6"}};
+  EXPECT_TRUE(options.IsValid(&error)) << error;
+}
+
+TEST(SolveOptionsValidation, RejectsEachBadSetting) {
+  struct Case {
+    std::function<void(SolveOptions&)> break_it;
+    const char* field;
+  };
+  const std::vector<Case> cases = {
+      {[](SolveOptions& o) { o.max_iterations = 0; }, "max_iterations"},
+      {[](SolveOptions& o) { o.tolerance = 0; }, "tolerance"},
+      {[](SolveOptions& o) { o.tolerance = -1e-8; }, "tolerance"},
+      {[](SolveOptions& o) { o.tolerance = kNaN; }, "tolerance"},
+      {[](SolveOptions& o) { o.tolerance = kInf; }, "tolerance"},
+      {[](SolveOptions& o) { o.print_level = -1; }, "print_level"},
+      {[](SolveOptions& o) { o.print_level = 13; }, "print_level"},
+      {[](SolveOptions& o) { o.ipopt_options[""] = "1"; }, "ipopt_options"},
+      {[](SolveOptions& o) { o.ipopt_options["mu_init"] = ""; }, "ipopt_options.mu_init"},
+  };
+  for (const Case& c : cases) {
+    SolveOptions options;
+    c.break_it(options);
+    std::string error;
+    EXPECT_FALSE(options.IsValid(&error)) << c.field;
+    EXPECT_EQ(error.rfind(c.field, 0), 0u) << "message: " << error;
+  }
+}
+
+}  // namespace
+}  // namespace stsopt
