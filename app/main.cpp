@@ -100,7 +100,12 @@ int main(int argc, char** argv) {
       "Minimises alpha * time + (1 - alpha) * energy with energy regeneration, by direct\n"
       "Legendre collocation in the payload position x_p and IPOPT.\n\n"
       "Exit codes: 0 solved, 2 bad input, 3 the solver did not converge."};
-  app.require_subcommand(1);
+  // At most one command; none is reported below. require_subcommand(1) would be checked before
+  // unknown arguments and answer "stsopt --bogus" with "A subcommand is required".
+  app.require_subcommand(0, 1);
+  // --help lists every command's options too; solve --help still prints just solve's.
+  app.set_help_flag();
+  app.set_help_all_flag("-h,--help", "Print this help message and exit");
 
   SolveArguments solve;
   CLI::App* solve_command = app.add_subcommand(

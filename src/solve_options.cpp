@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <string>
 
+#include "solver/ipopt_solver.h"
 #include "stsopt/solve.h"
 
 namespace stsopt {
@@ -38,6 +39,9 @@ bool SolveOptions::IsValid(std::string* error) const {
     // An empty value would reach IPOPT as an empty string option, which it rejects obscurely.
     if (value.empty()) return Fail(error, "ipopt_options." + name + ": the value is empty");
   }
+  // Names and value types are IPOPT's to judge: ask it before any solve starts.
+  std::string ipopt_error;
+  if (!solver::ValidateIpoptOptions(ipopt_options, &ipopt_error)) return Fail(error, ipopt_error);
   return true;
 }
 
