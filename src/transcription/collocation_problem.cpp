@@ -222,7 +222,7 @@ void CollocationProblem::AddEpigraphRows(int interval, double tau) {
     if (gammas[d] != 1.0) {  // with gamma = 1 both rows are the same row
       const int regenerated = AddRow(0.0, kInf);
       AddLinear(regenerated, z, 1.0);
-      powers.rows[d].emplace_back(regenerated, -gammas[d]);
+      if (gammas[d] != 0.0) powers.rows[d].emplace_back(regenerated, -gammas[d]);
     }
   }
   terms_.push_back(std::move(powers));
@@ -295,9 +295,8 @@ void CollocationProblem::ComputeVariableBounds() {
     upper[layout_.input(k, model::kHoistForce)] = limits.hoist_force.max;
   }
   for (int k = 0; k < layout_.intervals(); ++k) {
-    const double h = grid_[k + 1] - grid_[k];
     for (int r = (k == 0 ? 0 : 1); r < state_basis_.size(); ++r) {
-      const double x_p = grid_[k] + h * state_basis_.nodes()[r];
+      const double x_p = NodePosition(k, r);
       const int node = layout_.node(k, r);
       for (int i = 0; i < kNumSpatialStates; ++i)
         StateBounds(x_p, i, &lower[layout_.state(node, i)], &upper[layout_.state(node, i)]);
@@ -318,6 +317,12 @@ void CollocationProblem::ComputeVariableBounds() {
   fix(last, model::kSpatialRope, scenario_.end.depth);
 }
 
+double CollocationProblem::NodePosition(int interval, int r) const {
+  // The end node is the next grid point exactly, so stack edges on grid points stay exact.
+  if (r == state_basis_.size() - 1) return grid_[interval + 1];
+  return grid_[interval] + (grid_[interval + 1] - grid_[interval]) * state_basis_.nodes()[r];
+}
+
 void CollocationProblem::ConstraintBounds(double* lower, double* upper) const {
   std::copy(row_lower_.begin(), row_lower_.end(), lower);
   std::copy(row_upper_.begin(), row_upper_.end(), upper);
@@ -328,7 +333,7 @@ void CollocationProblem::InitialPoint(double* x) const {
   for (int k = 0; k < layout_.intervals(); ++k) {
     const double h = grid_[k + 1] - grid_[k];
     for (int r = (k == 0 ? 0 : 1); r < state_basis_.size(); ++r) {
-      const GuessPoint g = guess.At(grid_[k] + h * state_basis_.nodes()[r]);
+      const GuessPoint g = guess.At(NodePosition(k, r));
       for (int i = 0; i < kNumSpatialStates; ++i) x[layout_.state(layout_.node(k, r), i)] = g.state[i];
     }
     // Inputs and z from the interval's middle; z's nodes get their own values.

@@ -90,6 +90,7 @@ class CollocationProblem final : public nlp::Problem {
   LinearCombination StateCombination(int interval, double tau, int component) const;
   LinearCombination SlopeCombination(int interval, double tau, int component) const;
   LinearCombination AuxCombination(int interval, double tau, int drive) const;
+  double NodePosition(int interval, int r) const;
   void StateBounds(double x_p, int component, double* lower, double* upper) const;
   void ComputeVariableBounds();
   void BuildSparsity();

@@ -22,7 +22,7 @@ class PointFunction {
   // jacobian: row-major num_outputs x num_inputs.
   virtual void Jacobian(const double* input, double* output, double* jacobian) const = 0;
   // hessian: row-major num_inputs x num_inputs of sum_i weights[i] * output_i. Only the
-  // entries in hessian_nonzeros() are written.
+  // lower-triangle entries in hessian_nonzeros() are written; the caller mirrors them.
   virtual void Hessian(const double* input, const double* weights, double* hessian) const = 0;
 
   // Structural non-zeros, found once by probing (see ProbeSparsity).
