@@ -16,6 +16,7 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.2 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(Boost 1.71 REQUIRED)  # header-only: Boost.Odeint for the time-domain replay
 
 add_library(stsopt
   src/scenario.cpp
@@ -32,12 +33,15 @@ add_library(stsopt
   src/io/scenario_json.cpp
   src/io/solution_json.cpp
   src/io/atomic_file.cpp
+  src/util/format.cpp
+  src/verify/time_replay.cpp
 )
 target_include_directories(stsopt
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(stsopt PUBLIC Eigen3::Eigen PRIVATE PkgConfig::IPOPT nlohmann_json::nlohmann_json)
 target_compile_options(stsopt PRIVATE -Wall -Wextra)
+target_link_libraries(stsopt PRIVATE Boost::headers)
 
 add_executable(stsopt_cli app/main.cpp)
 set_target_properties(stsopt_cli PROPERTIES OUTPUT_NAME stsopt)

@@ -7,6 +7,7 @@ packages=(
   libeigen3-dev         # linear algebra and AutoDiff
   nlohmann-json3-dev    # scenario and solution files
   libcli11-dev          # command line
+  libboost-dev          # Boost.Odeint (header-only): time-domain replay
   libgtest-dev libbenchmark-dev
 )
 missing=()

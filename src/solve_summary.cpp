@@ -1,8 +1,7 @@
-#include <cstdarg>
-#include <cstdio>
 #include <string>
 
 #include "stsopt/solve.h"
+#include "util/format.h"
 
 namespace stsopt {
 
@@ -16,17 +15,7 @@ const char* ToString(SolveStatus status) {
   return "failed";
 }
 
-namespace {
-std::string Format(const char* format, ...) __attribute__((format(printf, 1, 2)));
-std::string Format(const char* format, ...) {
-  char buffer[512];
-  va_list args;
-  va_start(args, format);
-  std::vsnprintf(buffer, sizeof buffer, format, args);
-  va_end(args);
-  return buffer;
-}
-}  // namespace
+using util::Format;
 
 std::string SolveSummary::BriefReport() const {
   return Format("%s (%s), objective %.6g, %d iterations, %.3f s", ToString(status),
