@@ -34,14 +34,6 @@ class Problem {
   virtual const SparsityPattern& HessianPattern() const = 0;
   virtual void HessianValues(const double* x, double objective_factor, const double* multipliers,
                              double* values) const = 0;
-
-  // Typical magnitudes, so a solver can scale: x_scaled = x / variable_scale etc.
-  // Returns false when the problem has no preference.
-  virtual bool Scaling(double* objective_scale, double* variable_scale,
-                       double* constraint_scale) const {
-    (void)objective_scale, (void)variable_scale, (void)constraint_scale;
-    return false;
-  }
 };
 
 }  // namespace stsopt::nlp

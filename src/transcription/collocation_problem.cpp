@@ -445,8 +445,6 @@ void CollocationProblem::BuildSparsity() {
   }
 }
 
-bool CollocationProblem::Scaling(double*, double*, double*) const { return false; }
-
 // ---------------------------------------------------------------------------------------------
 void CollocationProblem::StateAt(const double* x, int interval, double tau, double* state) const {
   const std::vector<double> w = state_basis_.Values(tau);

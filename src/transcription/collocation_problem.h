@@ -59,8 +59,6 @@ class CollocationProblem final : public nlp::Problem {
   const nlp::SparsityPattern& HessianPattern() const override { return hessian_pattern_; }
   void HessianValues(const double* x, double objective_factor, const double* multipliers,
                      double* values) const override;
-  bool Scaling(double* objective_scale, double* variable_scale,
-               double* constraint_scale) const override;
 
   const VariableLayout& layout() const { return layout_; }
   const std::vector<double>& grid() const { return grid_; }
