@@ -43,7 +43,7 @@ target_link_libraries(stsopt PUBLIC Eigen3::Eigen PRIVATE PkgConfig::IPOPT nlohm
 target_compile_options(stsopt PRIVATE -Wall -Wextra)
 target_link_libraries(stsopt PRIVATE Boost::headers)
 
-add_executable(stsopt_cli app/main.cpp)
+add_executable(stsopt_cli app/main.cpp app/cli_common.cpp app/solve_command.cpp)
 set_target_properties(stsopt_cli PROPERTIES OUTPUT_NAME stsopt)
 target_link_libraries(stsopt_cli PRIVATE stsopt CLI11::CLI11)
 target_compile_options(stsopt_cli PRIVATE -Wall -Wextra)

@@ -15,7 +15,7 @@ Solution Solve(const Scenario& scenario, const SolveOptions& options,
   SolveSummary& summary = solution.summary;
   std::string error;
   if (!scenario.IsValid(&error) || !options.IsValid(&error)) {
-    summary.status = SolveStatus::kFailed;
+    summary.status = SolveStatus::kInvalidInput;
     summary.solver_status = "Invalid_Input";
     summary.message = error;
     return solution;

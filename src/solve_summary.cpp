@@ -11,6 +11,7 @@ const char* ToString(SolveStatus status) {
     case SolveStatus::kInfeasible: return "infeasible";
     case SolveStatus::kIterationLimit: return "iteration_limit";
     case SolveStatus::kFailed: return "failed";
+    case SolveStatus::kInvalidInput: return "invalid_input";
   }
   return "failed";
 }

@@ -154,7 +154,7 @@ TEST(Solve, InvalidScenarioIsReportedNotSolved) {
   Scenario scenario = PaperScenario();
   scenario.alpha = 0.0;
   const Solution solution = Solve(scenario, SolveOptions{});
-  EXPECT_EQ(solution.summary.status, SolveStatus::kFailed);
+  EXPECT_EQ(solution.summary.status, SolveStatus::kInvalidInput);
   EXPECT_NE(solution.summary.message.find("alpha"), std::string::npos);
   EXPECT_TRUE(solution.trajectory.empty());
 }

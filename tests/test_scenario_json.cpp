@@ -491,7 +491,8 @@ class WriteSolutionFiles : public TemporaryDirectoryTest {};
 
 TEST_F(WriteSolutionFiles, RefusesASolveThatDidNotConverge) {
   for (SolveStatus status :
-       {SolveStatus::kInfeasible, SolveStatus::kIterationLimit, SolveStatus::kFailed}) {
+       {SolveStatus::kInfeasible, SolveStatus::kIterationLimit, SolveStatus::kFailed,
+        SolveStatus::kInvalidInput}) {
     Solution solution = DummySolution();
     solution.summary.status = status;
     const fs::path out = directory_ / "out";

@@ -20,7 +20,8 @@ struct SolveOptions {
   bool IsValid(std::string* error) const;
 };
 
-enum class SolveStatus { kConverged, kInfeasible, kIterationLimit, kFailed };
+// kInvalidInput: the scenario or the options were refused before any solving (see message).
+enum class SolveStatus { kConverged, kInfeasible, kIterationLimit, kFailed, kInvalidInput };
 const char* ToString(SolveStatus status);
 
 // What a run of the NLP solver did, in the spirit of Ceres' Solver::Summary.
@@ -75,7 +76,7 @@ struct Solution {
 
 // Solves the spatial-coordinate time/energy problem of the paper for `scenario`.
 // `warm_start`, when given and of the right size, is the starting point (primal and dual).
-// Invalid input is reported through summary.status = kFailed and summary.message.
+// Invalid input is reported through summary.status = kInvalidInput and summary.message.
 Solution Solve(const Scenario& scenario, const SolveOptions& options,
                const NlpIterate* warm_start = nullptr);
 

@@ -279,11 +279,13 @@ IpoptResult SolveWithIpopt(const nlp::Problem& problem, const IpoptSettings& set
   }
   for (const auto& [name, value] : settings.options) {
     if (!ApplyOption(*app, name, value, &result.message)) {
+      result.status = SolveStatus::kInvalidInput;
       result.status_name = "Invalid_Option";
       return result;
     }
   }
   if (app->Initialize() != Ipopt::Solve_Succeeded) {
+    result.status = SolveStatus::kInvalidInput;
     result.status_name = "Invalid_Option";
     result.message = "IPOPT could not be initialized with these options";
     return result;

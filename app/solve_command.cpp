@@ -1,0 +1,86 @@
+#include "solve_command.h"
+
+#include <cstdio>
+
+#include "cli_common.h"
+#include "stsopt/io.h"
+#include "stsopt/scenario.h"
+#include "stsopt/solve.h"
+
+namespace stsopt::cli {
+namespace {
+
+void PrintSolution(const Solution& s) {
+  std::printf("stsopt solve: %s, alpha %.4g, N %d, degree %d, aux_degree %d\n",
+              s.scenario.name.c_str(), s.scenario.alpha, s.scenario.discretization.intervals,
+              s.scenario.discretization.degree, s.scenario.discretization.aux_degree);
+  std::printf("  objective    %.6f\n", s.summary.objective);
+  std::printf("  final time   %.4f s\n", s.final_time);
+  std::printf("  energy       %.4f J  (trolley %.4f J, hoist %.4f J)\n", s.energy_total(),
+              s.energy_trolley, s.energy_hoist);
+  std::printf("\n%s", s.summary.FullReport().c_str());
+}
+
+}  // namespace
+
+CLI::App* AddSolveCommand(CLI::App* app, SolveArguments* args) {
+  CLI::App* command = app->add_subcommand(
+      "solve", "Solve one transfer; writes DIR/solution.json and DIR/trajectory.csv.");
+  command->add_option("scenario", args->scenario,
+                      "Scenario JSON file, or 'paper' for the built-in paper scenario")
+      ->required();
+  command->add_option("--alpha", args->alpha,
+                      "Weight of time against energy, in (0, 1]; overrides the scenario's");
+  command->add_option("--intervals", args->intervals,
+                      "Number N of grid intervals in x_p (>= 2; default 100)");
+  command->add_option("--degree", args->degree,
+                      "Legendre collocation points per interval, 1..5 (default 1)");
+  command->add_option("--aux-degree", args->aux_degree,
+                      "Degree of the epigraph polynomials z_T, z_H per interval, 0..3 "
+                      "(default 1, the paper's linear z; 0 is piecewise constant)");
+  command->add_option("--out", args->out, "Output folder (default results/<scenario name>)");
+  command->add_option("--ipopt-option", args->ipopt_options,
+                      "Expert IPOPT option as key=value; may be repeated, e.g. "
+                      "--ipopt-option max_iter=500 --ipopt-option tol=1e-10");
+  command->add_option("--print-level", args->print_level,
+                      "IPOPT print level 0..12 (default 0: silent)");
+  command->add_flag("--quiet", args->quiet, "Print nothing on success");
+  return command;
+}
+
+int RunSolve(const SolveArguments& args) {
+  Scenario scenario;
+  std::string error;
+  if (!LoadScenario(args.scenario, &scenario, &error)) return Fail(kExitBadInput, error);
+  if (args.alpha) scenario.alpha = *args.alpha;
+  if (args.intervals) scenario.discretization.intervals = *args.intervals;
+  if (args.degree) scenario.discretization.degree = *args.degree;
+  if (args.aux_degree) scenario.discretization.aux_degree = *args.aux_degree;
+  if (!scenario.IsValid(&error)) return Fail(kExitBadInput, error);
+
+  SolveOptions options;
+  options.print_level = args.print_level;
+  if (!ParseIpoptOptions(args.ipopt_options, &options.ipopt_options, &error) ||
+      !options.IsValid(&error))
+    return Fail(kExitBadInput, error);
+
+  const Solution solution = Solve(scenario, options);
+  if (solution.summary.status == SolveStatus::kInvalidInput)
+    return Fail(kExitBadInput, solution.summary.message);
+  if (!solution.summary.converged()) {
+    std::fprintf(stderr, "stsopt: the solve did not converge: %s (IPOPT status %s) after %d "
+                 "iterations\nstsopt: diagnosis: %s\n", ToString(solution.summary.status),
+                 solution.summary.solver_status.c_str(), solution.summary.iterations,
+                 solution.summary.message.c_str());
+    return kExitNotConverged;
+  }
+  const std::string out = args.out.empty() ? "results/" + scenario.name : args.out;
+  if (!WriteSolution(out, solution, &error)) return Fail(kExitBadInput, error);
+  if (!args.quiet) {
+    PrintSolution(solution);
+    std::printf("\nwrote %s/solution.json and %s/trajectory.csv\n", out.c_str(), out.c_str());
+  }
+  return kExitSolved;
+}
+
+}  // namespace stsopt::cli

@@ -1,0 +1,27 @@
+// `stsopt solve`: one transfer, written as DIR/solution.json and DIR/trajectory.csv.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace stsopt::cli {
+
+struct SolveArguments {
+  std::string scenario = "paper";
+  std::optional<double> alpha;
+  std::optional<int> intervals, degree, aux_degree;
+  std::string out;
+  std::vector<std::string> ipopt_options;
+  int print_level = 0;
+  bool quiet = false;
+};
+
+// Declares the command and its options on `app`, bound to *args.
+CLI::App* AddSolveCommand(CLI::App* app, SolveArguments* args);
+
+int RunSolve(const SolveArguments& args);
+
+}  // namespace stsopt::cli
