@@ -35,6 +35,15 @@ add_library(stsopt
   src/io/atomic_file.cpp
   src/util/format.cpp
   src/verify/time_replay.cpp
+  src/pareto/continuation_chains.cpp
+  src/pareto/chain_runner.cpp
+  src/pareto/point_json.cpp
+  src/pareto/worker_pool.cpp
+  src/pareto/pareto_front.cpp
+  src/pareto/sweep.cpp
+  src/io/pareto_output.cpp
+  src/report/pareto_figures.cpp
+  src/util/run_process.cpp
 )
 target_include_directories(stsopt
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -43,7 +52,14 @@ target_link_libraries(stsopt PUBLIC Eigen3::Eigen PRIVATE PkgConfig::IPOPT nlohm
 target_compile_options(stsopt PRIVATE -Wall -Wextra)
 target_link_libraries(stsopt PRIVATE Boost::headers)
 
-add_executable(stsopt_cli app/main.cpp app/cli_common.cpp app/solve_command.cpp)
+add_executable(stsopt_cli
+  app/main.cpp
+  app/cli_common.cpp
+  app/solve_command.cpp
+  app/pareto_command.cpp
+  app/alpha_list.cpp
+  app/progress_bar.cpp
+)
 set_target_properties(stsopt_cli PROPERTIES OUTPUT_NAME stsopt)
 target_link_libraries(stsopt_cli PRIVATE stsopt CLI11::CLI11)
 target_compile_options(stsopt_cli PRIVATE -Wall -Wextra)

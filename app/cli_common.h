@@ -11,6 +11,7 @@ namespace stsopt::cli {
 constexpr int kExitSolved = 0;
 constexpr int kExitBadInput = 2;
 constexpr int kExitNotConverged = 3;
+constexpr int kExitOutputFailed = 5;  // results or figures could not be written
 
 // Prints "stsopt: message" on standard error and returns `code`.
 int Fail(int code, const std::string& message);

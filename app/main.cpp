@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cli_common.h"
+#include "pareto_command.h"
 #include "solve_command.h"
 
 int main(int argc, char** argv) {
@@ -11,7 +12,8 @@ int main(int argc, char** argv) {
       "stsopt: time- and energy-optimal trajectories for ship-to-shore container cranes.\n"
       "Minimises alpha * time + (1 - alpha) * energy with energy regeneration, by direct\n"
       "Legendre collocation in the payload position x_p and IPOPT.\n\n"
-      "Exit codes: 0 solved, 2 bad input, 3 the solver did not converge."};
+      "Exit codes: 0 solved, 2 bad input, 3 the solver did not converge (pareto: at some alpha),\n"
+      "5 results or figures could not be written."};
   // At most one command; none is reported below. require_subcommand(1) would be checked before
   // unknown arguments and answer "stsopt --bogus" with "A subcommand is required".
   app.require_subcommand(0, 1);
@@ -21,6 +23,8 @@ int main(int argc, char** argv) {
 
   SolveArguments solve;
   CLI::App* solve_command = AddSolveCommand(&app, &solve);
+  ParetoArguments pareto;
+  CLI::App* pareto_command = AddParetoCommand(&app, &pareto);
 
   try {
     app.parse(argc, argv);
@@ -29,5 +33,6 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : kExitBadInput;
   }
   if (solve_command->parsed()) return RunSolve(solve);
+  if (pareto_command->parsed()) return RunPareto(pareto);
   return Fail(kExitBadInput, "no command given; see stsopt --help");
 }

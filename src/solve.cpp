@@ -6,6 +6,32 @@
 #include "transcription/collocation_problem.h"
 
 namespace stsopt {
+namespace {
+
+void FillFromIterate(const transcription::CollocationProblem& problem, NlpIterate iterate,
+                     Solution* solution) {
+  if (iterate.x.size() != static_cast<size_t>(problem.num_variables())) return;
+  const double* x = iterate.x.data();
+  solution->final_time = problem.FinalTime(x);
+  solution->energy_trolley = problem.FinalEnergy(x, model::kTrolleyDrive);
+  solution->energy_hoist = problem.FinalEnergy(x, model::kHoistDrive);
+  solution->trajectory = problem.Trajectory(x);
+  solution->iterate = std::move(iterate);
+}
+
+}  // namespace
+
+Solution SolutionFromIterate(const Scenario& scenario, const SolveSummary& summary,
+                             NlpIterate iterate) {
+  Solution solution;
+  solution.scenario = scenario;
+  solution.summary = summary;
+  std::string error;
+  if (!scenario.IsValid(&error)) return solution;
+  const transcription::CollocationProblem problem(scenario);
+  FillFromIterate(problem, std::move(iterate), &solution);
+  return solution;
+}
 
 Solution Solve(const Scenario& scenario, const SolveOptions& options,
                const NlpIterate* warm_start) {
@@ -30,6 +56,7 @@ Solution Solve(const Scenario& scenario, const SolveOptions& options,
   solver::IpoptSettings settings;
   settings.max_iterations = options.max_iterations;
   settings.tolerance = options.tolerance;
+  settings.complementarity_tolerance = options.complementarity_tolerance;
   settings.print_level = options.print_level;
   settings.options = options.ipopt_options;
   solver::IpoptResult result = solver::SolveWithIpopt(problem, settings, warm_start);
@@ -41,14 +68,7 @@ Solution Solve(const Scenario& scenario, const SolveOptions& options,
   summary.objective = result.objective;
   summary.evaluation_time = result.evaluation_time;
   summary.solver_time = result.total_time - result.evaluation_time;
-  if (!result.solution.empty()) {
-    const double* x = result.solution.x.data();
-    solution.final_time = problem.FinalTime(x);
-    solution.energy_trolley = problem.FinalEnergy(x, model::kTrolleyDrive);
-    solution.energy_hoist = problem.FinalEnergy(x, model::kHoistDrive);
-    solution.trajectory = problem.Trajectory(x);
-    solution.iterate = std::move(result.solution);
-  }
+  FillFromIterate(problem, std::move(result.solution), &solution);
   summary.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return solution;
 }

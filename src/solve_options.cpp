@@ -30,6 +30,10 @@ bool SolveOptions::IsValid(std::string* error) const {
     return Fail(error, "tolerance: must be a finite number > 0 (got " + FormatNumber(tolerance) +
                            ")");
   }
+  if (!std::isfinite(complementarity_tolerance) || !(complementarity_tolerance > 0)) {
+    return Fail(error, "complementarity_tolerance: must be a finite number > 0 (got " +
+                           FormatNumber(complementarity_tolerance) + ")");
+  }
   // IPOPT's own range for print_level.
   if (print_level < 0 || print_level > 12) {
     return Fail(error, "print_level: must be in 0..12 (got " + std::to_string(print_level) + ")");

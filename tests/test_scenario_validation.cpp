@@ -241,6 +241,8 @@ TEST(SolveOptionsValidation, RejectsEachBadSetting) {
       {[](SolveOptions& o) { o.tolerance = -1e-8; }, "tolerance"},
       {[](SolveOptions& o) { o.tolerance = kNaN; }, "tolerance"},
       {[](SolveOptions& o) { o.tolerance = kInf; }, "tolerance"},
+      {[](SolveOptions& o) { o.complementarity_tolerance = 0; }, "complementarity_tolerance"},
+      {[](SolveOptions& o) { o.complementarity_tolerance = kNaN; }, "complementarity_tolerance"},
       {[](SolveOptions& o) { o.print_level = -1; }, "print_level"},
       {[](SolveOptions& o) { o.print_level = 13; }, "print_level"},
       {[](SolveOptions& o) { o.ipopt_options[""] = "1"; }, "ipopt_options"},

@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "stsopt/pareto.h"
 #include "stsopt/scenario.h"
 #include "stsopt/solve.h"
 
@@ -29,6 +30,22 @@ std::string TrajectoryToCsv(const Solution& solution);
 // Writes DIR/solution.json and DIR/trajectory.csv, creating DIR; each file appears whole or
 // not at all (written beside, then renamed).
 bool WriteSolution(const std::string& directory, const Solution& solution, std::string* error);
+
+// pareto.csv: one row per alpha (ascending): alpha, status, final_time, energy_trolley,
+// energy_hoist, energy_total, objective, iterations, wall_s, dominated, start, warm_start_alpha.
+std::string ParetoToCsv(const ParetoFront& front);
+// pareto.json: the same points, the highlighted solutions' end energy and time, the
+// trade-offs between them, and how the sweep ran.
+std::string ParetoToJson(const ParetoFront& front, int indent = 2);
+// tradeoff.md: the trade-offs in words and as a table.
+std::string TradeoffToMarkdown(const ParetoFront& front);
+// The folder of the highlighted alpha: "alpha-0.50".
+std::string AlphaDirectoryName(double alpha);
+
+// Writes DIR/pareto.csv, DIR/pareto.json, DIR/tradeoff.md and, for every converged
+// highlighted alpha, DIR/alpha-X.XX/{solution.json, trajectory.csv}; each file atomically.
+bool WriteParetoResults(const std::string& directory, const ParetoFront& front,
+                        std::string* error);
 
 // Writes `contents` to `path` atomically (temporary file in the same folder, then rename).
 bool WriteFileAtomically(const std::string& path, const std::string& contents, std::string* error);

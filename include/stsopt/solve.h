@@ -12,6 +12,10 @@ namespace stsopt {
 struct SolveOptions {
   int max_iterations = 3000;
   double tolerance = 1e-8;       // IPOPT `tol`
+  // IPOPT `compl_inf_tol`, unscaled. IPOPT's own 1e-4 lets `tol` be met through the scaling
+  // by the large multipliers here while the objective is still ~3e-6 (relative) above the
+  // optimum; 1e-9 makes neighbouring solves comparable to 1e-7.
+  double complementarity_tolerance = 1e-9;
   int print_level = 0;           // IPOPT `print_level` (0 = silent, 5 = IPOPT's default)
   // Expert settings passed to IPOPT verbatim, after ours (so they win): name -> value.
   // The type (integer, number, text) is taken from the value's spelling.
@@ -79,5 +83,11 @@ struct Solution {
 // Invalid input is reported through summary.status = kInvalidInput and summary.message.
 Solution Solve(const Scenario& scenario, const SolveOptions& options,
                const NlpIterate* warm_start = nullptr);
+
+// The solution at the NLP point `iterate` of `scenario`'s transcription: final time, energies
+// and trajectory, as Solve() reports them. `iterate.x` must have the transcription's size
+// (else the solution has no trajectory). For results that crossed a process or a file.
+Solution SolutionFromIterate(const Scenario& scenario, const SolveSummary& summary,
+                             NlpIterate iterate);
 
 }  // namespace stsopt

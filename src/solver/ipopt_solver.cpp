@@ -260,6 +260,7 @@ IpoptResult SolveWithIpopt(const nlp::Problem& problem, const IpoptSettings& set
   options.SetIntegerValue("print_level", settings.print_level);
   options.SetIntegerValue("max_iter", settings.max_iterations);
   options.SetNumericValue("tol", settings.tolerance);
+  options.SetNumericValue("compl_inf_tol", settings.complementarity_tolerance);
   options.SetStringValue("hessian_approximation", "exact");
   options.SetStringValue("linear_solver", "mumps");
   options.SetStringValue("mu_strategy", "adaptive");

@@ -1,0 +1,128 @@
+#include "pareto_command.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+
+#include "alpha_list.h"
+#include "cli_common.h"
+#include "progress_bar.h"
+#include "stsopt/figures.h"
+#include "stsopt/io.h"
+#include "stsopt/pareto.h"
+#include "stsopt/scenario.h"
+
+namespace stsopt::cli {
+namespace {
+
+int CoreCount() {
+  const long cores = sysconf(_SC_NPROCESSORS_ONLN);
+  return cores > 0 ? static_cast<int>(cores) : 1;
+}
+
+std::vector<std::string> SplitFormats(const std::string& text) {
+  std::vector<std::string> formats;
+  size_t begin = 0;
+  for (size_t end; (end = text.find(',', begin)) != std::string::npos; begin = end + 1)
+    formats.push_back(text.substr(begin, end - begin));
+  formats.push_back(text.substr(begin));
+  return formats;
+}
+
+std::string Describe(const ParetoPoint& p) {
+  std::string text = "alpha " + AlphaLabel(p.alpha) + " " + ToString(p.status) + ", " +
+                     ToString(p.start);
+  return text + ", " + std::to_string(p.iterations + p.warm_iterations) + " it";
+}
+
+}  // namespace
+
+CLI::App* AddParetoCommand(CLI::App* app, ParetoArguments* args) {
+  CLI::App* command = app->add_subcommand(
+      "pareto",
+      "Sweep alpha: the time/energy Pareto front. Writes DIR/pareto.csv, pareto.json, "
+      "tradeoff.md, alpha-X.XX/ for the highlighted alphas, and the figures.");
+  command->add_option("scenario", args->scenario,
+                      "Scenario JSON file, or 'paper' for the built-in paper scenario")
+      ->required();
+  command->add_option("--alphas", args->alphas,
+                      "start:step:stop or a comma list, each in (0, 1] (default 0.01:0.01:0.99)");
+  command->add_option("--highlight", args->highlight,
+                      "Alphas whose solutions are written and drawn, each one of --alphas "
+                      "(default 0.01,0.5,0.99)");
+  command->add_option("--jobs", args->jobs,
+                      "Worker processes solving side by side (default: the number of cores)");
+  command->add_option("--out", args->out, "Output folder (default results/<scenario name>)");
+  command->add_option("--format", args->formats, "Figure formats: png, svg or png,svg (default)");
+  command->add_option("--intervals", args->intervals, "Grid intervals N (default the scenario's)");
+  command->add_option("--degree", args->degree, "Collocation points per interval, 1..5");
+  command->add_option("--aux-degree", args->aux_degree, "Degree of z_T, z_H per interval, 0..3");
+  command->add_option("--chain-length", args->chain_length,
+                      "Alphas per continuation chain, each started cold at its middle "
+                      "(default 25; fixed by the alphas, so --jobs never changes the front)");
+  command->add_flag("--cold", args->cold,
+                    "Start every alpha from the built-in guess instead of its neighbour");
+  command->add_flag("--no-figures", args->no_figures, "Write the data only, no gnuplot");
+  command->add_flag("--quiet", args->quiet, "No progress and no summary on success");
+  return command;
+}
+
+int RunPareto(const ParetoArguments& args) {
+  Scenario scenario;
+  std::string error;
+  if (!LoadScenario(args.scenario, &scenario, &error)) return Fail(kExitBadInput, error);
+  if (args.intervals) scenario.discretization.intervals = *args.intervals;
+  if (args.degree) scenario.discretization.degree = *args.degree;
+  if (args.aux_degree) scenario.discretization.aux_degree = *args.aux_degree;
+  if (!scenario.IsValid(&error)) return Fail(kExitBadInput, error);
+
+  ParetoOptions options;
+  if (!ParseAlphaList("--alphas", args.alphas, &options.alphas, &error) ||
+      !ParseAlphaList("--highlight", args.highlight, &options.highlight, &error))
+    return Fail(kExitBadInput, error);
+  options.jobs = args.jobs ? *args.jobs : CoreCount();
+  options.chain_length = args.chain_length;
+  options.continuation = !args.cold;
+  if (!options.IsValid(&error)) return Fail(kExitBadInput, "--" + error);
+
+  FigureOptions figures;
+  figures.formats = SplitFormats(args.formats);
+  if (!args.no_figures && !figures.IsValid(&error)) return Fail(kExitBadInput, "--" + error);
+
+  ProgressBar progress("stsopt pareto", args.quiet);
+  options.progress = [&](const ParetoPoint& point, int done, int total) {
+    progress.Update(done, total, Describe(point));
+  };
+  const ParetoFront front = SweepParetoFront(scenario, options, &error);
+  progress.Finish();
+  if (front.points.empty()) return Fail(kExitBadInput, error);
+
+  const std::string out = args.out.empty() ? "results/" + scenario.name : args.out;
+  if (!WriteParetoResults(out, front, &error)) return Fail(kExitOutputFailed, error);
+  std::vector<std::string> files;
+  if (!args.no_figures && front.converged_count() > 0 &&
+      !DrawParetoFigures(out, front, figures, &files, &error))
+    return Fail(kExitOutputFailed, error);
+
+  if (!args.quiet) {
+    std::printf("%s", front.Report().c_str());
+    std::printf("\nwrote %s/pareto.csv, pareto.json, tradeoff.md", out.c_str());
+    for (const Solution& s : front.highlighted)
+      if (s.summary.converged()) std::printf(", %s/", AlphaDirectoryName(s.scenario.alpha).c_str());
+    std::printf("\n");
+    if (!files.empty()) {
+      std::printf("figures:");
+      for (const std::string& file : files) std::printf(" %s", file.c_str());
+      std::printf("\n");
+    }
+  }
+  const int failed = static_cast<int>(front.points.size()) - front.converged_count();
+  if (failed > 0) {
+    return Fail(kExitNotConverged,
+                std::to_string(failed) + " of " + std::to_string(front.points.size()) +
+                    " alphas did not converge (see pareto.csv)");
+  }
+  return kExitSolved;
+}
+
+}  // namespace stsopt::cli

@@ -1,0 +1,30 @@
+// `stsopt pareto`: sweeps alpha, writes the front, the trade-offs and the figures.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace stsopt::cli {
+
+struct ParetoArguments {
+  std::string scenario = "paper";
+  std::string alphas = "0.01:0.01:0.99";
+  std::string highlight = "0.01,0.5,0.99";
+  std::optional<int> jobs;  // default: the number of cores
+  std::string out;
+  std::string formats = "png,svg";
+  std::optional<int> intervals, degree, aux_degree;
+  int chain_length = 25;
+  bool cold = false;
+  bool no_figures = false;
+  bool quiet = false;
+};
+
+CLI::App* AddParetoCommand(CLI::App* app, ParetoArguments* args);
+
+int RunPareto(const ParetoArguments& args);
+
+}  // namespace stsopt::cli

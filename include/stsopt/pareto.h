@@ -1,0 +1,107 @@
+// The time/energy trade-off: solving for many alphas and reading the Pareto front off them.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "stsopt/scenario.h"
+#include "stsopt/solve.h"
+
+namespace stsopt {
+
+// 0.01, 0.02, ..., 0.99: the paper's sweep.
+std::vector<double> DefaultParetoAlphas();
+
+// How one alpha of a sweep was started.
+enum class StartKind {
+  kCold,             // from the built-in initial guess
+  kWarm,             // from the converged neighbour's primal and dual point
+  kColdAfterWarm,    // the warm start failed, this is the cold retry
+};
+const char* ToString(StartKind start);
+
+// One alpha of the sweep.
+struct ParetoPoint {
+  double alpha = 0.0;
+  SolveStatus status = SolveStatus::kFailed;
+  std::string solver_status;  // IPOPT's status name
+  std::string message;        // diagnosis when not converged
+  double objective = 0.0;
+  double final_time = 0.0;       // [s]
+  double energy_trolley = 0.0;   // [J]
+  double energy_hoist = 0.0;     // [J]
+  int iterations = 0;            // of the solve that produced the result (the retry's, if any)
+  int warm_iterations = 0;       // spent in a failed warm attempt before the cold retry
+  double wall_time = 0.0;        // [s] all attempts
+  StartKind start = StartKind::kCold;
+  double warm_start_alpha = 0.0;  // the neighbour it started from, when warm
+  // Another converged point has both less time and less energy (a local minimum): shown, but
+  // not part of the front.
+  bool dominated = false;
+
+  bool converged() const { return status == SolveStatus::kConverged; }
+  double energy_total() const { return energy_trolley + energy_hoist; }
+};
+
+// "alpha = 0.5 uses 25.6 % less energy than alpha = 0.99 and takes 3.4 % longer".
+struct Tradeoff {
+  double alpha = 0.0;            // the cheaper, slower solution
+  double reference_alpha = 0.0;  // the faster one it is compared with
+  double energy_saving_percent = 0.0;  // 100 (E_ref - E) / E_ref
+  double time_increase_percent = 0.0;  // 100 (t - t_ref) / t_ref
+  std::string Sentence() const;
+};
+
+struct ParetoOptions {
+  std::vector<double> alphas = DefaultParetoAlphas();  // each in (0, 1], no repeats
+  std::vector<double> highlight{0.01, 0.5, 0.99};      // each one of `alphas`
+  // Worker processes solving chains side by side. Each worker is a process of its own: IPOPT
+  // 3.11's MUMPS interface keeps unguarded static state (see README), so threads are unsafe.
+  int jobs = 1;
+  // Start each alpha from its converged neighbour (true) or every alpha cold (false).
+  bool continuation = true;
+  // The sorted alphas are cut into chains of at most this many; each chain starts cold at its
+  // middle alpha and continues outward in both directions. The cut depends on the alphas only,
+  // never on `jobs`, so that every job count gives the same front.
+  int chain_length = 25;
+  SolveOptions solve;
+  // Called in the calling process after each alpha, with the number done so far.
+  std::function<void(const ParetoPoint& point, int done, int total)> progress;
+
+  bool IsValid(std::string* error) const;
+};
+
+struct ParetoFront {
+  Scenario scenario;                  // alpha aside, as solved
+  std::vector<ParetoPoint> points;    // ascending alpha
+  std::vector<Solution> highlighted;  // in the order of ParetoOptions::highlight
+  std::vector<Tradeoff> tradeoffs;    // every pair of converged highlighted solutions
+  int jobs = 1;
+  int chains = 0;
+  double wall_time = 0.0;  // [s] the whole sweep
+
+  int converged_count() const;
+  // The converged point with the smallest / largest alpha; nullptr when none converged.
+  const ParetoPoint* slowest() const;
+  const ParetoPoint* fastest() const;
+  std::string Report() const;  // a few lines for people
+};
+
+// Solves `scenario` for every alpha in options.alphas. Invalid options give an empty front
+// and *error (when given) says why; a failed alpha is a point with its status, never dropped.
+ParetoFront SweepParetoFront(const Scenario& scenario, const ParetoOptions& options,
+                             std::string* error = nullptr);
+
+// Marks dominated points: another converged point is faster and cheaper by more than the
+// solver's accuracy (relative 1e-6), so that ties along a kink of the front are not flagged.
+void MarkDominated(std::vector<ParetoPoint>* points);
+
+// For each pair of converged highlighted points (slower one first).
+std::vector<Tradeoff> ComputeTradeoffs(const std::vector<ParetoPoint>& points,
+                                       const std::vector<double>& highlight);
+
+// "0.50": two decimals, more when the alpha needs them (0.505 -> "0.505").
+std::string AlphaLabel(double alpha);
+
+}  // namespace stsopt

@@ -1,0 +1,132 @@
+// The sweep's outputs: pareto.csv, pareto.json, tradeoff.md and the highlighted solutions.
+#include <cstdio>
+#include <filesystem>
+#include <system_error>
+
+#include "pareto/point_json.h"
+#include "stsopt/io.h"
+#include "util/format.h"
+
+namespace stsopt {
+namespace {
+
+std::string Exact(double value) { return util::Format("%.17g", value); }
+
+}  // namespace
+
+std::string AlphaDirectoryName(double alpha) { return "alpha-" + AlphaLabel(alpha); }
+
+std::string ParetoToCsv(const ParetoFront& front) {
+  std::string csv =
+      "alpha,status,final_time,energy_trolley,energy_hoist,energy_total,objective,iterations,"
+      "wall_s,dominated,start,warm_start_alpha\n";
+  for (const ParetoPoint& p : front.points) {
+    const bool warm = p.start != StartKind::kCold;
+    csv += AlphaLabel(p.alpha) + "," + ToString(p.status) + "," + Exact(p.final_time) + "," +
+           Exact(p.energy_trolley) + "," + Exact(p.energy_hoist) + "," +
+           Exact(p.energy_total()) + "," + Exact(p.objective) + "," +
+           std::to_string(p.iterations + p.warm_iterations) + "," +
+           util::Format("%.4f", p.wall_time) + "," + (p.dominated ? "true" : "false") + "," +
+           ToString(p.start) + "," + (warm ? AlphaLabel(p.warm_start_alpha) : "") + "\n";
+  }
+  return csv;
+}
+
+std::string ParetoToJson(const ParetoFront& front, int indent) {
+  pareto::Json json;
+  json["scenario"] = pareto::Json::parse(ScenarioToJson(front.scenario, -1));
+  json["scenario"].erase("alpha");  // one per point instead
+  json["sweep"] = {{"alphas", front.points.size()},
+                   {"converged", front.converged_count()},
+                   {"jobs", front.jobs},
+                   {"chains", front.chains},
+                   {"wall_s", front.wall_time}};
+  pareto::Json points = pareto::Json::array();
+  for (const ParetoPoint& p : front.points) {
+    pareto::Json point = pareto::PointToJson(p);
+    // The CSV's count: every iteration this alpha cost, a failed warm attempt included.
+    point["iterations"] = p.iterations + p.warm_iterations;
+    points.push_back(std::move(point));
+  }
+  json["points"] = std::move(points);
+  pareto::Json highlighted = pareto::Json::array();
+  for (const Solution& s : front.highlighted) {
+    pareto::Json entry{{"alpha", s.scenario.alpha}, {"status", ToString(s.summary.status)}};
+    if (s.summary.converged()) {
+      entry["final_time"] = s.final_time;
+      entry["energy_end"] = s.energy_total();  // E(x_end) = E_T + E_H at the end
+      entry["energy_trolley"] = s.energy_trolley;
+      entry["energy_hoist"] = s.energy_hoist;
+      entry["directory"] = AlphaDirectoryName(s.scenario.alpha);
+    }
+    highlighted.push_back(std::move(entry));
+  }
+  json["highlighted"] = std::move(highlighted);
+  pareto::Json tradeoffs = pareto::Json::array();
+  for (const Tradeoff& t : front.tradeoffs) {
+    tradeoffs.push_back({{"alpha", t.alpha},
+                         {"reference_alpha", t.reference_alpha},
+                         {"energy_saving_percent", t.energy_saving_percent},
+                         {"time_increase_percent", t.time_increase_percent},
+                         {"sentence", t.Sentence()}});
+  }
+  json["tradeoffs"] = std::move(tradeoffs);
+  return json.dump(indent, ' ', false, pareto::Json::error_handler_t::replace);
+}
+
+std::string TradeoffToMarkdown(const ParetoFront& front) {
+  std::string md = "# Time against energy: " + front.scenario.name + "\n\n";
+  md += util::Format("%d alphas, %d converged; N %d, degree %d, aux_degree %d.\n\n",
+                     static_cast<int>(front.points.size()), front.converged_count(),
+                     front.scenario.discretization.intervals,
+                     front.scenario.discretization.degree,
+                     front.scenario.discretization.aux_degree);
+  md += "## Highlighted solutions\n\n| alpha | final time [s] | E(x_end) [J] | E_T [J] | E_H [J] |\n"
+        "|---|---|---|---|---|\n";
+  for (const Solution& s : front.highlighted) {
+    if (!s.summary.converged()) {
+      md += util::Format("| %s | %s | | | |\n", AlphaLabel(s.scenario.alpha).c_str(),
+                         ToString(s.summary.status));
+      continue;
+    }
+    md += util::Format("| %s | %.4f | %.4f | %.4f | %.4f |\n", AlphaLabel(s.scenario.alpha).c_str(),
+                       s.final_time, s.energy_total(), s.energy_trolley, s.energy_hoist);
+  }
+  md += "\n## Trade-offs\n\n";
+  if (front.tradeoffs.empty()) md += "Fewer than two highlighted solutions converged.\n";
+  for (const Tradeoff& t : front.tradeoffs) md += "- " + t.Sentence() + ".\n";
+  if (!front.tradeoffs.empty()) {
+    md += "\n| alpha | against alpha | energy saved [%] | time added [%] |\n|---|---|---|---|\n";
+    for (const Tradeoff& t : front.tradeoffs) {
+      md += util::Format("| %s | %s | %.1f | %.1f |\n", AlphaLabel(t.alpha).c_str(),
+                         AlphaLabel(t.reference_alpha).c_str(), t.energy_saving_percent,
+                         t.time_increase_percent);
+    }
+  }
+  return md;
+}
+
+bool WriteParetoResults(const std::string& directory, const ParetoFront& front,
+                        std::string* error) {
+  const std::filesystem::path folder = directory.empty() ? "." : directory;
+  std::error_code code;
+  std::filesystem::create_directories(folder, code);
+  if (code) {
+    if (error != nullptr)
+      *error = "cannot create directory \"" + folder.string() + "\": " + code.message();
+    return false;
+  }
+  for (const Solution& s : front.highlighted) {
+    if (!s.summary.converged()) continue;
+    if (!WriteSolution((folder / AlphaDirectoryName(s.scenario.alpha)).string(), s, error))
+      return false;
+  }
+  // pareto.json last: when it is there, everything it points to is complete.
+  return WriteFileAtomically((folder / "pareto.csv").string(), ParetoToCsv(front), error) &&
+         WriteFileAtomically((folder / "tradeoff.md").string(), TradeoffToMarkdown(front),
+                             error) &&
+         WriteFileAtomically((folder / "pareto.json").string(), ParetoToJson(front) + "\n",
+                             error);
+}
+
+}  // namespace stsopt

@@ -1,0 +1,146 @@
+// The front once solved: dominance, trade-offs between highlighted points, labels, report.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "stsopt/pareto.h"
+#include "util/format.h"
+
+namespace stsopt {
+
+const char* ToString(StartKind start) {
+  switch (start) {
+    case StartKind::kCold: return "cold";
+    case StartKind::kWarm: return "warm";
+    case StartKind::kColdAfterWarm: return "cold_after_warm";
+  }
+  return "cold";
+}
+
+std::vector<double> DefaultParetoAlphas() {
+  std::vector<double> alphas;
+  for (int percent = 1; percent <= 99; ++percent) alphas.push_back(percent / 100.0);
+  return alphas;
+}
+
+std::string AlphaLabel(double alpha) {
+  // The shortest of %.2f .. %.6f that reads back as the same double (to 1e-12).
+  for (int decimals = 2; decimals < 6; ++decimals) {
+    const std::string label = util::Format("%.*f", decimals, alpha);
+    if (std::fabs(std::stod(label) - alpha) <= 1e-12) return label;
+  }
+  return util::Format("%.6f", alpha);
+}
+
+std::string Tradeoff::Sentence() const {
+  const char* energy_word = energy_saving_percent >= 0 ? "less" : "more";
+  const char* time_word = time_increase_percent >= 0 ? "longer" : "shorter";
+  return util::Format("alpha = %s uses %.1f %% %s energy than alpha = %s and takes %.1f %% %s",
+                      AlphaLabel(alpha).c_str(), std::fabs(energy_saving_percent), energy_word,
+                      AlphaLabel(reference_alpha).c_str(), std::fabs(time_increase_percent),
+                      time_word);
+}
+
+void MarkDominated(std::vector<ParetoPoint>* points) {
+  constexpr double kMargin = 1e-6;  // relative: the solver's accuracy on t and E
+  for (ParetoPoint& p : *points) {
+    p.dominated = false;
+    if (!p.converged()) continue;
+    for (const ParetoPoint& q : *points) {
+      if (!q.converged()) continue;
+      if (q.final_time < p.final_time * (1 - kMargin) &&
+          q.energy_total() < p.energy_total() * (1 - kMargin)) {
+        p.dominated = true;
+        break;
+      }
+    }
+  }
+}
+
+namespace {
+
+const ParetoPoint* FindPoint(const std::vector<ParetoPoint>& points, double alpha) {
+  for (const ParetoPoint& p : points)
+    if (std::fabs(p.alpha - alpha) <= 1e-9) return &p;
+  return nullptr;
+}
+
+}  // namespace
+
+std::vector<Tradeoff> ComputeTradeoffs(const std::vector<ParetoPoint>& points,
+                                       const std::vector<double>& highlight) {
+  std::vector<double> alphas = highlight;
+  std::sort(alphas.begin(), alphas.end());
+  std::vector<Tradeoff> tradeoffs;
+  for (size_t i = 0; i < alphas.size(); ++i) {
+    for (size_t j = i + 1; j < alphas.size(); ++j) {
+      const ParetoPoint* slow = FindPoint(points, alphas[i]);
+      const ParetoPoint* fast = FindPoint(points, alphas[j]);
+      if (slow == nullptr || fast == nullptr || !slow->converged() || !fast->converged())
+        continue;
+      Tradeoff t;
+      t.alpha = slow->alpha;
+      t.reference_alpha = fast->alpha;
+      t.energy_saving_percent =
+          100.0 * (fast->energy_total() - slow->energy_total()) / fast->energy_total();
+      t.time_increase_percent = 100.0 * (slow->final_time - fast->final_time) / fast->final_time;
+      tradeoffs.push_back(t);
+    }
+  }
+  return tradeoffs;
+}
+
+int ParetoFront::converged_count() const {
+  return static_cast<int>(std::count_if(points.begin(), points.end(),
+                                        [](const ParetoPoint& p) { return p.converged(); }));
+}
+
+const ParetoPoint* ParetoFront::slowest() const {
+  for (const ParetoPoint& p : points)
+    if (p.converged()) return &p;
+  return nullptr;
+}
+
+const ParetoPoint* ParetoFront::fastest() const {
+  for (auto p = points.rbegin(); p != points.rend(); ++p)
+    if (p->converged()) return &*p;
+  return nullptr;
+}
+
+std::string ParetoFront::Report() const {
+  int iterations = 0, warm = 0, retried = 0, dominated = 0;
+  for (const ParetoPoint& p : points) {
+    iterations += p.iterations + p.warm_iterations;
+    warm += p.start == StartKind::kWarm;
+    retried += p.start == StartKind::kColdAfterWarm;
+    dominated += p.dominated;
+  }
+  const int count = static_cast<int>(points.size());
+  std::string out = util::Format(
+      "stsopt pareto: %s, %d alphas, N %d, degree %d, aux_degree %d\n", scenario.name.c_str(),
+      count, scenario.discretization.intervals, scenario.discretization.degree,
+      scenario.discretization.aux_degree);
+  out += util::Format("  converged    %d of %d (%d dominated)\n", converged_count(), count,
+                      dominated);
+  out += util::Format("  starts       %d warm, %d cold, %d cold retries after a failed warm "
+                      "start\n", warm, count - warm - retried, retried);
+  out += util::Format("  iterations   %.1f per alpha on average\n",
+                      count > 0 ? static_cast<double>(iterations) / count : 0.0);
+  out += util::Format("  wall time    %.2f s on %d worker%s (%d chains)\n", wall_time, jobs,
+                      jobs == 1 ? "" : "s", chains);
+  for (const ParetoPoint& p : points) {
+    if (!p.converged()) {
+      out += util::Format("  alpha %s did not converge: %s (%s) %s\n", AlphaLabel(p.alpha).c_str(),
+                          ToString(p.status), p.solver_status.c_str(), p.message.c_str());
+    }
+  }
+  for (const Solution& s : highlighted) {
+    if (!s.summary.converged()) continue;
+    out += util::Format("  alpha %-5s  final time %.4f s, energy %.4f J\n",
+                        AlphaLabel(s.scenario.alpha).c_str(), s.final_time, s.energy_total());
+  }
+  for (const Tradeoff& t : tradeoffs) out += "  " + t.Sentence() + "\n";
+  return out;
+}
+
+}  // namespace stsopt
