@@ -1,0 +1,195 @@
+// `stsopt pareto` end to end: its files, its figures, --jobs, and its refusals.
+#include <cmath>
+#include <map>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "cli_harness.h"
+
+namespace stsopt::testing {
+namespace {
+
+using Json = nlohmann::json;
+
+const std::vector<std::string> kCsvHeader = {
+    "alpha",  "status",    "final_time", "energy_trolley", "energy_hoist",
+    "energy_total", "objective", "iterations", "wall_s", "dominated", "start",
+    "warm_start_alpha"};
+const std::vector<std::string> kFigures = {"pareto",     "trajectories", "inputs",
+                                           "energy",     "hoist_sway",   "time_profiles"};
+
+// A short sweep: nine alphas on a coarse grid in three chains.
+std::vector<std::string> ShortSweep(const std::string& out, int jobs) {
+  return {"pareto",  "paper", "--alphas",       "0.1:0.1:0.9", "--highlight", "0.1,0.5,0.9",
+          "--intervals", "40", "--chain-length", "3",          "--jobs",      std::to_string(jobs),
+          "--out",   out};
+}
+
+// pareto.csv as rows of named fields.
+std::vector<std::map<std::string, std::string>> ReadCsv(const fs::path& path) {
+  const std::vector<std::string> lines = SplitLines(ReadFile(path));
+  std::vector<std::map<std::string, std::string>> rows;
+  if (lines.empty()) return rows;
+  const std::vector<std::string> header = SplitFields(lines[0]);
+  for (size_t i = 1; i < lines.size(); ++i) {
+    const std::vector<std::string> fields = SplitFields(lines[i]);
+    EXPECT_EQ(fields.size(), header.size()) << lines[i];
+    std::map<std::string, std::string> row;
+    for (size_t k = 0; k < header.size() && k < fields.size(); ++k) row[header[k]] = fields[k];
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+class ParetoCli : public CliTest {};
+
+TEST_F(ParetoCli, ShortSweepWritesFrontTradeoffsSolutionsAndFigures) {
+  const Result result = Run(ShortSweep(Out(), 2));
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const fs::path out = Out();
+
+  // pareto.csv: the documented header, one converged row per alpha, ascending.
+  EXPECT_EQ(SplitFields(SplitLines(ReadFile(out / "pareto.csv"))[0]), kCsvHeader);
+  const auto rows = ReadCsv(out / "pareto.csv");
+  ASSERT_EQ(rows.size(), 9u);
+  std::map<std::string, std::map<std::string, std::string>> by_alpha;
+  for (size_t i = 0; i < rows.size(); ++i) {
+    EXPECT_EQ(rows[i].at("status"), "converged") << i;
+    EXPECT_NEAR(std::stod(rows[i].at("alpha")), 0.1 * (i + 1), 1e-12);
+    EXPECT_NEAR(std::stod(rows[i].at("energy_total")),
+                std::stod(rows[i].at("energy_trolley")) + std::stod(rows[i].at("energy_hoist")),
+                1e-12);
+    by_alpha[rows[i].at("alpha")] = rows[i];
+  }
+
+  // pareto.json holds the same points.
+  const Json json = Json::parse(ReadFile(out / "pareto.json"));
+  ASSERT_EQ(json["points"].size(), 9u);
+  for (size_t i = 0; i < rows.size(); ++i) {
+    const Json& point = json["points"][i];
+    EXPECT_DOUBLE_EQ(point["alpha"].get<double>(), std::stod(rows[i].at("alpha")));
+    EXPECT_DOUBLE_EQ(point["final_time"].get<double>(), std::stod(rows[i].at("final_time")));
+    EXPECT_DOUBLE_EQ(point["energy_total"].get<double>(), std::stod(rows[i].at("energy_total")));
+    EXPECT_EQ(point["dominated"].get<bool>(), rows[i].at("dominated") == "true");
+  }
+
+  // tradeoff.md: every "alpha = a uses X % less energy than alpha = b and takes Y % longer"
+  // agrees with pareto.csv to the printed digit.
+  const std::string md = ReadFile(out / "tradeoff.md");
+  const std::regex sentence(
+      R"(alpha = ([0-9.]+) uses ([0-9.]+) % less energy than alpha = ([0-9.]+) and takes ([0-9.]+) % longer)");
+  int sentences = 0;
+  for (auto it = std::sregex_iterator(md.begin(), md.end(), sentence); it != std::sregex_iterator();
+       ++it) {
+    const auto& slow = by_alpha.at((*it)[1].str());
+    const auto& fast = by_alpha.at((*it)[3].str());
+    const double e = std::stod(slow.at("energy_total")), e_ref = std::stod(fast.at("energy_total"));
+    const double t = std::stod(slow.at("final_time")), t_ref = std::stod(fast.at("final_time"));
+    EXPECT_NEAR(std::stod((*it)[2].str()), 100 * (e_ref - e) / e_ref, 0.05 + 1e-9) << (*it)[0];
+    EXPECT_NEAR(std::stod((*it)[4].str()), 100 * (t - t_ref) / t_ref, 0.05 + 1e-9) << (*it)[0];
+    ++sentences;
+  }
+  EXPECT_EQ(sentences, 3) << md;
+  // ... and each highlighted solution's E(x_end) and final time, as in pareto.json.
+  ASSERT_EQ(json["highlighted"].size(), 3u);
+  for (const Json& h : json["highlighted"]) {
+    const std::string dir = h["directory"].get<std::string>();
+    const Json solution = Json::parse(ReadFile(out / dir / "solution.json"));
+    EXPECT_DOUBLE_EQ(solution["final_time"].get<double>(), h["final_time"].get<double>());
+    EXPECT_DOUBLE_EQ(solution["energy"]["total"].get<double>(), h["energy_end"].get<double>());
+    EXPECT_TRUE(fs::exists(out / dir / "trajectory.csv"));
+    char row[64];
+    std::snprintf(row, sizeof(row), "| %s | %.4f | %.4f |", dir.substr(6).c_str(),
+                  h["final_time"].get<double>(), h["energy_end"].get<double>());
+    EXPECT_NE(md.find(row), std::string::npos) << row << "\n" << md;
+  }
+  EXPECT_TRUE(fs::is_directory(out / "alpha-0.50"));
+
+  // Every figure in both formats: a real PNG / SVG of sensible size (gnuplot said nothing on
+  // stderr, or the command would have failed).
+  for (const std::string& name : kFigures) {
+    const std::string png = ReadFile(out / (name + ".png"));
+    EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << name;
+    EXPECT_EQ(png.substr(12, 4), "IHDR") << name;
+    EXPECT_GT(png.size(), 10000u) << name;
+    const std::string svg = ReadFile(out / (name + ".svg"));
+    EXPECT_NE(svg.find("<svg"), std::string::npos) << name;
+    EXPECT_NE(svg.find("</svg>"), std::string::npos) << name;
+    EXPECT_GT(svg.size(), 10000u) << name;
+    EXPECT_TRUE(fs::exists(out / "gnuplot" / (name + ".gp"))) << name;
+  }
+  for (const auto& entry : fs::directory_iterator(out))
+    EXPECT_EQ(entry.path().filename().string().find(".partial"), std::string::npos);
+  EXPECT_NE(result.out.find("figures:"), std::string::npos) << result.out;
+}
+
+TEST_F(ParetoCli, TwoJobsWriteTheSameFrontAsOne) {
+  const Result one = Run(ShortSweep((work_ / "one").string(), 1));
+  const Result two = Run(ShortSweep((work_ / "two").string(), 2));
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  ASSERT_EQ(two.exit_code, 0) << two.err;
+  auto a = ReadCsv(work_ / "one" / "pareto.csv");
+  auto b = ReadCsv(work_ / "two" / "pareto.csv");
+  ASSERT_EQ(a.size(), 9u);
+  for (auto& row : a) row.erase("wall_s");
+  for (auto& row : b) row.erase("wall_s");
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(ReadFile(work_ / "one" / "alpha-0.50" / "trajectory.csv"),
+            ReadFile(work_ / "two" / "alpha-0.50" / "trajectory.csv"));
+}
+
+TEST_F(ParetoCli, PlainProgressLinesWhenNotATerminal) {
+  const Result result = Run({"pareto", "paper", "--alphas", "0.4,0.5", "--highlight", "0.5",
+                             "--intervals", "20", "--jobs", "1", "--no-figures", "--out", Out()});
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_NE(result.err.find("1/2 alpha 0.40 converged, cold"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("2/2 alpha 0.50 converged, warm"), std::string::npos) << result.err;
+  EXPECT_EQ(result.err.find('\r'), std::string::npos) << "no bar redrawing into a log";
+  EXPECT_FALSE(fs::exists(work_ / "out" / "pareto.png"));
+
+  const Result quiet = Run({"pareto", "paper", "--alphas", "0.5", "--highlight", "0.5",
+                            "--intervals", "20", "--no-figures", "--quiet", "--out", Out()});
+  EXPECT_EQ(quiet.exit_code, 0) << quiet.err;
+  EXPECT_EQ(quiet.err, "");
+  EXPECT_EQ(quiet.out, "");
+}
+
+struct BadArguments {
+  std::vector<std::string> args;
+  std::vector<std::string> mentions;
+};
+
+const BadArguments kBadArguments[] = {
+    {{"--alphas", "0,0.5"}, {"alphas", "outside (0, 1]"}},
+    {{"--alphas", "0.5,1.5"}, {"alphas", "outside (0, 1]"}},
+    {{"--alphas", ""}, {"alphas", "empty"}},
+    {{"--alphas", "0.1,,0.5"}, {"alphas", "empty"}},
+    {{"--alphas", "0.1:0.1"}, {"alphas", "start:step:stop"}},
+    {{"--alphas", "0.1:0:0.9"}, {"alphas", "step"}},
+    {{"--alphas", "0.9:0.1:0.1"}, {"alphas", "ends before it starts"}},
+    {{"--alphas", "a,b"}, {"alphas", "not a number"}},
+    {{"--alphas", "0.5,0.5"}, {"alphas", "twice"}},
+    {{"--highlight", "0.555"}, {"highlight", "not one of the alphas"}},
+    {{"--jobs", "0"}, {"jobs", ">= 1"}},
+    {{"--chain-length", "0"}, {"chain_length", ">= 1"}},
+    {{"--format", "jpg"}, {"formats", "jpg"}},
+    {{"--intervals", "1"}, {"intervals"}},
+};
+
+class ParetoCliBadArguments : public CliTest,
+                              public ::testing::WithParamInterface<BadArguments> {};
+
+TEST_P(ParetoCliBadArguments, ExitTwoNameTheCulpritWriteNothing) {
+  std::vector<std::string> args = {"pareto", "paper", "--out", Out()};
+  args.insert(args.end(), GetParam().args.begin(), GetParam().args.end());
+  ExpectBadInput(Run(args), GetParam().mentions, work_);
+}
+
+INSTANTIATE_TEST_SUITE_P(Pareto, ParetoCliBadArguments, ::testing::ValuesIn(kBadArguments));
+
+}  // namespace
+}  // namespace stsopt::testing
