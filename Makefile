@@ -3,7 +3,7 @@ BUILD_DIR ?= build
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 STSOPT := $(BUILD_DIR)/stsopt
 
-.PHONY: deps build demo test bench clean
+.PHONY: deps build demo test bench figures clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -12,8 +12,17 @@ build: deps
 	@cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release >/dev/null
 	@cmake --build $(BUILD_DIR) -j $(JOBS)
 
+# The paper's whole study: the alpha sweep, the trade-offs and the figures.
 demo: build
-	$(STSOPT) solve paper --out results/paper
+	$(STSOPT) pareto paper --out results/paper
+	@echo "figures: results/paper/*.png (and .svg); trade-offs: results/paper/tradeoff.md"
+
+# The figures the README shows, regenerated from a fresh sweep.
+figures: build
+	$(STSOPT) pareto paper --out results/readme --format png --quiet
+	mkdir -p docs/figures
+	cp results/readme/*.png docs/figures/
+	cp results/readme/tradeoff.md docs/figures/tradeoff.md
 
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)

@@ -8,6 +8,8 @@ packages=(
   nlohmann-json3-dev    # scenario and solution files
   libcli11-dev          # command line
   libboost-dev          # Boost.Odeint (header-only): time-domain replay
+  gnuplot-nox           # the figures of stsopt pareto
+  fonts-dejavu-core     # the font the figures name (pngcairo needs one installed)
   libgtest-dev libbenchmark-dev
 )
 missing=()

@@ -145,6 +145,7 @@ TEST(ParetoOptionsValidation, NamesTheField) {
       {[](ParetoOptions& o) { o.highlight = {0.5, 0.5}; }, "highlight"},
       {[](ParetoOptions& o) { o.jobs = 0; }, "jobs"},
       {[](ParetoOptions& o) { o.chain_length = 0; }, "chain_length"},
+      {[](ParetoOptions& o) { o.warm_max_iterations = 0; }, "warm_max_iterations"},
       {[](ParetoOptions& o) { o.solve.tolerance = -1; }, "solve.tolerance"},
   };
   for (const Case& c : cases) {

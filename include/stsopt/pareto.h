@@ -61,6 +61,9 @@ struct ParetoOptions {
   int jobs = 1;
   // Start each alpha from its converged neighbour (true) or every alpha cold (false).
   bool continuation = true;
+  // A warm start still going after this many iterations is abandoned for a cold retry: it
+  // has lost its way, and a cold solve of the paper takes 70-130.
+  int warm_max_iterations = 200;
   // The sorted alphas are cut into chains of at most this many; each chain starts cold at its
   // middle alpha and continues outward in both directions. The cut depends on the alphas only,
   // never on `jobs`, so that every job count gives the same front.

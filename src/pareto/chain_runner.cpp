@@ -1,5 +1,7 @@
 #include "pareto/chain_runner.h"
 
+#include <algorithm>
+
 namespace stsopt::pareto {
 namespace {
 
@@ -18,7 +20,9 @@ void CopyResult(const Solution& solution, ParetoPoint* point) {
 }  // namespace
 
 void RunChain(const Scenario& scenario, const std::vector<double>& alphas, const Chain& chain,
-              bool continuation, const SolveOptions& options, const ChainCallback& callback) {
+              const ParetoOptions& options, const ChainCallback& callback) {
+  SolveOptions warm_options = options.solve;
+  warm_options.max_iterations = std::min(options.solve.max_iterations, options.warm_max_iterations);
   // The converged iterate of each step, empty when the step failed.
   std::vector<NlpIterate> iterates(chain.steps.size());
   for (size_t s = 0; s < chain.steps.size(); ++s) {
@@ -33,19 +37,19 @@ void RunChain(const Scenario& scenario, const std::vector<double>& alphas, const
     ParetoPoint point;
     point.alpha = problem.alpha;
     Solution solution;
-    if (continuation && source >= 0) {
-      solution = Solve(problem, options, &iterates[source]);
+    if (options.continuation && source >= 0) {
+      solution = Solve(problem, warm_options, &iterates[source]);
       point.start = StartKind::kWarm;
       point.warm_start_alpha = alphas[chain.steps[source].alpha_index];
       point.wall_time = solution.summary.wall_time;
       if (!solution.summary.converged()) {
         point.warm_iterations = solution.summary.iterations;
-        solution = Solve(problem, options);
+        solution = Solve(problem, options.solve);
         point.start = StartKind::kColdAfterWarm;
         point.wall_time += solution.summary.wall_time;
       }
     } else {
-      solution = Solve(problem, options);
+      solution = Solve(problem, options.solve);
       point.start = StartKind::kCold;
       point.wall_time = solution.summary.wall_time;
     }

@@ -18,7 +18,8 @@ using ChainCallback =
 // Solves the chain's alphas in order. With `continuation`, each starts from the nearest
 // converged step before it in the chain (primal and dual) and is retried cold when that
 // fails; without, or when no earlier step converged, it starts cold.
+// Uses options.continuation, warm_max_iterations and solve.
 void RunChain(const Scenario& scenario, const std::vector<double>& alphas, const Chain& chain,
-              bool continuation, const SolveOptions& options, const ChainCallback& callback);
+              const ParetoOptions& options, const ChainCallback& callback);
 
 }  // namespace stsopt::pareto

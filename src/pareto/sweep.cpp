@@ -48,6 +48,9 @@ bool ParetoOptions::IsValid(std::string* error) const {
       return Fail(error, util::Format("highlight: %g is given twice", alpha));
   }
   if (jobs < 1) return Fail(error, util::Format("jobs: must be >= 1 (got %d)", jobs));
+  if (warm_max_iterations < 1)
+    return Fail(error, util::Format("warm_max_iterations: must be >= 1 (got %d)",
+                                    warm_max_iterations));
   if (chain_length < 1)
     return Fail(error, util::Format("chain_length: must be >= 1 (got %d)", chain_length));
   std::string solve_error;
@@ -90,7 +93,7 @@ ParetoFront SweepParetoFront(const Scenario& scenario, const ParetoOptions& opti
 
   if (front.jobs == 1) {
     for (const pareto::Chain& chain : chains) {
-      pareto::RunChain(scenario, alphas, chain, options.continuation, options.solve,
+      pareto::RunChain(scenario, alphas, chain, options,
                        [&](int index, const ParetoPoint& point, const Solution& solution) {
                          if (highlighted.count(index)) kept[index] = solution;
                          record(index, point);
@@ -99,7 +102,7 @@ ParetoFront SweepParetoFront(const Scenario& scenario, const ParetoOptions& opti
   } else {
     pareto::WorkerCallbacks callbacks;
     callbacks.run = [&](int task, const pareto::Emit& emit) {
-      pareto::RunChain(scenario, alphas, chains[task], options.continuation, options.solve,
+      pareto::RunChain(scenario, alphas, chains[task], options,
                        [&](int index, const ParetoPoint& point, const Solution& solution) {
                          pareto::Json message{{"alpha_index", index},
                                               {"point", pareto::PointToJson(point)}};
