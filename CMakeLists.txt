@@ -33,6 +33,7 @@ add_library(stsopt
   src/io/scenario_json.cpp
   src/io/solution_json.cpp
   src/io/atomic_file.cpp
+  src/io/json_fields.cpp
   src/util/format.cpp
   src/verify/time_replay.cpp
 )
