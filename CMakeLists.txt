@@ -34,6 +34,8 @@ add_library(stsopt
   src/io/solution_json.cpp
   src/io/atomic_file.cpp
   src/io/json_fields.cpp
+  src/io/solution_reader.cpp
+  src/io/verification_json.cpp
   src/util/format.cpp
   src/verify/time_replay.cpp
 )
@@ -44,7 +46,8 @@ target_link_libraries(stsopt PUBLIC Eigen3::Eigen PRIVATE PkgConfig::IPOPT nlohm
 target_compile_options(stsopt PRIVATE -Wall -Wextra)
 target_link_libraries(stsopt PRIVATE Boost::headers)
 
-add_executable(stsopt_cli app/main.cpp app/cli_common.cpp app/solve_command.cpp)
+add_executable(stsopt_cli app/main.cpp app/cli_common.cpp app/solve_command.cpp
+  app/verify_command.cpp)
 set_target_properties(stsopt_cli PROPERTIES OUTPUT_NAME stsopt)
 target_link_libraries(stsopt_cli PRIVATE stsopt CLI11::CLI11)
 target_compile_options(stsopt_cli PRIVATE -Wall -Wextra)

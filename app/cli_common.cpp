@@ -4,9 +4,23 @@
 
 namespace stsopt::cli {
 
+const char* const kExitCodesHelp =
+    "Exit codes: 0 solved (and verified, unless --no-verify), 2 bad input (nothing written),\n"
+    "3 the solver did not converge (nothing written), 4 converged but NOT verified: the\n"
+    "time-domain replay of the inputs hits a stack or could not be run (the files are written,\n"
+    "with \"verified\": false and the reason).";
+
 int Fail(int code, const std::string& message) {
   std::fprintf(stderr, "stsopt: %s\n", message.c_str());
   return code;
+}
+
+int NotVerified(const std::string& what, const Verification& verification,
+                const std::string& note) {
+  std::fprintf(stderr, "stsopt: %s is NOT verified: %s\n", what.c_str(),
+               verification.reason.c_str());
+  if (!note.empty()) std::fprintf(stderr, "stsopt: %s\n", note.c_str());
+  return kExitNotVerified;
 }
 
 bool ParseIpoptOptions(const std::vector<std::string>& pairs,

@@ -5,15 +5,25 @@
 #include <string>
 #include <vector>
 
+#include "stsopt/verify.h"
+
 namespace stsopt::cli {
 
-// Exit codes, documented in --help.
-constexpr int kExitSolved = 0;
-constexpr int kExitBadInput = 2;
-constexpr int kExitNotConverged = 3;
+// Exit codes, documented in --help (kExitCodesHelp) and the README.
+constexpr int kExitSolved = 0;        // solved, and verified unless --no-verify
+constexpr int kExitBadInput = 2;      // refused before solving; nothing written
+constexpr int kExitNotConverged = 3;  // the solver failed; nothing written
+constexpr int kExitNotVerified = 4;   // converged, but the time-domain replay does not bear it
+                                      // out (hits a stack, or could not be run); files written
+extern const char* const kExitCodesHelp;
 
 // Prints "stsopt: message" on standard error and returns `code`.
 int Fail(int code, const std::string& message);
+
+// The report's verdict, on standard error, for a solution that is not verified: `what` names
+// the solution ("the solution", "results/paper/solution.json"); returns kExitNotVerified.
+int NotVerified(const std::string& what, const Verification& verification,
+                const std::string& note);
 
 // "key=value" pairs of --ipopt-option into a map; names the bad pair in *error.
 bool ParseIpoptOptions(const std::vector<std::string>& pairs,

@@ -2,16 +2,20 @@
 // command lives in its own <command>_command.cpp.
 #include <CLI/CLI.hpp>
 
+#include <string>
+
 #include "cli_common.h"
 #include "solve_command.h"
+#include "verify_command.h"
 
 int main(int argc, char** argv) {
   using namespace stsopt::cli;
   CLI::App app{
       "stsopt: time- and energy-optimal trajectories for ship-to-shore container cranes.\n"
       "Minimises alpha * time + (1 - alpha) * energy with energy regeneration, by direct\n"
-      "Legendre collocation in the payload position x_p and IPOPT.\n\n"
-      "Exit codes: 0 solved, 2 bad input, 3 the solver did not converge."};
+      "Legendre collocation in the payload position x_p and IPOPT, and verifies every solution\n"
+      "by replaying its inputs through the time-domain model.\n\n" +
+      std::string(kExitCodesHelp)};
   // At most one command; none is reported below. require_subcommand(1) would be checked before
   // unknown arguments and answer "stsopt --bogus" with "A subcommand is required".
   app.require_subcommand(0, 1);
@@ -21,6 +25,8 @@ int main(int argc, char** argv) {
 
   SolveArguments solve;
   CLI::App* solve_command = AddSolveCommand(&app, &solve);
+  VerifyArguments verify;
+  CLI::App* verify_command = AddVerifyCommand(&app, &verify);
 
   try {
     app.parse(argc, argv);
@@ -29,5 +35,6 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : kExitBadInput;
   }
   if (solve_command->parsed()) return RunSolve(solve);
+  if (verify_command->parsed()) return RunVerify(verify);
   return Fail(kExitBadInput, "no command given; see stsopt --help");
 }

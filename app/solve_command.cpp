@@ -1,11 +1,13 @@
 #include "solve_command.h"
 
 #include <cstdio>
+#include <optional>
 
 #include "cli_common.h"
 #include "stsopt/io.h"
 #include "stsopt/scenario.h"
 #include "stsopt/solve.h"
+#include "stsopt/verify.h"
 
 namespace stsopt::cli {
 namespace {
@@ -25,7 +27,8 @@ void PrintSolution(const Solution& s) {
 
 CLI::App* AddSolveCommand(CLI::App* app, SolveArguments* args) {
   CLI::App* command = app->add_subcommand(
-      "solve", "Solve one transfer; writes DIR/solution.json and DIR/trajectory.csv.");
+      "solve", "Solve one transfer, verify it by a time-domain replay of its inputs, and write "
+               "DIR/solution.json and DIR/trajectory.csv.");
   command->add_option("scenario", args->scenario,
                       "Scenario JSON file, or 'paper' for the built-in paper scenario")
       ->required();
@@ -45,6 +48,9 @@ CLI::App* AddSolveCommand(CLI::App* app, SolveArguments* args) {
   command->add_option("--print-level", args->print_level,
                       "IPOPT print level 0..12 (default 0: silent)");
   command->add_flag("--quiet", args->quiet, "Print nothing on success");
+  command->add_flag("--no-verify", args->no_verify,
+                    "Skip the time-domain replay; solution.json then has \"verification\": null "
+                    "and the exit code does not depend on it");
   return command;
 }
 
@@ -74,11 +80,24 @@ int RunSolve(const SolveArguments& args) {
                  solution.summary.message.c_str());
     return kExitNotConverged;
   }
+  // Verified before writing, so that the file carries the verdict with the solution.
+  std::optional<Verification> verification;
+  if (!args.no_verify) verification = Verify(solution);
+  const Verification* written = verification ? &*verification : nullptr;
   const std::string out = args.out.empty() ? "results/" + scenario.name : args.out;
-  if (!WriteSolution(out, solution, &error)) return Fail(kExitBadInput, error);
+  if (!WriteSolution(out, solution, written, &error)) return Fail(kExitBadInput, error);
   if (!args.quiet) {
     PrintSolution(solution);
+    std::printf("\n%s", written ? VerificationReport(*written).c_str()
+                               : "Verification        skipped (--no-verify)\n");
     std::printf("\nwrote %s/solution.json and %s/trajectory.csv\n", out.c_str(), out.c_str());
+  }
+  // A converged solution is written all the same: it is what the method gives, and the file
+  // says "verified": false with the reason.
+  if (written && !written->verified()) {
+    return NotVerified("the solution", *written,
+                       "it converged and is written to " + out +
+                           "/ all the same, marked \"verified\": false (exit code 4)");
   }
   return kExitSolved;
 }

@@ -1,4 +1,5 @@
-// `stsopt solve`: one transfer, written as DIR/solution.json and DIR/trajectory.csv.
+// `stsopt solve`: one transfer, verified by a time-domain replay and written as
+// DIR/solution.json and DIR/trajectory.csv.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -17,6 +18,7 @@ struct SolveArguments {
   std::vector<std::string> ipopt_options;
   int print_level = 0;
   bool quiet = false;
+  bool no_verify = false;
 };
 
 // Declares the command and its options on `app`, bound to *args.

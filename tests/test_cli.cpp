@@ -2,6 +2,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -16,6 +17,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "stsopt/io.h"
+#include "stsopt/solve.h"
+#include "transcription/collocation_problem.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -28,10 +33,16 @@ const std::vector<std::string> kColumns = {
     "E_H", "F_T", "F_H",  "P_T", "P_H",  "z_T", "z_H", "stack_height", "clearance"};
 
 const std::vector<std::string> kSolveOptions = {
-    "--alpha", "--intervals",    "--degree", "--aux-degree",
-    "--out",   "--ipopt-option", "--quiet",  "--print-level"};
+    "--alpha", "--intervals",    "--degree", "--aux-degree",  "--out",
+    "--ipopt-option", "--quiet", "--print-level", "--no-verify"};
+const std::vector<std::string> kVerifyOptions = {"--write", "--quiet"};
 
 constexpr int kIntervals = 20;  // small, so that every solve here takes a fraction of a second
+
+// The documented exit codes, spelled out here rather than taken from the app.
+constexpr int kExitSolved = 0;
+constexpr int kExitBadInput = 2;
+constexpr int kExitNotVerified = 4;
 
 struct Result {
   int exit_code = -1;  // -1: the process did not exit normally
@@ -151,8 +162,21 @@ TEST_F(CliTest, TopLevelHelpExplainsEveryOption) {
   EXPECT_NE(result.out.find("solve"), std::string::npos) << result.out;
   // The help is the place where a user learns the exit codes.
   EXPECT_NE(result.out.find("Exit codes"), std::string::npos) << result.out;
+  for (const std::string& code : {"0 solved", "2 bad input", "3 the solver", "4 converged but NOT"})
+    EXPECT_NE(result.out.find(code), std::string::npos) << "--help lacks exit code " << code;
+  EXPECT_NE(result.out.find("verify"), std::string::npos) << result.out;
   for (const std::string& option : kSolveOptions)
     EXPECT_NE(result.out.find(option), std::string::npos) << "--help lacks " << option;
+  for (const std::string& option : kVerifyOptions)
+    EXPECT_NE(result.out.find(option), std::string::npos) << "--help lacks " << option;
+  EXPECT_TRUE(fs::is_empty(work_));
+}
+
+TEST_F(CliTest, VerifyHelpExplainsEveryOption) {
+  const Result result = Run({"verify", "--help"});
+  EXPECT_EQ(result.exit_code, 0) << result.err;
+  for (const std::string& option : kVerifyOptions)
+    EXPECT_NE(result.out.find(option), std::string::npos) << "verify --help lacks " << option;
   EXPECT_TRUE(fs::is_empty(work_));
 }
 
@@ -165,9 +189,11 @@ TEST_F(CliTest, SolveHelpExplainsEveryOption) {
 }
 
 TEST_F(CliTest, QuietSolveWritesSolutionAndTrajectory) {
+  // The paper at N = 20 converges, but its replay dips into the stack before x = 0.9 (see
+  // PaperSolveHitsTheStackExitsFourAndStillWrites): exit 4, with both files written whole.
   const Result result =
       Run({"solve", "paper", "--intervals", std::to_string(kIntervals), "--out", Out(), "--quiet"});
-  ASSERT_EQ(result.exit_code, 0) << result.err;
+  ASSERT_EQ(result.exit_code, kExitNotVerified) << result.err;
   EXPECT_EQ(result.out, "") << "--quiet printed something";
 
   const fs::path json_path = work_ / "out" / "solution.json";
@@ -234,15 +260,25 @@ TEST_F(CliTest, QuietSolveWritesSolutionAndTrajectory) {
 }
 
 TEST_F(CliTest, SolvePrintsSummaryWithObjectiveAndFinalTime) {
+  // Exit 4: the paper at N = 20 is not verified (the replay hits a stack), as tested below.
   const Result result =
       Run({"solve", "paper", "--intervals", std::to_string(kIntervals), "--out", Out()});
-  ASSERT_EQ(result.exit_code, 0) << result.err;
+  ASSERT_EQ(result.exit_code, kExitNotVerified) << result.err;
   const Json solution = Json::parse(ReadFile(work_ / "out" / "solution.json"));
   // The printed numbers are those of the file, to the digits shown.
   EXPECT_NEAR(NumberAfter(result.out, "objective"), solution.at("objective").get<double>(), 1e-5)
       << result.out;
   EXPECT_NEAR(NumberAfter(result.out, "final time"), solution.at("final_time").get<double>(),
               1e-3)
+      << result.out;
+  // The verification report, in mm, is that of the file, in m.
+  const Json& verification = solution.at("verification");
+  EXPECT_NE(result.out.find("NOT verified"), std::string::npos) << result.out;
+  EXPECT_NEAR(NumberAfter(result.out, "clearance\\s+replay"),
+              1e3 * verification.at("replay_clearance").at("min").get<double>(), 0.01)
+      << result.out;
+  EXPECT_NEAR(NumberAfter(result.out, "end error\\s+x_p"),
+              1e3 * verification.at("end_error").at("position").get<double>(), 0.01)
       << result.out;
 }
 
@@ -253,7 +289,8 @@ TEST_F(CliTest, ScenarioFileWithItsOwnAlpha) {
   const fs::path file = root_ / "faster.json";
   WriteFile(file, scenario.dump(2));
 
-  const Result result = Run({"solve", file.string(), "--out", Out(), "--quiet"});
+  // Only alpha matters here, so the exit code should not depend on the replay.
+  const Result result = Run({"solve", file.string(), "--out", Out(), "--quiet", "--no-verify"});
   ASSERT_EQ(result.exit_code, 0) << result.err;
   const Json solution = Json::parse(ReadFile(work_ / "out" / "solution.json"));
   EXPECT_EQ(solution.at("status"), "converged");
@@ -269,7 +306,7 @@ TEST_F(CliTest, AlphaOptionOverridesTheScenarioFile) {
   WriteFile(file, scenario.dump(2));
 
   const Result result = Run({"solve", file.string(), "--alpha", "0.3", "--intervals",
-                             std::to_string(kIntervals), "--out", Out(), "--quiet"});
+                             std::to_string(kIntervals), "--out", Out(), "--quiet", "--no-verify"});
   ASSERT_EQ(result.exit_code, 0) << result.err;
   const Json solution = Json::parse(ReadFile(work_ / "out" / "solution.json"));
   EXPECT_DOUBLE_EQ(solution.at("alpha").get<double>(), 0.3);
@@ -363,6 +400,218 @@ TEST_F(CliTest, IterationLimitExitsThreeAndWritesNoSolution) {
   EXPECT_FALSE(fs::exists(work_ / "out" / "trajectory.csv"));
   // Nothing that could be mistaken for a result, anywhere (an empty folder would be harmless).
   EXPECT_EQ(FilesWritten(), std::vector<std::string>{});
+}
+
+// ---------------------------------------------------------------------------------------------
+// Verification: `solve` replays every solution in the time domain, `verify DIR` replays a
+// written one.
+
+// Every number in `actual` agrees with `expected` to a relative 1e-12, every other value is
+// equal, and both have the same fields.
+void ExpectSameNumbers(const Json& actual, const Json& expected, const std::string& path) {
+  if (expected.is_number() && actual.is_number()) {
+    const double a = actual.get<double>(), e = expected.get<double>();
+    EXPECT_NEAR(a, e, 1e-12 * std::max(1.0, std::fabs(e))) << path;
+  } else if (expected.is_object() && actual.is_object()) {
+    EXPECT_EQ(actual.size(), expected.size()) << path;
+    for (const auto& [key, value] : expected.items()) {
+      if (!actual.contains(key)) {
+        ADD_FAILURE() << path << "." << key << " is missing";
+        continue;
+      }
+      ExpectSameNumbers(actual.at(key), value, path + "." + key);
+    }
+  } else {
+    EXPECT_EQ(actual, expected) << path;
+  }
+}
+
+// The paper's crane and limits without any stack: nothing for the replay to hit.
+fs::path WriteStacklessScenario(const fs::path& folder) {
+  Json scenario = Json::parse(ReadFile(fs::path(STSOPT_SOURCE_DIR) / "scenarios" / "paper.json"));
+  scenario["name"] = "stackless";
+  scenario["stacks"] = Json::array();
+  scenario["discretization"]["intervals"] = kIntervals;
+  const fs::path file = folder / "stackless.json";
+  WriteFile(file, scenario.dump(2));
+  return file;
+}
+
+TEST_F(CliTest, PaperSolveHitsTheStackExitsFourAndStillWrites) {
+  // The paper's uniform grid at N = 20 converges, but its piecewise-constant inputs, replayed
+  // in time, carry the payload about 4 cm into the stack just before x = 0.9 (at N = 100 it
+  // is 13 mm, issue 4's independent check).
+  const Result result =
+      Run({"solve", "paper", "--intervals", std::to_string(kIntervals), "--out", Out()});
+  ASSERT_EQ(result.exit_code, kExitNotVerified) << result.err;
+  EXPECT_NE(result.err.find("NOT verified"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("hits a stack"), std::string::npos) << result.err;
+  EXPECT_NE(result.out.find("NOT verified"), std::string::npos) << result.out;
+  // Converged, so written, and the file says what the replay found.
+  EXPECT_EQ(FilesWritten(), (std::vector<std::string>{"out/solution.json", "out/trajectory.csv"}));
+  const Json solution = Json::parse(ReadFile(work_ / "out" / "solution.json"));
+  EXPECT_EQ(solution.at("status"), "converged");
+  const Json& v = solution.at("verification");
+  EXPECT_EQ(v.at("verified"), false);
+  EXPECT_EQ(v.at("replayed"), true);
+  EXPECT_EQ(v.at("hits_stack"), true);
+  EXPECT_NE(v.at("reason").get<std::string>().find("hits a stack"), std::string::npos) << v;
+  const double clearance = v.at("replay_clearance").at("min").get<double>();
+  EXPECT_LT(clearance, -0.01);
+  EXPECT_GT(v.at("replay_clearance").at("x").get<double>(), 0.85);
+  EXPECT_LE(v.at("replay_clearance").at("x").get<double>(), 0.9 + 1e-9);
+  // The collocation solution itself keeps clear: it is the replay that does not.
+  EXPECT_GE(v.at("polynomial_clearance").at("min").get<double>(), -1e-6);
+  EXPECT_NEAR(v.at("final_time").get<double>(), solution.at("final_time").get<double>(), 1e-12);
+  EXPECT_DOUBLE_EQ(v.at("energy").at("epigraph").get<double>(),
+                   solution.at("energy").at("total").get<double>());
+  for (const char* field : {"position", "speed", "depth", "depth_rate", "rope", "rope_rate",
+                            "sway", "sway_rate"})
+    EXPECT_TRUE(v.at("end_error").at(field).is_number()) << field;
+  EXPECT_EQ(v.at("collocation_defect").at("by_state").size(), 10u);
+}
+
+TEST_F(CliTest, SolveThatClearsEveryStackIsVerifiedAndExitsZero) {
+  const fs::path scenario = WriteStacklessScenario(root_);
+  const Result result = Run({"solve", scenario.string(), "--out", Out()});
+  ASSERT_EQ(result.exit_code, kExitSolved) << result.err;
+  EXPECT_EQ(result.err, "");
+  const Json v = Json::parse(ReadFile(work_ / "out" / "solution.json")).at("verification");
+  EXPECT_EQ(v.at("verified"), true);
+  EXPECT_EQ(v.at("hits_stack"), false);
+  EXPECT_EQ(v.at("reason"), "");
+  EXPECT_GT(v.at("replay_clearance").at("min").get<double>(), 0.0);
+  EXPECT_NE(result.out.find("Verification        verified"), std::string::npos) << result.out;
+}
+
+TEST_F(CliTest, NoVerifySkipsTheReplayAndWritesANullVerification) {
+  // The same solve as above that exits 4; without the replay nothing can say so.
+  const Result result = Run({"solve", "paper", "--intervals", std::to_string(kIntervals),
+                             "--out", Out(), "--no-verify"});
+  ASSERT_EQ(result.exit_code, kExitSolved) << result.err;
+  EXPECT_EQ(result.err, "");
+  EXPECT_NE(result.out.find("skipped (--no-verify)"), std::string::npos) << result.out;
+  const Json solution = Json::parse(ReadFile(work_ / "out" / "solution.json"));
+  ASSERT_TRUE(solution.contains("verification"));
+  EXPECT_TRUE(solution.at("verification").is_null()) << solution.at("verification");
+}
+
+TEST_F(CliTest, VerifyReproducesTheNumbersTheSolveWrote) {
+  ASSERT_EQ(Run({"solve", "paper", "--intervals", std::to_string(kIntervals), "--out", Out(),
+                 "--quiet"}).exit_code,
+            kExitNotVerified);
+  const fs::path json_path = work_ / "out" / "solution.json";
+  const std::string written = ReadFile(json_path);
+
+  // Without --write the folder is only read.
+  const Result check = Run({"verify", Out()});
+  EXPECT_EQ(check.exit_code, kExitNotVerified) << check.err;
+  EXPECT_NE(check.err.find("NOT verified"), std::string::npos) << check.err;
+  EXPECT_NE(check.out.find("NOT verified"), std::string::npos) << check.out;
+  EXPECT_EQ(ReadFile(json_path), written);
+
+  const Result rewrite = Run({"verify", Out(), "--write", "--quiet"});
+  EXPECT_EQ(rewrite.exit_code, kExitNotVerified) << rewrite.err;
+  EXPECT_EQ(rewrite.out, "");
+  Json before = Json::parse(written), after = Json::parse(ReadFile(json_path));
+  ExpectSameNumbers(after.at("verification"), before.at("verification"), "verification");
+  // And nothing else in the file changed.
+  before.erase("verification");
+  after.erase("verification");
+  EXPECT_EQ(after, before);
+  EXPECT_EQ(FilesWritten(), (std::vector<std::string>{"out/solution.json", "out/trajectory.csv"}));
+}
+
+TEST_F(CliTest, VerifyWriteAddsTheVerificationToANoVerifySolve) {
+  const fs::path scenario = WriteStacklessScenario(root_);
+  ASSERT_EQ(Run({"solve", scenario.string(), "--out", Out(), "--quiet", "--no-verify"}).exit_code,
+            kExitSolved);
+  const fs::path json_path = work_ / "out" / "solution.json";
+  ASSERT_TRUE(Json::parse(ReadFile(json_path)).at("verification").is_null());
+
+  const Result result = Run({"verify", Out(), "--write"});
+  ASSERT_EQ(result.exit_code, kExitSolved) << result.err;
+  EXPECT_NE(result.out.find("verified"), std::string::npos) << result.out;
+  const Json v = Json::parse(ReadFile(json_path)).at("verification");
+  EXPECT_EQ(v.at("verified"), true);
+  EXPECT_NEAR(NumberAfter(result.out, "clearance\\s+replay"),
+              1e3 * v.at("replay_clearance").at("min").get<double>(), 0.01)
+      << result.out;
+  EXPECT_EQ(FilesWritten(), (std::vector<std::string>{"out/solution.json", "out/trajectory.csv"}));
+}
+
+TEST_F(CliTest, VerifyRefusesABadSolutionFileNamingTheField) {
+  ASSERT_EQ(Run({"solve", "paper", "--intervals", "10", "--out", Out(), "--quiet", "--no-verify"})
+                .exit_code,
+            kExitSolved);
+  const fs::path json_path = work_ / "out" / "solution.json";
+  const std::string good = ReadFile(json_path);
+
+  struct Case {
+    const char* label;
+    std::string text;
+    std::vector<std::string> mentions;
+  };
+  Json no_x = Json::parse(good);
+  no_x.at("nlp_solution").erase("x");
+  Json short_x = Json::parse(good);
+  short_x.at("nlp_solution").at("x").erase(0);
+  Json invalid_scenario = Json::parse(good);
+  invalid_scenario.at("scenario").at("limits").at("sway_angle") = -0.1;
+  const Case cases[] = {
+      {"malformed", good.substr(0, good.size() / 2), {"solution.json", "invalid JSON", "line"}},
+      {"missing x", no_x.dump(), {"solution.json", "nlp_solution.x", "missing"}},
+      {"short x", short_x.dump(), {"nlp_solution.x", "variables"}},
+      {"invalid scenario", invalid_scenario.dump(), {"scenario", "limits.sway_angle"}},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.label);
+    WriteFile(json_path, c.text);
+    const Result result = Run({"verify", Out(), "--write"});
+    EXPECT_EQ(result.exit_code, kExitBadInput) << result.err;
+    EXPECT_EQ(result.out, "");
+    for (const std::string& mention : c.mentions)
+      EXPECT_NE(result.err.find(mention), std::string::npos) << mention << ": " << result.err;
+    EXPECT_EQ(ReadFile(json_path), c.text) << "--write touched a file it could not read";
+  }
+  fs::remove(json_path);
+  const Result missing = Run({"verify", Out()});
+  EXPECT_EQ(missing.exit_code, kExitBadInput);
+  EXPECT_NE(missing.err.find("solution.json"), std::string::npos) << missing.err;
+  EXPECT_EQ(Run({"verify"}).exit_code, kExitBadInput);
+}
+
+TEST_F(CliTest, VerifyOfASolutionThatCannotBeReplayedExitsFour) {
+  // Made by hand: a solved folder whose second switch time is moved before the first, so the
+  // inputs cannot be replayed. It reads fine (its trajectory is rebuilt to match), and must not
+  // pass for verified.
+  ASSERT_EQ(Run({"solve", "paper", "--intervals", "10", "--out", Out(), "--quiet", "--no-verify"})
+                .exit_code,
+            kExitSolved);
+  stsopt::Solution solution;
+  std::string error;
+  ASSERT_TRUE(stsopt::ReadSolution(Out(), &solution, &error)) << error;
+  const stsopt::transcription::CollocationProblem problem(solution.scenario);
+  const auto& layout = problem.layout();
+  solution.iterate.x[layout.state(layout.node(1, 0), stsopt::model::kTime)] = -1.0;
+  solution.trajectory = problem.Trajectory(solution.iterate.x.data());
+  ASSERT_TRUE(stsopt::WriteSolution(Out(), solution, &error)) << error;
+
+  const Result result = Run({"verify", Out(), "--write"});
+  EXPECT_EQ(result.exit_code, kExitNotVerified) << result.err;
+  EXPECT_NE(result.err.find("NOT verified"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("replay failed"), std::string::npos) << result.err;
+  EXPECT_NE(result.out.find("not replayed"), std::string::npos) << result.out;
+  const Json v = Json::parse(ReadFile(work_ / "out" / "solution.json")).at("verification");
+  EXPECT_EQ(v.at("verified"), false);
+  EXPECT_EQ(v.at("replayed"), false);
+  EXPECT_EQ(v.at("hits_stack"), false);
+  EXPECT_NE(v.at("reason").get<std::string>().find("replay failed"), std::string::npos) << v;
+  // What only the replay can tell is null, not a zero that would read as perfect.
+  for (const char* field : {"end_error", "replay_clearance", "bound_violation", "final_time"})
+    EXPECT_TRUE(v.at(field).is_null()) << field << ": " << v.at(field);
+  EXPECT_TRUE(v.at("energy").at("replay").is_null());
+  EXPECT_TRUE(v.at("polynomial_clearance").at("min").is_number());
 }
 
 }  // namespace

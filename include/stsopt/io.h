@@ -5,6 +5,7 @@
 
 #include "stsopt/scenario.h"
 #include "stsopt/solve.h"
+#include "stsopt/verify.h"
 
 namespace stsopt {
 
@@ -22,13 +23,29 @@ std::string ScenarioToJson(const Scenario& scenario, int indent = 2);
 // The trajectory's column names, in the order of solution.json and trajectory.csv.
 const char* const* TrajectoryColumns(int* count);
 
-// solution.json: status, objective, final time, energies, timing, scenario and trajectory.
-std::string SolutionToJson(const Solution& solution, int indent = 2);
+// solution.json: status, objective, final time, energies, timing, scenario, the verification
+// (null when `verification` is nullptr, i.e. not verified), the trajectory, and the NLP's
+// primal and dual point ("nlp_solution"). The README documents every field.
+std::string SolutionToJson(const Solution& solution, const Verification* verification,
+                           int indent = 2);
+std::string SolutionToJson(const Solution& solution, int indent = 2);  // "verification": null
 std::string TrajectoryToCsv(const Solution& solution);
 
 // Writes DIR/solution.json and DIR/trajectory.csv, creating DIR; each file appears whole or
-// not at all (written beside, then renamed).
+// not at all (written beside, then renamed). Only a converged solution is written.
+bool WriteSolution(const std::string& directory, const Solution& solution,
+                   const Verification* verification, std::string* error);
 bool WriteSolution(const std::string& directory, const Solution& solution, std::string* error);
+
+// Reads a solution.json written by SolutionToJson back: the scenario (through ParseScenario,
+// so it must still validate), the summary, final time, energies and the NLP point, whose sizes
+// must fit the scenario's transcription. The trajectory is rebuilt from nlp_solution.x and
+// must agree with the file's; the "verification" object is not read (Verify recomputes it).
+// On failure returns false and names the field in *error.
+bool ParseSolution(const std::string& json_text, Solution* solution, std::string* error);
+
+// ParseSolution of DIR/solution.json; errors start with the file's path.
+bool ReadSolution(const std::string& directory, Solution* solution, std::string* error);
 
 // Writes `contents` to `path` atomically (temporary file in the same folder, then rename).
 bool WriteFileAtomically(const std::string& path, const std::string& contents, std::string* error);

@@ -1,12 +1,18 @@
-// The solve's outputs: solution.json (summary, scenario, trajectory) and trajectory.csv.
+// The solve's outputs: solution.json (summary, scenario, verification, trajectory and the NLP
+// point) and trajectory.csv.
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <iterator>
 #include <string>
 #include <system_error>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "io/solution_json.h"
+#include "io/verification_json.h"
 #include "stsopt/io.h"
 
 namespace stsopt {
@@ -53,6 +59,17 @@ void AppendNumber(double value, std::string* out) {
 
 }  // namespace
 
+namespace io {
+
+std::vector<double> TrajectoryRow(const TrajectoryPoint& point) {
+  std::vector<double> row;
+  row.reserve(kNumColumns);
+  for (const Column& column : kColumns) row.push_back(point.*column.field);
+  return row;
+}
+
+}  // namespace io
+
 const char* const* TrajectoryColumns(int* count) {
   static const std::array<const char*, kNumColumns> names = [] {
     std::array<const char*, kNumColumns> column_names{};
@@ -64,6 +81,11 @@ const char* const* TrajectoryColumns(int* count) {
 }
 
 std::string SolutionToJson(const Solution& solution, int indent) {
+  return SolutionToJson(solution, nullptr, indent);
+}
+
+std::string SolutionToJson(const Solution& solution, const Verification* verification,
+                           int indent) {
   const SolveSummary& summary = solution.summary;
   Ordered columns = Ordered::array();
   for (const Column& column : kColumns) columns.push_back(column.name);
@@ -73,6 +95,13 @@ std::string SolutionToJson(const Solution& solution, int indent) {
     for (const Column& column : kColumns) row.push_back(point.*column.field);
     rows.push_back(std::move(row));
   }
+  // The NLP's primal and dual point: what `stsopt verify` replays, and a warm start later.
+  const NlpIterate& iterate = solution.iterate;
+  const std::pair<const char*, const std::vector<double>*> nlp_vectors[] = {
+      {"x", &iterate.x},
+      {"bound_multipliers_lower", &iterate.bound_multipliers_lower},
+      {"bound_multipliers_upper", &iterate.bound_multipliers_upper},
+      {"constraint_multipliers", &iterate.constraint_multipliers}};
 
   Ordered json;
   json["status"] = ToString(summary.status);
@@ -94,15 +123,21 @@ std::string SolutionToJson(const Solution& solution, int indent) {
                           {"hessian_nonzeros", summary.hessian_nonzeros}};
   // Exactly the scenario file schema, so the solution's scenario can be fed back in.
   json["scenario"] = Ordered::parse(ScenarioToJson(solution.scenario, -1));
+  // null rather than absent when not verified (--no-verify), so a reader need not guess.
+  json["verification"] =
+      verification != nullptr ? io::VerificationJson(*verification) : Ordered(nullptr);
   const auto dump = [](const Ordered& value, int spaces) {
     return value.dump(spaces, ' ', false, Ordered::error_handler_t::replace);
   };
   if (indent < 0) {
     json["trajectory"] = {{"columns", std::move(columns)}, {"rows", std::move(rows)}};
+    Ordered nlp;
+    for (const auto& [name, values] : nlp_vectors) nlp[name] = *values;
+    json["nlp_solution"] = std::move(nlp);
     return dump(json, indent);
   }
-  // The trajectory goes last with one row per line: nlohmann would put every number on a line
-  // of its own, some 4000 lines for the paper's grid.
+  // The trajectory and the NLP point go last, a trajectory row or a whole NLP vector per line:
+  // nlohmann would put every number on a line of its own, some 10000 lines for the paper's grid.
   std::string text = dump(json, indent);
   text.erase(text.size() - 2);  // the closing "\n}"
   const std::string pad(indent, ' ');
@@ -112,7 +147,13 @@ std::string SolutionToJson(const Solution& solution, int indent) {
   for (size_t i = 0; i < rows.size(); ++i) {
     text += (i == 0 ? "\n" : ",\n") + pad2 + pad + dump(rows[i], -1);
   }
-  text += (rows.empty() ? "]\n" : "\n" + pad2 + "]\n") + pad + "}\n}";
+  text += (rows.empty() ? "]\n" : "\n" + pad2 + "]\n") + pad + "},\n";
+  text += pad + "\"nlp_solution\": {";
+  for (size_t i = 0; i < std::size(nlp_vectors); ++i) {
+    text += std::string(i == 0 ? "\n" : ",\n") + pad2 + "\"" + nlp_vectors[i].first +
+            "\": " + dump(Ordered(*nlp_vectors[i].second), -1);
+  }
+  text += "\n" + pad + "}\n}";
   return text;
 }
 
@@ -134,6 +175,11 @@ std::string TrajectoryToCsv(const Solution& solution) {
 }
 
 bool WriteSolution(const std::string& directory, const Solution& solution, std::string* error) {
+  return WriteSolution(directory, solution, nullptr, error);
+}
+
+bool WriteSolution(const std::string& directory, const Solution& solution,
+                   const Verification* verification, std::string* error) {
   const auto fail = [&](const std::string& message) {
     if (error != nullptr) *error = message;
     return false;
@@ -151,7 +197,7 @@ bool WriteSolution(const std::string& directory, const Solution& solution, std::
   return WriteFileAtomically((folder / "trajectory.csv").string(), TrajectoryToCsv(solution),
                              error) &&
          WriteFileAtomically((folder / "solution.json").string(),
-                             SolutionToJson(solution) + "\n", error);
+                             SolutionToJson(solution, verification) + "\n", error);
 }
 
 }  // namespace stsopt

@@ -1,0 +1,49 @@
+#include "verify_command.h"
+
+#include <cstdio>
+#include <filesystem>
+
+#include "cli_common.h"
+#include "stsopt/io.h"
+#include "stsopt/solve.h"
+#include "stsopt/verify.h"
+
+namespace stsopt::cli {
+
+CLI::App* AddVerifyCommand(CLI::App* app, VerifyArguments* args) {
+  CLI::App* command = app->add_subcommand(
+      "verify", "Replay the solution in DIR/solution.json (written by solve) in the time domain "
+                "and print the verification report.");
+  command->add_option("directory", args->directory, "Folder holding solution.json")->required();
+  command->add_flag("--write", args->write,
+                    "Store the verification in DIR/solution.json (replaced whole, atomically)");
+  command->add_flag("--quiet", args->quiet,
+                    "Print nothing on standard output (a solution that is not verified is still "
+                    "reported on standard error)");
+  return command;
+}
+
+int RunVerify(const VerifyArguments& args) {
+  Solution solution;
+  std::string error;
+  if (!ReadSolution(args.directory, &solution, &error)) return Fail(kExitBadInput, error);
+  const std::string path = (std::filesystem::path(args.directory) / "solution.json").string();
+
+  const Verification verification = Verify(solution);
+  if (args.write &&
+      !WriteFileAtomically(path, SolutionToJson(solution, &verification) + "\n", &error))
+    return Fail(kExitBadInput, error);
+  if (!args.quiet) {
+    const Scenario& s = solution.scenario;
+    std::printf("stsopt verify: %s: %s, alpha %.4g, N %d, degree %d, aux_degree %d, objective "
+                "%.6f\n\n%s",
+                path.c_str(), s.name.c_str(), s.alpha, s.discretization.intervals,
+                s.discretization.degree, s.discretization.aux_degree, solution.summary.objective,
+                VerificationReport(verification).c_str());
+    if (args.write) std::printf("\nwrote the verification into %s\n", path.c_str());
+  }
+  if (!verification.verified()) return NotVerified(path, verification, "");
+  return kExitSolved;
+}
+
+}  // namespace stsopt::cli

@@ -1,0 +1,283 @@
+// Reading solution.json back, for `stsopt verify` and anything else that continues from a
+// written solution. Strict like the scenario reader: an error names the field and the reason.
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "io/json_fields.h"
+#include "io/solution_json.h"
+#include "stsopt/io.h"
+#include "transcription/collocation_problem.h"
+#include "util/format.h"
+
+namespace stsopt {
+namespace {
+
+using namespace io;  // the strict field readers
+using util::Format;
+
+// The shortest text that reads back as `value` (0.3, not 0.29999999999999999).
+std::string Number(double value) { return Json(value).dump(); }
+
+bool ToStatus(const std::string& text, SolveStatus* status, std::string* error) {
+  std::string expected;
+  for (SolveStatus candidate : {SolveStatus::kConverged, SolveStatus::kInfeasible,
+                                SolveStatus::kIterationLimit, SolveStatus::kFailed,
+                                SolveStatus::kInvalidInput}) {
+    if (text == ToString(candidate)) {
+      *status = candidate;
+      return true;
+    }
+    expected += std::string(expected.empty() ? "" : ", ") + ToString(candidate);
+  }
+  return Fail(error, "status: unknown status \"" + text + "\" (expected one of: " + expected + ")");
+}
+
+bool ToNumbers(const Json& value, const std::string& path, std::vector<double>* numbers,
+               std::string* error) {
+  if (!value.is_array()) {
+    return Fail(error, path + ": expected an array of numbers, got " + value.type_name());
+  }
+  numbers->resize(value.size());
+  for (size_t i = 0; i < value.size(); ++i)
+    if (!ToNumber(value[i], Index(path, i), &(*numbers)[i], error)) return false;
+  return true;
+}
+
+bool ReadNumbers(const Json& object, const std::string& path, const char* key,
+                 std::vector<double>* numbers, std::string* error) {
+  const Json* field = nullptr;
+  return FindField(object, path, key, true, &field, error) &&
+         ToNumbers(*field, Join(path, key), numbers, error);
+}
+
+// The embedded scenario, through the scenario file reader, so it is checked exactly as a file.
+bool ReadEmbeddedScenario(const Json& root, Scenario* scenario, std::string* error) {
+  const Json* field = nullptr;
+  if (!FindField(root, "", "scenario", true, &field, error)) return false;
+  std::string scenario_error;
+  if (!ParseScenario(field->dump(), scenario, &scenario_error))
+    return Fail(error, "scenario: " + scenario_error);
+  return true;
+}
+
+bool ReadSummary(const Json& root, Solution* solution, std::string* error) {
+  SolveSummary& summary = solution->summary;
+  std::string status;
+  const Json *energy = nullptr, *timing = nullptr, *size = nullptr;
+  return ReadString(root, "", "status", &status, error) &&
+         ToStatus(status, &summary.status, error) &&
+         ReadString(root, "", "solver_status", &summary.solver_status, error) &&
+         ReadString(root, "", "message", &summary.message, error) &&
+         ReadNumber(root, "", "objective", &summary.objective, error) &&
+         ReadNumber(root, "", "final_time", &solution->final_time, error) &&
+         ReadObject(root, "energy", {"trolley", "hoist", "total"}, true, &energy, error) &&
+         ReadNumber(*energy, "energy", "trolley", &solution->energy_trolley, error) &&
+         ReadNumber(*energy, "energy", "hoist", &solution->energy_hoist, error) &&
+         ReadInteger(root, "", "iterations", &summary.iterations, error, /*required=*/true) &&
+         ReadObject(root, "timing", {"wall_s", "evaluation_s", "solver_s"}, true, &timing,
+                    error) &&
+         ReadNumber(*timing, "timing", "wall_s", &summary.wall_time, error) &&
+         ReadNumber(*timing, "timing", "evaluation_s", &summary.evaluation_time, error) &&
+         ReadNumber(*timing, "timing", "solver_s", &summary.solver_time, error) &&
+         ReadObject(root, "problem_size",
+                    {"variables", "constraints", "jacobian_nonzeros", "hessian_nonzeros"}, true,
+                    &size, error) &&
+         ReadInteger(*size, "problem_size", "variables", &summary.num_variables, error, true) &&
+         ReadInteger(*size, "problem_size", "constraints", &summary.num_constraints, error,
+                     true) &&
+         ReadInteger(*size, "problem_size", "jacobian_nonzeros", &summary.jacobian_nonzeros,
+                     error, true) &&
+         ReadInteger(*size, "problem_size", "hessian_nonzeros", &summary.hessian_nonzeros, error,
+                     true);
+}
+
+bool ReadIterate(const Json& root, NlpIterate* iterate, std::string* error) {
+  const Json* nlp = nullptr;
+  return ReadObject(root, "nlp_solution",
+                    {"x", "bound_multipliers_lower", "bound_multipliers_upper",
+                     "constraint_multipliers"},
+                    true, &nlp, error) &&
+         ReadNumbers(*nlp, "nlp_solution", "x", &iterate->x, error) &&
+         ReadNumbers(*nlp, "nlp_solution", "bound_multipliers_lower",
+                     &iterate->bound_multipliers_lower, error) &&
+         ReadNumbers(*nlp, "nlp_solution", "bound_multipliers_upper",
+                     &iterate->bound_multipliers_upper, error) &&
+         ReadNumbers(*nlp, "nlp_solution", "constraint_multipliers",
+                     &iterate->constraint_multipliers, error);
+}
+
+// The trajectory as numbers, its columns checked against ours.
+bool ReadTrajectoryRows(const Json& root, std::vector<std::vector<double>>* rows,
+                        std::string* error) {
+  const Json* trajectory = nullptr;
+  if (!ReadObject(root, "trajectory", {"columns", "rows"}, true, &trajectory, error)) return false;
+  const Json* columns = nullptr;
+  const Json* array = nullptr;
+  if (!FindField(*trajectory, "trajectory", "columns", true, &columns, error) ||
+      !FindField(*trajectory, "trajectory", "rows", true, &array, error))
+    return false;
+  int count = 0;
+  const char* const* names = TrajectoryColumns(&count);
+  Json expected = Json::array();
+  for (int i = 0; i < count; ++i) expected.push_back(names[i]);
+  if (*columns != expected) {
+    return Fail(error, "trajectory.columns: expected " + expected.dump() + ", got " +
+                           columns->dump());
+  }
+  if (!array->is_array()) {
+    return Fail(error, std::string("trajectory.rows: expected an array, got ") +
+                           array->type_name());
+  }
+  rows->resize(array->size());
+  for (size_t i = 0; i < array->size(); ++i) {
+    const std::string path = Index("trajectory.rows", i);
+    if (!ToNumbers((*array)[i], path, &(*rows)[i], error)) return false;
+    if ((*rows)[i].size() != static_cast<size_t>(count)) {
+      return Fail(error, Format("%s: expected %d numbers, one per column, got %zu", path.c_str(),
+                                count, (*rows)[i].size()));
+    }
+  }
+  return true;
+}
+
+// Recomputed from the same doubles by the same code the values agree exactly; the tolerance
+// only forgives a different compiler's rounding.
+bool Agrees(double stored, double recomputed) {
+  return std::fabs(stored - recomputed) <= 1e-12 * std::max(1.0, std::fabs(recomputed));
+}
+
+// The multipliers may be empty: a solver that gives none still gives a replayable x.
+bool CheckSize(const std::vector<double>& values, const char* field, size_t expected,
+               const char* what, bool may_be_empty, const Discretization& discretization,
+               std::string* error) {
+  if (values.size() == expected || (may_be_empty && values.empty())) return true;
+  return Fail(error, Format("nlp_solution.%s: holds %zu numbers, the scenario's transcription "
+                            "(N %d, degree %d, aux_degree %d) has %zu %s",
+                            field, values.size(), discretization.intervals, discretization.degree,
+                            discretization.aux_degree,
+                            expected, what));
+}
+
+// The NLP point must be one of the scenario's transcription, and everything derived from it
+// (final time, energies, trajectory) must be what it gives: a stored solution is replayed from
+// x, so a file whose summary says something else would report on a solution it does not hold.
+// Sets the trajectory from x, which also gives the fields the file does not hold (interval).
+bool CheckAgainstTranscription(const std::vector<std::vector<double>>& rows, Solution* read,
+                               std::string* error) {
+  const Solution& solution = *read;
+  const transcription::CollocationProblem problem(solution.scenario);
+  const size_t n = problem.num_variables(), m = problem.num_constraints();
+  const NlpIterate& iterate = solution.iterate;
+  const SolveSummary& summary = solution.summary;
+  const Discretization& discretization = solution.scenario.discretization;
+  if (!CheckSize(iterate.x, "x", n, "variables", false, discretization, error) ||
+      !CheckSize(iterate.bound_multipliers_lower, "bound_multipliers_lower", n, "variables", true,
+                 discretization, error) ||
+      !CheckSize(iterate.bound_multipliers_upper, "bound_multipliers_upper", n, "variables", true,
+                 discretization, error) ||
+      !CheckSize(iterate.constraint_multipliers, "constraint_multipliers", m, "constraints", true,
+                 discretization, error))
+    return false;
+  if (static_cast<size_t>(summary.num_variables) != n ||
+      static_cast<size_t>(summary.num_constraints) != m) {
+    return Fail(error, Format("problem_size: %d variables and %d constraints, the scenario's "
+                              "transcription has %zu and %zu", summary.num_variables,
+                              summary.num_constraints, n, m));
+  }
+  const double* x = iterate.x.data();
+  const auto differs = [&](const std::string& field, double stored, double recomputed) {
+    return Fail(error, field + ": " + Number(stored) + ", but nlp_solution.x gives " +
+                           Number(recomputed));
+  };
+  const double final_time = problem.FinalTime(x);
+  if (!Agrees(solution.final_time, final_time))
+    return differs("final_time", solution.final_time, final_time);
+  const double trolley = problem.FinalEnergy(x, model::kTrolleyDrive);
+  if (!Agrees(solution.energy_trolley, trolley))
+    return differs("energy.trolley", solution.energy_trolley, trolley);
+  const double hoist = problem.FinalEnergy(x, model::kHoistDrive);
+  if (!Agrees(solution.energy_hoist, hoist))
+    return differs("energy.hoist", solution.energy_hoist, hoist);
+
+  std::vector<TrajectoryPoint> trajectory = problem.Trajectory(x);
+  if (rows.size() != trajectory.size()) {
+    return Fail(error, Format("trajectory.rows: %zu rows, but nlp_solution.x gives %zu",
+                              rows.size(), trajectory.size()));
+  }
+  int count = 0;
+  const char* const* names = TrajectoryColumns(&count);
+  for (size_t i = 0; i < rows.size(); ++i) {
+    const std::vector<double> expected = io::TrajectoryRow(trajectory[i]);
+    for (int c = 0; c < count; ++c) {
+      if (!Agrees(rows[i][c], expected[c])) {
+        return differs(Format("trajectory.rows[%zu][%d] (%s)", i, c, names[c]), rows[i][c],
+                       expected[c]);
+      }
+    }
+  }
+  read->trajectory = std::move(trajectory);
+  return true;
+}
+
+bool ReadSolutionDocument(const Json& root, Solution* solution, std::string* error) {
+  if (!CheckObject(root, "",
+                   {"status", "solver_status", "message", "alpha", "objective", "final_time",
+                    "energy", "iterations", "timing", "problem_size", "scenario", "verification",
+                    "trajectory", "nlp_solution"},
+                   error) ||
+      !ReadEmbeddedScenario(root, &solution->scenario, error) ||
+      !ReadSummary(root, solution, error)) {
+    return false;
+  }
+  // Written twice (for people, and as part of the scenario); they must not contradict.
+  double alpha = 0.0;
+  if (!ReadNumber(root, "", "alpha", &alpha, error)) return false;
+  if (alpha != solution->scenario.alpha) {
+    return Fail(error, "alpha: " + Number(alpha) + " differs from scenario.alpha (" +
+                           Number(solution->scenario.alpha) + ")");
+  }
+  double total = 0.0;
+  if (!ReadNumber(*root.find("energy"), "energy", "total", &total, error)) return false;
+  if (!Agrees(total, solution->energy_total())) {
+    return Fail(error, "energy.total: " + Number(total) + " is not trolley + hoist (" +
+                           Number(solution->energy_total()) + ")");
+  }
+  // Derived from the solution, and recomputed by Verify: any form is accepted, none is read.
+  const Json* verification = nullptr;
+  if (!FindField(root, "", "verification", false, &verification, error)) return false;
+  if (verification != nullptr && !verification->is_object() && !verification->is_null()) {
+    return Fail(error, std::string("verification: expected an object or null, got ") +
+                           verification->type_name());
+  }
+  std::vector<std::vector<double>> rows;
+  return ReadIterate(root, &solution->iterate, error) &&
+         ReadTrajectoryRows(root, &rows, error) &&
+         CheckAgainstTranscription(rows, solution, error);
+}
+
+}  // namespace
+
+bool ParseSolution(const std::string& json_text, Solution* solution, std::string* error) {
+  Json document;
+  if (!ParseDocument(json_text, &document, error)) return false;
+  Solution parsed;
+  if (!ReadSolutionDocument(document, &parsed, error)) return false;
+  *solution = std::move(parsed);
+  return true;
+}
+
+bool ReadSolution(const std::string& directory, Solution* solution, std::string* error) {
+  const std::string path =
+      (std::filesystem::path(directory.empty() ? "." : directory) / "solution.json").string();
+  std::string text;
+  if (!ReadTextFile(path, "solution file", &text, error)) return false;
+  std::string parse_error;
+  if (!ParseSolution(text, solution, &parse_error)) return Fail(error, path + ": " + parse_error);
+  return true;
+}
+
+}  // namespace stsopt

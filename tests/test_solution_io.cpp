@@ -1,0 +1,240 @@
+// Reading solution.json back (ReadSolution, ParseSolution): the round trip keeps every number,
+// and every bad file is refused with the field named.
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "stsopt/io.h"
+#include "stsopt/scenario.h"
+#include "stsopt/solve.h"
+#include "stsopt/verify.h"
+
+namespace stsopt {
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+
+// The paper at N = 10 (a tenth of a second), solved once for every test here.
+const Solution& PaperSolution() {
+  static const Solution solution = [] {
+    Scenario scenario = PaperScenario();
+    scenario.discretization.intervals = 10;
+    return Solve(scenario, SolveOptions{});
+  }();
+  return solution;
+}
+
+const Verification& PaperVerification() {
+  static const Verification verification = Verify(PaperSolution());
+  return verification;
+}
+
+std::string ReadFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+class SolutionFile : public testing::Test {
+ protected:
+  void SetUp() override {
+    ASSERT_TRUE(PaperSolution().summary.converged()) << PaperSolution().summary.FullReport();
+    std::random_device entropy;
+    directory_ = fs::temp_directory_path() / ("stsopt_test_solution_" + std::to_string(getpid()) +
+                                              "_" + std::to_string(entropy()));
+    ASSERT_TRUE(fs::create_directories(directory_));
+  }
+  void TearDown() override {
+    std::error_code ignored;
+    fs::remove_all(directory_, ignored);
+  }
+  fs::path directory_;
+};
+
+TEST_F(SolutionFile, RoundTripKeepsEveryNumber) {
+  const Solution& solved = PaperSolution();
+  std::string error;
+  ASSERT_TRUE(WriteSolution(directory_.string(), solved, &PaperVerification(), &error)) << error;
+  Solution read;
+  ASSERT_TRUE(ReadSolution(directory_.string(), &read, &error)) << error;
+
+  // Bit for bit: the NLP point is what the replay and a warm start continue from.
+  EXPECT_EQ(read.iterate.x, solved.iterate.x);
+  EXPECT_EQ(read.iterate.bound_multipliers_lower, solved.iterate.bound_multipliers_lower);
+  EXPECT_EQ(read.iterate.bound_multipliers_upper, solved.iterate.bound_multipliers_upper);
+  EXPECT_EQ(read.iterate.constraint_multipliers, solved.iterate.constraint_multipliers);
+  EXPECT_FALSE(read.iterate.constraint_multipliers.empty());
+  EXPECT_EQ(ScenarioToJson(read.scenario), ScenarioToJson(solved.scenario));
+  EXPECT_EQ(read.scenario.discretization.intervals, 10);
+  EXPECT_EQ(read.scenario.stacks.size(), solved.scenario.stacks.size());
+
+  const SolveSummary &a = read.summary, &b = solved.summary;
+  EXPECT_EQ(a.status, b.status);
+  EXPECT_EQ(a.solver_status, b.solver_status);
+  EXPECT_EQ(a.message, b.message);
+  EXPECT_EQ(a.iterations, b.iterations);
+  EXPECT_EQ(a.objective, b.objective);
+  EXPECT_EQ(a.wall_time, b.wall_time);
+  EXPECT_EQ(a.evaluation_time, b.evaluation_time);
+  EXPECT_EQ(a.solver_time, b.solver_time);
+  EXPECT_EQ(a.num_variables, b.num_variables);
+  EXPECT_EQ(a.num_constraints, b.num_constraints);
+  EXPECT_EQ(a.jacobian_nonzeros, b.jacobian_nonzeros);
+  EXPECT_EQ(a.hessian_nonzeros, b.hessian_nonzeros);
+  EXPECT_EQ(read.final_time, solved.final_time);
+  EXPECT_EQ(read.energy_trolley, solved.energy_trolley);
+  EXPECT_EQ(read.energy_hoist, solved.energy_hoist);
+
+  ASSERT_EQ(read.trajectory.size(), solved.trajectory.size());
+  EXPECT_EQ(TrajectoryToCsv(read), TrajectoryToCsv(solved));  // every column, 17 digits
+  for (size_t i = 0; i < read.trajectory.size(); ++i) {       // and what only x tells
+    EXPECT_EQ(read.trajectory[i].interval, solved.trajectory[i].interval) << "row " << i;
+    EXPECT_EQ(read.trajectory[i].is_interval_end, solved.trajectory[i].is_interval_end)
+        << "row " << i;
+  }
+
+  // Written again, with a verification of its own, it is the same file to the byte: the
+  // replay of the read solution gives the same numbers as that of the solved one.
+  const std::string file = ReadFile(directory_ / "solution.json");
+  const Verification again = Verify(read);
+  EXPECT_EQ(SolutionToJson(read, &again) + "\n", file);
+  EXPECT_FALSE(again.verified());  // the paper at N = 10 hits the stack; a real report, then
+}
+
+TEST_F(SolutionFile, MissingFileNamesThePath) {
+  Solution read;
+  std::string error;
+  EXPECT_FALSE(ReadSolution((directory_ / "nowhere").string(), &read, &error));
+  EXPECT_NE(error.find((directory_ / "nowhere" / "solution.json").string()), std::string::npos)
+      << error;
+  EXPECT_NE(error.find("No such file"), std::string::npos) << error;
+
+  fs::create_directory(directory_ / "solution.json");  // there, but a folder
+  EXPECT_FALSE(ReadSolution(directory_.string(), &read, &error));
+  EXPECT_NE(error.find("solution.json"), std::string::npos) << error;
+}
+
+TEST_F(SolutionFile, ParseErrorsStartWithThePath) {
+  std::ofstream(directory_ / "solution.json") << "{\"status\": ";
+  Solution read;
+  std::string error;
+  EXPECT_FALSE(ReadSolution(directory_.string(), &read, &error));
+  EXPECT_EQ(error.rfind((directory_ / "solution.json").string() + ": invalid JSON", 0), 0u)
+      << error;
+}
+
+// A good solution.json, changed in one way.
+struct BadSolution {
+  const char* label;
+  std::function<void(Json&)> change;
+  std::vector<std::string> mentions;  // what the error must name
+};
+
+void PrintTo(const BadSolution& bad, std::ostream* out) { *out << bad.label; }
+
+class ParseBadSolution : public testing::TestWithParam<BadSolution> {};
+
+TEST_P(ParseBadSolution, NamesTheFieldAndLeavesTheSolutionAlone) {
+  ASSERT_TRUE(PaperSolution().summary.converged());
+  Json document = Json::parse(SolutionToJson(PaperSolution()));
+  GetParam().change(document);
+  Solution read;
+  read.scenario.name = "untouched";
+  std::string error;
+  EXPECT_FALSE(ParseSolution(document.dump(), &read, &error));
+  for (const std::string& mention : GetParam().mentions)
+    EXPECT_NE(error.find(mention), std::string::npos) << "'" << mention << "' not in: " << error;
+  EXPECT_EQ(read.scenario.name, "untouched");
+  EXPECT_TRUE(read.iterate.empty());
+}
+
+Json& X(Json& d) { return d.at("nlp_solution").at("x"); }
+
+const BadSolution kBadSolutions[] = {
+    {"MissingStatus", [](Json& d) { d.erase("status"); }, {"status: missing"}},
+    {"UnknownStatus", [](Json& d) { d["status"] = "great"; }, {"status", "great", "converged"}},
+    {"MissingNlpSolution", [](Json& d) { d.erase("nlp_solution"); }, {"nlp_solution: missing"}},
+    {"MissingX", [](Json& d) { d.at("nlp_solution").erase("x"); }, {"nlp_solution.x: missing"}},
+    {"ShortX", [](Json& d) { X(d).erase(X(d).size() - 1); }, {"nlp_solution.x", "variables"}},
+    {"LongX", [](Json& d) { X(d).push_back(0.0); }, {"nlp_solution.x", "variables"}},
+    {"XNotNumbers", [](Json& d) { X(d) = "many"; }, {"nlp_solution.x", "array"}},
+    {"XElementNull", [](Json& d) { X(d)[7] = nullptr; }, {"nlp_solution.x[7]", "number"}},
+    {"ShortConstraintMultipliers",
+     [](Json& d) { d.at("nlp_solution").at("constraint_multipliers").erase(0); },
+     {"nlp_solution.constraint_multipliers", "constraints"}},
+    {"MissingScenarioField",
+     [](Json& d) { d.at("scenario").erase("limits"); },
+     {"scenario: limits: missing"}},
+    {"ScenarioNoLongerValid",
+     [](Json& d) { d.at("scenario").at("limits")["sway_angle"] = -0.1; },
+     {"scenario: limits.sway_angle"}},
+    // The scenario of another grid does not hold this x.
+    {"ScenarioOfAnotherGrid",
+     [](Json& d) { d.at("scenario").at("discretization")["intervals"] = 11; },
+     {"nlp_solution.x", "N 11"}},
+    {"AlphaContradictsTheScenario", [](Json& d) { d["alpha"] = 0.3; }, {"alpha", "0.3"}},
+    {"FinalTimeNotTheSolutions", [](Json& d) { d["final_time"] = 3.0; }, {"final_time"}},
+    {"EnergyNotTheSolutions",
+     [](Json& d) {
+       Json& energy = d.at("energy");
+       energy["hoist"] = 0.0;
+       energy["total"] = energy.at("trolley");  // still its own sum
+     },
+     {"energy.hoist", "nlp_solution.x"}},
+    {"TrajectoryNotTheSolutions",
+     [](Json& d) { d.at("trajectory").at("rows")[3][3] = 0.5; },
+     {"trajectory.rows[3][3] (y_p)"}},
+    {"TrajectoryRowMissing",
+     [](Json& d) { d.at("trajectory").at("rows").erase(0); },
+     {"trajectory.rows"}},
+    {"MissingIterations", [](Json& d) { d.erase("iterations"); }, {"iterations: missing"}},
+    {"UnknownField", [](Json& d) { d["colour"] = "blue"; }, {"colour", "unknown"}},
+    {"VerificationNotAnObject", [](Json& d) { d["verification"] = 1; }, {"verification"}},
+};
+
+INSTANTIATE_TEST_SUITE_P(SolutionJson, ParseBadSolution, testing::ValuesIn(kBadSolutions),
+                         [](const testing::TestParamInfo<BadSolution>& info) {
+                           return std::string(info.param.label);
+                         });
+
+TEST(ParseSolution, MalformedJsonNamesLineAndColumn) {
+  Solution read;
+  std::string error;
+  EXPECT_FALSE(ParseSolution("{\n  \"status\": converged\n}", &read, &error));
+  EXPECT_NE(error.find("line 2"), std::string::npos) << error;
+  EXPECT_NE(error.find("column 13"), std::string::npos) << error;
+  EXPECT_FALSE(ParseSolution("", &read, &error));
+  EXPECT_NE(error.find("invalid JSON"), std::string::npos) << error;
+}
+
+TEST(ParseSolution, TakesAFileWithoutVerificationOrMultipliers) {
+  // --no-verify writes "verification": null; a solver without multipliers would write [].
+  ASSERT_TRUE(PaperSolution().summary.converged());
+  Solution solved = PaperSolution();
+  solved.iterate.bound_multipliers_lower.clear();
+  solved.iterate.bound_multipliers_upper.clear();
+  solved.iterate.constraint_multipliers.clear();
+  Json document = Json::parse(SolutionToJson(solved));
+  ASSERT_TRUE(document.at("verification").is_null());
+  Solution read;
+  std::string error;
+  ASSERT_TRUE(ParseSolution(document.dump(), &read, &error)) << error;
+  EXPECT_EQ(read.iterate.x, solved.iterate.x);
+  EXPECT_TRUE(read.iterate.constraint_multipliers.empty());
+  document.erase("verification");
+  EXPECT_TRUE(ParseSolution(document.dump(), &read, &error)) << error;
+}
+
+}  // namespace
+}  // namespace stsopt
