@@ -15,7 +15,7 @@ int main(int argc, char** argv) {
       "Minimises alpha * time + (1 - alpha) * energy with energy regeneration, by direct\n"
       "Legendre collocation in the payload position x_p and IPOPT, and verifies every solution\n"
       "by replaying its inputs through the time-domain model.\n\n" +
-      std::string(kExitCodesHelp)};
+      std::string(kExitCodesHelp) + "\n"};
   // At most one command; none is reported below. require_subcommand(1) would be checked before
   // unknown arguments and answer "stsopt --bogus" with "A subcommand is required".
   app.require_subcommand(0, 1);

@@ -96,8 +96,8 @@ int RunSolve(const SolveArguments& args) {
   // says "verified": false with the reason.
   if (written && !written->verified()) {
     return NotVerified("the solution", *written,
-                       "it converged and is written to " + out +
-                           "/ all the same, marked \"verified\": false (exit code 4)");
+                       "it converged, so it is written all the same (" + SolutionJsonPath(out) +
+                           " says \"verified\": false)");
   }
   return kExitSolved;
 }

@@ -1,7 +1,6 @@
 #include "verify_command.h"
 
 #include <cstdio>
-#include <filesystem>
 
 #include "cli_common.h"
 #include "stsopt/io.h"
@@ -13,7 +12,8 @@ namespace stsopt::cli {
 CLI::App* AddVerifyCommand(CLI::App* app, VerifyArguments* args) {
   CLI::App* command = app->add_subcommand(
       "verify", "Replay the solution in DIR/solution.json (written by solve) in the time domain "
-                "and print the verification report.");
+                "and print the verification report. Exits 0 when verified, 4 when not, 2 when "
+                "the file cannot be read.");
   command->add_option("directory", args->directory, "Folder holding solution.json")->required();
   command->add_flag("--write", args->write,
                     "Store the verification in DIR/solution.json (replaced whole, atomically)");
@@ -27,11 +27,11 @@ int RunVerify(const VerifyArguments& args) {
   Solution solution;
   std::string error;
   if (!ReadSolution(args.directory, &solution, &error)) return Fail(kExitBadInput, error);
-  const std::string path = (std::filesystem::path(args.directory) / "solution.json").string();
+  const std::string path = SolutionJsonPath(args.directory);
 
   const Verification verification = Verify(solution);
-  if (args.write &&
-      !WriteFileAtomically(path, SolutionToJson(solution, &verification) + "\n", &error))
+  // The folder's trajectory.csv holds the same trajectory, so solution.json alone is replaced.
+  if (args.write && !WriteSolutionJson(args.directory, solution, &verification, &error))
     return Fail(kExitBadInput, error);
   if (!args.quiet) {
     const Scenario& s = solution.scenario;

@@ -37,6 +37,13 @@ bool WriteSolution(const std::string& directory, const Solution& solution,
                    const Verification* verification, std::string* error);
 bool WriteSolution(const std::string& directory, const Solution& solution, std::string* error);
 
+// Replaces DIR/solution.json alone, atomically (e.g. with a new verification); DIR must exist.
+bool WriteSolutionJson(const std::string& directory, const Solution& solution,
+                       const Verification* verification, std::string* error);
+
+// DIR/solution.json, as the functions here spell it.
+std::string SolutionJsonPath(const std::string& directory);
+
 // Reads a solution.json written by SolutionToJson back: the scenario (through ParseScenario,
 // so it must still validate), the summary, final time, energies and the NLP point, whose sizes
 // must fit the scenario's transcription. The trajectory is rebuilt from nlp_solution.x and

@@ -196,8 +196,17 @@ bool WriteSolution(const std::string& directory, const Solution& solution,
   // The CSV first: a complete solution.json then means both files are from this solve.
   return WriteFileAtomically((folder / "trajectory.csv").string(), TrajectoryToCsv(solution),
                              error) &&
-         WriteFileAtomically((folder / "solution.json").string(),
+         WriteSolutionJson(directory, solution, verification, error);
+}
+
+bool WriteSolutionJson(const std::string& directory, const Solution& solution,
+                       const Verification* verification, std::string* error) {
+  return WriteFileAtomically(SolutionJsonPath(directory),
                              SolutionToJson(solution, verification) + "\n", error);
+}
+
+std::string SolutionJsonPath(const std::string& directory) {
+  return (std::filesystem::path(directory.empty() ? "." : directory) / "solution.json").string();
 }
 
 }  // namespace stsopt

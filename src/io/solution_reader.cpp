@@ -2,7 +2,6 @@
 // written solution. Strict like the scenario reader: an error names the field and the reason.
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <string>
 #include <utility>
 #include <vector>
@@ -246,7 +245,7 @@ bool ReadSolutionDocument(const Json& root, Solution* solution, std::string* err
     return Fail(error, "energy.total: " + Number(total) + " is not trolley + hoist (" +
                            Number(solution->energy_total()) + ")");
   }
-  // Derived from the solution, and recomputed by Verify: any form is accepted, none is read.
+  // Derived from the solution and recomputed by Verify, so not read: an object or null will do.
   const Json* verification = nullptr;
   if (!FindField(root, "", "verification", false, &verification, error)) return false;
   if (verification != nullptr && !verification->is_object() && !verification->is_null()) {
@@ -271,8 +270,7 @@ bool ParseSolution(const std::string& json_text, Solution* solution, std::string
 }
 
 bool ReadSolution(const std::string& directory, Solution* solution, std::string* error) {
-  const std::string path =
-      (std::filesystem::path(directory.empty() ? "." : directory) / "solution.json").string();
+  const std::string path = SolutionJsonPath(directory);
   std::string text;
   if (!ReadTextFile(path, "solution file", &text, error)) return false;
   std::string parse_error;
