@@ -33,6 +33,9 @@ add_library(stsopt
   src/io/scenario_json.cpp
   src/io/solution_json.cpp
   src/io/atomic_file.cpp
+  src/io/json_fields.cpp
+  src/io/solution_reader.cpp
+  src/io/verification_json.cpp
   src/util/format.cpp
   src/verify/time_replay.cpp
   src/pareto/continuation_chains.cpp
@@ -59,6 +62,7 @@ add_executable(stsopt_cli
   app/pareto_command.cpp
   app/alpha_list.cpp
   app/progress_bar.cpp
+  app/verify_command.cpp
 )
 set_target_properties(stsopt_cli PROPERTIES OUTPUT_NAME stsopt)
 target_link_libraries(stsopt_cli PRIVATE stsopt CLI11::CLI11)

@@ -13,8 +13,15 @@ build: deps
 	@cmake --build $(BUILD_DIR) -j $(JOBS)
 
 # The paper's whole study: the alpha sweep, the trade-offs and the figures.
+# Exit 4 is the honest outcome on the paper's own grid (N = 100, uniform): the highlighted
+# solutions converge but their time-domain replay dips into a stack (README, Verification).
+# The demo notes it and succeeds; any other failure still fails the make.
 demo: build
-	$(STSOPT) pareto paper --out results/paper
+	@echo "$(STSOPT) pareto paper --out results/paper"
+	@$(STSOPT) pareto paper --out results/paper; code=$$?; \
+	if [ $$code -eq 4 ]; then \
+	  echo "make demo: exit 4 is expected: the paper's discretization converges but is NOT verified (its replay hits a stack; README, Verification)"; \
+	elif [ $$code -ne 0 ]; then exit $$code; fi
 	@echo "figures: results/paper/*.png (and .svg); trade-offs: results/paper/tradeoff.md"
 
 # The figures the README shows, regenerated from a fresh sweep.

@@ -62,6 +62,8 @@ CLI::App* AddParetoCommand(CLI::App* app, ParetoArguments* args) {
                       "(default 25; fixed by the alphas, so --jobs never changes the front)");
   command->add_flag("--cold", args->cold,
                     "Start every alpha from the built-in guess instead of its neighbour");
+  command->add_flag("--no-verify", args->no_verify,
+                    "Do not replay the highlighted solutions in the time domain");
   command->add_flag("--no-figures", args->no_figures, "Write the data only, no gnuplot");
   command->add_flag("--quiet", args->quiet, "No progress and no summary on success");
   return command;
@@ -83,6 +85,7 @@ int RunPareto(const ParetoArguments& args) {
   options.jobs = args.jobs ? *args.jobs : CoreCount();
   options.chain_length = args.chain_length;
   options.continuation = !args.cold;
+  options.verify = !args.no_verify;
   if (!options.IsValid(&error)) return Fail(kExitBadInput, "--" + error);
 
   FigureOptions figures;
@@ -121,6 +124,14 @@ int RunPareto(const ParetoArguments& args) {
     return Fail(kExitNotConverged,
                 std::to_string(failed) + " of " + std::to_string(front.points.size()) +
                     " alphas did not converge (see pareto.csv)");
+  }
+  for (size_t i = 0; i < front.highlighted.size(); ++i) {
+    const Verification* v = front.verification_of(i);
+    if (v != nullptr && !v->verified()) {
+      return NotVerified("the solution at alpha " + AlphaLabel(front.highlighted[i].scenario.alpha),
+                         *v, "every result is written all the same (its solution.json says "
+                             "\"verified\": false)");
+    }
   }
   return kExitSolved;
 }

@@ -20,6 +20,7 @@ struct ParetoArguments {
   int chain_length = 25;
   bool cold = false;
   bool no_figures = false;
+  bool no_verify = false;
   bool quiet = false;
 };
 

@@ -23,10 +23,12 @@ const std::vector<std::string> kFigures = {"pareto",     "trajectories", "inputs
                                            "energy",     "hoist_sway",   "time_profiles"};
 
 // A short sweep: nine alphas on a coarse grid in three chains.
-std::vector<std::string> ShortSweep(const std::string& out, int jobs) {
-  return {"pareto",  "paper", "--alphas",       "0.1:0.1:0.9", "--highlight", "0.1,0.5,0.9",
-          "--intervals", "40", "--chain-length", "3",          "--jobs",      std::to_string(jobs),
-          "--out",   out};
+std::vector<std::string> ShortSweep(const std::string& out, int jobs, bool verify = false) {
+  std::vector<std::string> args = {
+      "pareto", "paper", "--alphas", "0.1:0.1:0.9", "--highlight", "0.1,0.5,0.9", "--intervals",
+      "40", "--chain-length", "3", "--jobs", std::to_string(jobs), "--out", out};
+  if (!verify) args.push_back("--no-verify");
+  return args;
 }
 
 // pareto.csv as rows of named fields.
@@ -48,8 +50,11 @@ std::vector<std::map<std::string, std::string>> ReadCsv(const fs::path& path) {
 class ParetoCli : public CliTest {};
 
 TEST_F(ParetoCli, ShortSweepWritesFrontTradeoffsSolutionsAndFigures) {
-  const Result result = Run(ShortSweep(Out(), 2));
-  ASSERT_EQ(result.exit_code, 0) << result.err;
+  // Verified as `solve` is: on this coarse grid the replays dip into the stack before x = 0.9
+  // (16-32 mm), so the sweep writes everything and exits 4.
+  const Result result = Run(ShortSweep(Out(), 2, /*verify=*/true));
+  ASSERT_EQ(result.exit_code, 4) << result.err;
+  EXPECT_NE(result.err.find("NOT verified"), std::string::npos) << result.err;
   const fs::path out = Out();
 
   // pareto.csv: the documented header, one converged row per alpha, ascending.
@@ -102,6 +107,11 @@ TEST_F(ParetoCli, ShortSweepWritesFrontTradeoffsSolutionsAndFigures) {
     EXPECT_DOUBLE_EQ(solution["final_time"].get<double>(), h["final_time"].get<double>());
     EXPECT_DOUBLE_EQ(solution["energy"]["total"].get<double>(), h["energy_end"].get<double>());
     EXPECT_TRUE(fs::exists(out / dir / "trajectory.csv"));
+    // The verdict is the solution file's own, and pareto.json repeats it.
+    ASSERT_TRUE(solution["verification"].is_object()) << dir;
+    EXPECT_EQ(h["verified"].get<bool>(), solution["verification"]["verified"].get<bool>());
+    EXPECT_EQ(h["verified"].get<bool>(),
+              solution["verification"]["replay_clearance"]["min"].get<double>() >= 0) << dir;
     char row[64];
     std::snprintf(row, sizeof(row), "| %s | %.4f | %.4f |", dir.substr(6).c_str(),
                   h["final_time"].get<double>(), h["energy_end"].get<double>());
@@ -144,7 +154,8 @@ TEST_F(ParetoCli, TwoJobsWriteTheSameFrontAsOne) {
 
 TEST_F(ParetoCli, PlainProgressLinesWhenNotATerminal) {
   const Result result = Run({"pareto", "paper", "--alphas", "0.4,0.5", "--highlight", "0.5",
-                             "--intervals", "20", "--jobs", "1", "--no-figures", "--out", Out()});
+                             "--intervals", "20", "--jobs", "1", "--no-figures", "--no-verify",
+                             "--out", Out()});
   ASSERT_EQ(result.exit_code, 0) << result.err;
   EXPECT_NE(result.err.find("1/2 alpha 0.40 converged, cold"), std::string::npos) << result.err;
   EXPECT_NE(result.err.find("2/2 alpha 0.50 converged, warm"), std::string::npos) << result.err;
@@ -152,7 +163,8 @@ TEST_F(ParetoCli, PlainProgressLinesWhenNotATerminal) {
   EXPECT_FALSE(fs::exists(work_ / "out" / "pareto.png"));
 
   const Result quiet = Run({"pareto", "paper", "--alphas", "0.5", "--highlight", "0.5",
-                            "--intervals", "20", "--no-figures", "--quiet", "--out", Out()});
+                            "--intervals", "20", "--no-figures", "--no-verify", "--quiet",
+                            "--out", Out()});
   EXPECT_EQ(quiet.exit_code, 0) << quiet.err;
   EXPECT_EQ(quiet.err, "");
   EXPECT_EQ(quiet.out, "");

@@ -7,6 +7,7 @@
 
 #include "stsopt/scenario.h"
 #include "stsopt/solve.h"
+#include "stsopt/verify.h"
 
 namespace stsopt {
 
@@ -69,6 +70,8 @@ struct ParetoOptions {
   // never on `jobs`, so that every job count gives the same front.
   int chain_length = 25;
   SolveOptions solve;
+  // Replay the highlighted solutions in the time domain (Verify), as `stsopt solve` does.
+  bool verify = true;
   // Called in the calling process after each alpha, with the number done so far.
   std::function<void(const ParetoPoint& point, int done, int total)> progress;
 
@@ -79,6 +82,8 @@ struct ParetoFront {
   Scenario scenario;                  // alpha aside, as solved
   std::vector<ParetoPoint> points;    // ascending alpha
   std::vector<Solution> highlighted;  // in the order of ParetoOptions::highlight
+  // Verify() of each converged highlighted solution, same order; empty when not verified.
+  std::vector<Verification> verifications;
   std::vector<Tradeoff> tradeoffs;    // every pair of converged highlighted solutions
   int jobs = 1;
   int chains = 0;
@@ -88,6 +93,8 @@ struct ParetoFront {
   // The converged point with the smallest / largest alpha; nullptr when none converged.
   const ParetoPoint* slowest() const;
   const ParetoPoint* fastest() const;
+  // The highlighted solution's verification, nullptr when it was not verified.
+  const Verification* verification_of(size_t highlighted_index) const;
   std::string Report() const;  // a few lines for people
 };
 

@@ -50,7 +50,8 @@ std::string ParetoToJson(const ParetoFront& front, int indent) {
   }
   json["points"] = std::move(points);
   pareto::Json highlighted = pareto::Json::array();
-  for (const Solution& s : front.highlighted) {
+  for (size_t i = 0; i < front.highlighted.size(); ++i) {
+    const Solution& s = front.highlighted[i];
     pareto::Json entry{{"alpha", s.scenario.alpha}, {"status", ToString(s.summary.status)}};
     if (s.summary.converged()) {
       entry["final_time"] = s.final_time;
@@ -58,6 +59,11 @@ std::string ParetoToJson(const ParetoFront& front, int indent) {
       entry["energy_trolley"] = s.energy_trolley;
       entry["energy_hoist"] = s.energy_hoist;
       entry["directory"] = AlphaDirectoryName(s.scenario.alpha);
+      const Verification* v = front.verification_of(i);
+      if (v != nullptr) {
+        entry["verified"] = v->verified();
+        if (!v->verified()) entry["verification_reason"] = v->reason;
+      }
     }
     highlighted.push_back(std::move(entry));
   }
@@ -116,9 +122,11 @@ bool WriteParetoResults(const std::string& directory, const ParetoFront& front,
       *error = "cannot create directory \"" + folder.string() + "\": " + code.message();
     return false;
   }
-  for (const Solution& s : front.highlighted) {
+  for (size_t i = 0; i < front.highlighted.size(); ++i) {
+    const Solution& s = front.highlighted[i];
     if (!s.summary.converged()) continue;
-    if (!WriteSolution((folder / AlphaDirectoryName(s.scenario.alpha)).string(), s, error))
+    if (!WriteSolution((folder / AlphaDirectoryName(s.scenario.alpha)).string(), s,
+                       front.verification_of(i), error))
       return false;
   }
   // pareto.json last: when it is there, everything it points to is complete.

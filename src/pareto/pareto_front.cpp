@@ -107,6 +107,12 @@ const ParetoPoint* ParetoFront::fastest() const {
   return nullptr;
 }
 
+const Verification* ParetoFront::verification_of(size_t i) const {
+  if (i >= verifications.size() || i >= highlighted.size()) return nullptr;
+  if (!highlighted[i].summary.converged()) return nullptr;
+  return &verifications[i];
+}
+
 std::string ParetoFront::Report() const {
   int iterations = 0, warm = 0, retried = 0, dominated = 0;
   for (const ParetoPoint& p : points) {
@@ -134,10 +140,19 @@ std::string ParetoFront::Report() const {
                           ToString(p.status), p.solver_status.c_str(), p.message.c_str());
     }
   }
-  for (const Solution& s : highlighted) {
+  for (size_t i = 0; i < highlighted.size(); ++i) {
+    const Solution& s = highlighted[i];
     if (!s.summary.converged()) continue;
-    out += util::Format("  alpha %-5s  final time %.4f s, energy %.4f J\n",
-                        AlphaLabel(s.scenario.alpha).c_str(), s.final_time, s.energy_total());
+    const Verification* v = verification_of(i);
+    const std::string verdict =
+        v == nullptr ? "not verified (skipped)"
+        : v->verified()
+            ? util::Format("verified: replay clearance %+.1f mm, end speed %+.1f mm/s",
+                           1e3 * v->replay_clearance, 1e3 * v->end_speed_error)
+            : "NOT verified: " + v->reason;
+    out += util::Format("  alpha %-5s  final time %.4f s, energy %.4f J; %s\n",
+                        AlphaLabel(s.scenario.alpha).c_str(), s.final_time, s.energy_total(),
+                        verdict.c_str());
   }
   for (const Tradeoff& t : tradeoffs) out += "  " + t.Sentence() + "\n";
   return out;

@@ -157,6 +157,13 @@ ParetoFront SweepParetoFront(const Scenario& scenario, const ParetoOptions& opti
       front.highlighted.push_back(missing);
     }
   }
+  if (options.verify) {
+    for (const Solution& s : front.highlighted) {
+      Verification verification;
+      if (s.summary.converged()) verification = Verify(s);
+      front.verifications.push_back(verification);
+    }
+  }
   front.tradeoffs = ComputeTradeoffs(front.points, options.highlight);
   front.wall_time =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
