@@ -34,8 +34,10 @@ figures: build
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
 
+# All timings; e.g. make bench BENCH_FILTER=Pareto for the sweeps alone.
+BENCH_FILTER ?= .
 bench: build
-	$(BUILD_DIR)/bench/stsopt_bench
+	$(BUILD_DIR)/bench/stsopt_bench --benchmark_filter='$(BENCH_FILTER)'
 
 clean:
 	rm -rf $(BUILD_DIR)

@@ -268,14 +268,16 @@ IpoptResult SolveWithIpopt(const nlp::Problem& problem, const IpoptSettings& set
   // paper problem a third more iterations.
   options.SetNumericValue("bound_push", 1e-4);
   if (warm_start != nullptr) {
-    // Continuation from a neighbouring solution: keep the iterate where it is.
+    // Continuation from a neighbouring solution: keep the iterate close to where it is, with
+    // a small barrier, and let the adaptive rule re-centre it. Measured on the hard ends of
+    // the paper's sweep (alpha 0.01-0.13, 0.87-0.99, steps of 0.01): pushes of 1e-6 with the
+    // adaptive rule need 1260 iterations in all; 1e-9 with a monotone mu from 1e-6, 2357.
     options.SetStringValue("warm_start_init_point", "yes");
-    options.SetNumericValue("warm_start_bound_push", 1e-9);
+    options.SetNumericValue("warm_start_bound_push", 1e-6);
     options.SetNumericValue("warm_start_bound_frac", 1e-9);
-    options.SetNumericValue("warm_start_slack_bound_push", 1e-9);
+    options.SetNumericValue("warm_start_slack_bound_push", 1e-6);
     options.SetNumericValue("warm_start_slack_bound_frac", 1e-9);
-    options.SetNumericValue("warm_start_mult_bound_push", 1e-9);
-    options.SetStringValue("mu_strategy", "monotone");
+    options.SetNumericValue("warm_start_mult_bound_push", 1e-6);
     options.SetNumericValue("mu_init", 1e-6);
   }
   for (const auto& [name, value] : settings.options) {
