@@ -17,6 +17,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "cli_harness.h"
+
 #include "stsopt/io.h"
 #include "stsopt/solve.h"
 #include "transcription/collocation_problem.h"
@@ -44,43 +46,14 @@ constexpr int kExitSolved = 0;
 constexpr int kExitBadInput = 2;
 constexpr int kExitNotVerified = 4;
 
-struct Result {
-  int exit_code = -1;  // -1: the process did not exit normally
-  std::string out, err;
-};
-
-std::string ReadFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-void WriteFile(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-}
-
-// Single quotes keep the shell from interpreting anything; a quote itself becomes '\''.
-std::string Quote(const std::string& text) {
-  std::string quoted = "'";
-  for (char c : text) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return quoted + "'";
-}
-
-std::vector<std::string> SplitLines(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
-}
-
-std::vector<std::string> SplitFields(const std::string& line) {
-  std::vector<std::string> fields;
-  std::istringstream in(line);
-  for (std::string field; std::getline(in, field, ',');) fields.push_back(field);
-  return fields;
-}
+using stsopt::testing::CliTest;
+using stsopt::testing::ExpectBadInput;
+using stsopt::testing::Quote;
+using stsopt::testing::ReadFile;
+using stsopt::testing::Result;
+using stsopt::testing::SplitFields;
+using stsopt::testing::SplitLines;
+using stsopt::testing::WriteFile;
 
 std::string Join(const std::vector<std::string>& parts, const std::string& separator) {
   std::string joined;
@@ -95,65 +68,6 @@ double NumberAfter(const std::string& text, const std::string& label) {
   std::smatch match;
   if (!std::regex_search(text, match, pattern)) return std::nan("");
   return std::stod(match[1].str());
-}
-
-// Each test gets a fresh folder: the binary runs in root/work (so that even a default output
-// folder would land there and be seen), and its streams and the test's inputs go in root.
-class CliTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    char pattern[] = "/tmp/stsopt_test_cli.XXXXXX";
-    ASSERT_NE(mkdtemp(pattern), nullptr);
-    root_ = pattern;
-    work_ = root_ / "work";
-    fs::create_directory(work_);
-  }
-
-  void TearDown() override {
-    std::error_code ignored;
-    fs::remove_all(root_, ignored);
-  }
-
-  Result Run(const std::vector<std::string>& args) const {
-    std::string command = "cd " + Quote(work_.string()) + " && " + Quote(STSOPT_CLI);
-    for (const std::string& arg : args) command += " " + Quote(arg);
-    command += " >" + Quote((root_ / "stdout.txt").string()) + " 2>" +
-               Quote((root_ / "stderr.txt").string()) + " </dev/null";
-    Result result;
-    const int status = std::system(command.c_str());
-    if (status != -1 && WIFEXITED(status)) result.exit_code = WEXITSTATUS(status);
-    result.out = ReadFile(root_ / "stdout.txt");
-    result.err = ReadFile(root_ / "stderr.txt");
-    return result;
-  }
-
-  // Every file the binary left in its working folder, at any depth.
-  std::vector<std::string> FilesWritten() const {
-    std::vector<std::string> files;
-    for (const auto& entry : fs::recursive_directory_iterator(work_))
-      if (!entry.is_directory()) files.push_back(entry.path().lexically_relative(work_).string());
-    return files;
-  }
-
-  std::string Out() const { return (work_ / "out").string(); }
-
-  fs::path root_, work_;
-};
-
-// Bad input: exit 2, each of `mentions` in the message (a mention may list alternatives
-// separated by '|'), nothing on stdout, and nothing at all written, not even the --out folder.
-void ExpectBadInput(const Result& result, const std::vector<std::string>& mentions,
-                    const fs::path& work) {
-  EXPECT_EQ(result.exit_code, 2) << "stderr: " << result.err;
-  EXPECT_EQ(result.out, "");
-  for (const std::string& mention : mentions) {
-    bool found = false;
-    std::istringstream alternatives(mention);
-    for (std::string word; std::getline(alternatives, word, '|');)
-      found = found || result.err.find(word) != std::string::npos;
-    EXPECT_TRUE(found) << "stderr does not mention '" << mention << "': " << result.err;
-  }
-  EXPECT_TRUE(fs::is_empty(work)) << "something was written in " << work;
 }
 
 TEST_F(CliTest, TopLevelHelpExplainsEveryOption) {

@@ -49,6 +49,18 @@ std::vector<std::map<std::string, std::string>> ReadCsv(const fs::path& path) {
 
 class ParetoCli : public CliTest {};
 
+TEST_F(ParetoCli, HelpExplainsEveryOption) {
+  const Result result = Run({"pareto", "--help"});
+  EXPECT_EQ(result.exit_code, 0) << result.err;
+  for (const char* option : {"--alphas", "--highlight", "--jobs", "--out", "--format", "--quiet",
+                             "--intervals", "--degree", "--aux-degree", "--chain-length", "--cold",
+                             "--no-figures", "--no-verify"})
+    EXPECT_NE(result.out.find(option), std::string::npos) << "pareto --help lacks " << option;
+  const Result top = Run({"--help"});
+  EXPECT_NE(top.out.find("pareto"), std::string::npos) << top.out;
+  EXPECT_TRUE(fs::is_empty(work_));
+}
+
 TEST_F(ParetoCli, ShortSweepWritesFrontTradeoffsSolutionsAndFigures) {
   // Verified as `solve` is: on this coarse grid the replays dip into the stack before x = 0.9
   // (16-32 mm), so the sweep writes everything and exits 4.
