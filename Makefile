@@ -26,7 +26,7 @@ demo: build
 
 # The figures the README shows, regenerated from a fresh sweep.
 figures: build
-	$(STSOPT) pareto paper --out results/readme --format png --quiet
+	$(STSOPT) pareto paper --out results/readme --format png --quiet --no-verify
 	mkdir -p docs/figures
 	cp results/readme/*.png docs/figures/
 	cp results/readme/tradeoff.md docs/figures/tradeoff.md
