@@ -45,6 +45,7 @@ add_library(stsopt
   src/pareto/pareto_front.cpp
   src/pareto/sweep.cpp
   src/io/pareto_output.cpp
+  src/report/gnuplot_figure.cpp
   src/report/pareto_figures.cpp
   src/util/run_process.cpp
 )

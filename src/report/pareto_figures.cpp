@@ -2,59 +2,17 @@
 // so that it redraws from DIR with `gnuplot -e "fmt='svg'" gnuplot/<name>.gp`.
 #include <array>
 #include <cmath>
-#include <cstdio>
-#include <filesystem>
 #include <functional>
-#include <set>
-#include <system_error>
 
+#include "report/gnuplot_figure.h"
 #include "stsopt/figures.h"
 #include "stsopt/io.h"
 #include "util/format.h"
-#include "util/run_process.h"
 
 namespace stsopt {
 namespace {
 
-namespace fs = std::filesystem;
 using util::Format;
-
-// Okabe-Ito colours: told apart by colour-blind readers too; highlight i gets colour i.
-const char* const kColours[] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7",
-                                "#E69F00", "#56B4E9", "#F0E442", "#000000"};
-const char* Colour(size_t i) { return kColours[i % (sizeof(kColours) / sizeof(kColours[0]))]; }
-
-struct Size {
-  int width, height;
-};
-
-// The terminal set-up shared by every figure; fmt and out may be given with -e.
-std::string Preamble(const std::string& name, const std::string& title, Size size) {
-  return Format(
-      "# stsopt: %s.\n"
-      "# Redraw from the results folder: gnuplot -e \"fmt='svg'\" gnuplot/%s.gp\n"
-      "if (!exists(\"fmt\")) fmt = \"png\"\n"
-      "if (!exists(\"out\")) out = \"%s.\" . fmt\n"
-      "if (fmt eq \"svg\") {\n"
-      "  set terminal svg size %d,%d dynamic enhanced font \"DejaVu Sans,13\" "
-      "background rgb \"white\"\n"
-      "} else {\n"
-      "  set terminal pngcairo size %d,%d enhanced font \"DejaVu Sans,11\" "
-      "background rgb \"white\"\n"
-      "}\n"
-      "set output out\n"
-      "set encoding utf8\n"
-      "set grid lc rgb \"#e0e0e0\"\n"
-      "set key box opaque samplen 2\n",
-      title.c_str(), name.c_str(), name.c_str(), size.width, size.height, size.width,
-      size.height);
-}
-
-std::string Block(const std::string& name, const std::vector<std::array<double, 2>>& rows) {
-  std::string text = "$" + name + " << EOD\n";
-  for (const auto& row : rows) text += Format("%.10g %.10g\n", row[0], row[1]);
-  return text + "EOD\n";
-}
 
 // One column of a highlighted solution against x_p or t; `inputs` keeps the interval ends
 // only, whose F is the interval's own (drawn with steps: constant over each interval).
@@ -83,7 +41,7 @@ std::string QuantityBlocks(const std::vector<const Solution*>& solutions, const 
   std::string text;
   for (size_t j = 0; j < quantities.size(); ++j)
     for (size_t i = 0; i < solutions.size(); ++i)
-      text += Block(Format("q%zua%zu", j, i),
+      text += report::DataBlock(Format("q%zua%zu", j, i),
                     Series(*solutions[i], abscissa, quantities[j].value, quantities[j].inputs));
   return text;
 }
@@ -95,7 +53,7 @@ std::string QuantityPlot(const std::vector<const Solution*>& solutions,
   for (size_t i = 0; i < solutions.size(); ++i) {
     plot += Format("%s$q%zua%zu using 1:2 with %s lw 2 lc rgb \"%s\" title \"%s\"",
                    i == 0 ? "" : ", \\\n     ", j, i, q.inputs ? "steps" : "lines",
-                   Colour(colours[i]), AlphaTitle(solutions[i]->scenario.alpha).c_str());
+                   report::SeriesColour(colours[i]), AlphaTitle(solutions[i]->scenario.alpha).c_str());
   }
   return plot + "\n";
 }
@@ -137,8 +95,8 @@ std::string ParetoScript(const ParetoFront& front, const std::vector<double>& hi
     if (!p.converged()) continue;
     (p.dominated ? dominated : line).push_back({p.final_time / t_ref, p.energy_total() / e_ref});
   }
-  std::string text = Block("front", line);
-  if (!dominated.empty()) text += Block("dominated", dominated);
+  std::string text = report::DataBlock("front", line);
+  if (!dominated.empty()) text += report::DataBlock("dominated", dominated);
   text += Format("set xlabel \"time relative to alpha = %s:  t_f / %.4g s\"\n",
                  AlphaLabel(slow->alpha).c_str(), t_ref);
   text += Format("set ylabel \"energy relative to alpha = %s:  E / %.4g J\"\n",
@@ -153,9 +111,10 @@ std::string ParetoScript(const ParetoFront& front, const std::vector<double>& hi
   for (size_t i = 0; i < highlight.size(); ++i) {
     for (const ParetoPoint& p : front.points) {
       if (std::fabs(p.alpha - highlight[i]) > 1e-9 || !p.converged()) continue;
-      text += Block(Format("h%zu", i), {{p.final_time / t_ref, p.energy_total() / e_ref}});
+      text += report::DataBlock(Format("h%zu", i),
+                                {{p.final_time / t_ref, p.energy_total() / e_ref}});
       plot += Format(", \\\n     $h%zu using 1:2 with points pt 7 ps 2.2 lc rgb \"%s\" "
-                     "title \"%s\"", i, Colour(i), AlphaTitle(p.alpha).c_str());
+                     "title \"%s\"", i, report::SeriesColour(i), AlphaTitle(p.alpha).c_str());
     }
   }
   return text + plot + "\n";
@@ -184,22 +143,6 @@ std::string TrajectoryScript(const ParetoFront& front, const std::vector<const S
 }
 
 }  // namespace
-
-bool FigureOptions::IsValid(std::string* error) const {
-  const auto fail = [&](const std::string& message) {
-    if (error != nullptr) *error = message;
-    return false;
-  };
-  if (formats.empty()) return fail("formats: the list is empty");
-  std::set<std::string> seen;
-  for (const std::string& format : formats) {
-    if (format != "png" && format != "svg")
-      return fail("formats: '" + format + "' is not one of png, svg");
-    if (!seen.insert(format).second) return fail("formats: '" + format + "' is given twice");
-  }
-  if (gnuplot.empty()) return fail("gnuplot: the program name is empty");
-  return true;
-}
 
 const std::vector<std::string>& ParetoFigureNames() {
   static const std::vector<std::string> names{"pareto", "trajectories", "inputs",
@@ -245,56 +188,27 @@ bool DrawParetoFigures(const std::string& directory, const ParetoFront& front,
                         [h](const TrajectoryPoint& p) { return h - p.y_p; }};
   const std::string x_label = "payload position x_p [m]";
 
-  struct Figure {
-    std::string name, title;
-    Size size;
-    std::string body;
-  };
-  std::vector<Figure> figures;
-  figures.push_back({"pareto", "Pareto front of time against energy (paper Fig. 4)", {900, 640},
+  std::vector<report::GnuplotFigure> figures;
+  figures.push_back({"pareto", "Pareto front of time against energy (paper Fig. 4)", 900, 640,
                      ParetoScript(front, highlight)});
   if (!solutions.empty()) {
-    figures.push_back({"trajectories", "payload path over the stacks (paper Fig. 5)", {1100, 560},
+    figures.push_back({"trajectories", "payload path over the stacks (paper Fig. 5)", 1100, 560,
                        TrajectoryScript(front, solutions, colours)});
-    figures.push_back({"inputs", "trolley and hoist forces (paper Fig. 6)", {900, 760},
+    figures.push_back({"inputs", "trolley and hoist forces (paper Fig. 6)", 900, 760,
                        PanelFigure(solutions, colours, by_x, x_label,
                                    {trolley_force, hoist_force}, 1)});
-    figures.push_back({"energy", "energy used so far (paper Fig. 7)", {900, 560},
+    figures.push_back({"energy", "energy used so far (paper Fig. 7)", 900, 560,
                        PanelFigure(solutions, colours, by_x, x_label, {energy}, 1)});
-    figures.push_back({"hoist_sway", "rope length and sway (paper Fig. 8)", {900, 760},
+    figures.push_back({"hoist_sway", "rope length and sway (paper Fig. 8)", 900, 760,
                        PanelFigure(solutions, colours, by_x, x_label, {rope, sway}, 1)});
-    figures.push_back({"time_profiles", "the transfer against time", {1200, 1000},
+    figures.push_back({"time_profiles", "the transfer against time", 1200, 1000,
                        PanelFigure(solutions, colours, by_t, "time t [s]",
                                    {height, energy, trolley_force, hoist_force, rope, sway},
                                    2)});
   }
 
-  const fs::path folder = directory.empty() ? "." : directory;
-  std::error_code code;
-  fs::create_directories(folder / "gnuplot", code);
-  if (code) return fail("cannot create \"" + (folder / "gnuplot").string() + "\": " + code.message());
-  for (const Figure& figure : figures) {
-    const std::string script_name = "gnuplot/" + figure.name + ".gp";
-    if (!WriteFileAtomically((folder / script_name).string(),
-                             Preamble(figure.name, figure.title, figure.size) + figure.body,
-                             error))
-      return false;
-    for (const std::string& format : options.formats) {
-      const std::string image = figure.name + "." + format;
-      const std::string partial = "." + image + ".partial";
-      const util::ProcessResult run = util::RunProcess(
-          {options.gnuplot, "-e", "fmt='" + format + "'; out='" + partial + "'", script_name},
-          folder.string());
-      if (!run.started || run.exit_code != 0 || !run.error_output.empty()) {
-        fs::remove(folder / partial, code);
-        return fail(Format("gnuplot failed on %s (exit code %d): %s", script_name.c_str(),
-                           run.exit_code, run.error_output.c_str()));
-      }
-      fs::rename(folder / partial, folder / image, code);
-      if (code) return fail("cannot rename to \"" + (folder / image).string() + "\": " + code.message());
-      if (files != nullptr) files->push_back((folder / image).string());
-    }
-  }
+  for (const report::GnuplotFigure& figure : figures)
+    if (!report::DrawFigure(directory, figure, options, files, error)) return false;
   return true;
 }
 
