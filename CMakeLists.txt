@@ -27,6 +27,7 @@ add_library(stsopt
   src/transcription/gauss_legendre.cpp
   src/transcription/lagrange_basis.cpp
   src/transcription/grid.cpp
+  src/transcription/grid_obstacles.cpp
   src/transcription/collocation_problem.cpp
   src/transcription/initial_guess.cpp
   src/solver/ipopt_solver.cpp

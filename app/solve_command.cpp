@@ -11,9 +11,16 @@ namespace stsopt::cli {
 namespace {
 
 void PrintSolution(const Solution& s) {
-  std::printf("stsopt solve: %s, alpha %.4g, N %d, degree %d, aux_degree %d\n",
-              s.scenario.name.c_str(), s.scenario.alpha, s.scenario.discretization.intervals,
-              s.scenario.discretization.degree, s.scenario.discretization.aux_degree);
+  const Discretization& d = s.scenario.discretization;
+  char grid[64];
+  if (d.grid == kGradedGrid) {
+    std::snprintf(grid, sizeof(grid), "%s (grading %.3g)", kGradedGrid, d.grading);
+  } else {
+    std::snprintf(grid, sizeof(grid), "%s", d.grid.c_str());
+  }
+  std::printf("stsopt solve: %s, alpha %.4g, N %d, degree %d, aux_degree %d, %s grid\n",
+              s.scenario.name.c_str(), s.scenario.alpha, d.intervals, d.degree, d.aux_degree,
+              grid);
   std::printf("  objective    %.6f\n", s.summary.objective);
   std::printf("  final time   %.4f s\n", s.final_time);
   std::printf("  energy       %.4f J  (trolley %.4f J, hoist %.4f J)\n", s.energy_total(),
@@ -38,6 +45,11 @@ CLI::App* AddSolveCommand(CLI::App* app, SolveArguments* args) {
   command->add_option("--aux-degree", args->aux_degree,
                       "Degree of the epigraph polynomials z_T, z_H per interval, 0..3 "
                       "(default 1, the paper's linear z; 0 is piecewise constant)");
+  command->add_option("--grid", args->grid,
+                      "Grid in x_p: uniform (default, the paper's) or graded (intervals shrink "
+                      "toward both rest points)");
+  command->add_option("--grading", args->grading,
+                      "For --grid graded: 0 uniform .. 1 full cosine (default 0.5)");
   command->add_option("--out", args->out, "Output folder (default results/<scenario name>)");
   command->add_option("--ipopt-option", args->ipopt_options,
                       "Expert IPOPT option as key=value; may be repeated, e.g. "
@@ -56,7 +68,12 @@ int RunSolve(const SolveArguments& args) {
   if (args.intervals) scenario.discretization.intervals = *args.intervals;
   if (args.degree) scenario.discretization.degree = *args.degree;
   if (args.aux_degree) scenario.discretization.aux_degree = *args.aux_degree;
+  if (args.grid) scenario.discretization.grid = *args.grid;
+  if (args.grading) scenario.discretization.grading = *args.grading;
   if (!scenario.IsValid(&error)) return Fail(kExitBadInput, error);
+  // A grading the grid ignores is a mistake, not a no-op.
+  if (args.grading && scenario.discretization.grid != kGradedGrid)
+    return Fail(kExitBadInput, "--grading: applies to the graded grid only; add --grid graded");
 
   SolveOptions options;
   options.print_level = args.print_level;

@@ -13,6 +13,8 @@ struct SolveArguments {
   std::string scenario = "paper";
   std::optional<double> alpha;
   std::optional<int> intervals, degree, aux_degree;
+  std::optional<std::string> grid;
+  std::optional<double> grading;
   std::string out;
   std::vector<std::string> ipopt_options;
   int print_level = 0;

@@ -81,6 +81,8 @@ bool Scenario::IsValid(std::string* error) const {
       {"limits.trolley_force[1]", limits.trolley_force.max},
       {"limits.hoist_force[0]", limits.hoist_force.min},
       {"limits.hoist_force[1]", limits.hoist_force.max},
+      {"limits.clearance", limits.clearance},
+      {"discretization.grading", discretization.grading},
       {"alpha", alpha},
   };
   for (size_t i = 0; i < stacks.size(); ++i) {
@@ -125,6 +127,15 @@ bool Scenario::IsValid(std::string* error) const {
                            std::to_string(discretization.aux_degree) + ")");
   }
 
+  if (discretization.grid != kUniformGrid && discretization.grid != kGradedGrid) {
+    return Fail(error, "discretization.grid: unknown grid \"" + discretization.grid +
+                           "\" (expected \"uniform\" or \"graded\")");
+  }
+  if (discretization.grading < 0 || discretization.grading > 1) {
+    return Fail(error, "discretization.grading: must be in [0, 1] (0 uniform, 1 full cosine)" +
+                           Got(discretization.grading));
+  }
+
   if (!(rail_height > 0)) return Fail(error, "rail_height: must be > 0" + Got(rail_height));
   if (!(start.x < end.x)) {
     return Fail(error, "end.x: must be > start.x, the transfer runs in +x (got start.x = " +
@@ -163,6 +174,9 @@ bool Scenario::IsValid(std::string* error) const {
   if (limits.min_depth < 0) {
     return Fail(error, "limits.min_depth: must be >= 0" + Got(limits.min_depth));
   }
+  if (limits.clearance < 0) {
+    return Fail(error, "limits.clearance: must be >= 0" + Got(limits.clearance));
+  }
   if (limits.rope_length.min < 0) {
     return Fail(error, "limits.rope_length: min must be >= 0" + Got(limits.rope_length.min));
   }
@@ -186,13 +200,21 @@ bool Scenario::IsValid(std::string* error) const {
   if (!CheckRestPoint(*this, start, "start", error)) return false;
   if (!CheckRestPoint(*this, end, "end", error)) return false;
 
-  // A stack reaching up to within min_depth of the rail leaves no depth the payload may pass at.
+  // A stack reaching up to within min_depth of the rail leaves no depth the payload may pass at;
+  // the safety margin above it must leave some too.
   for (size_t i = 0; i < stacks.size(); ++i) {
     const double room = rail_height - stacks[i].height;
     if (room < limits.min_depth) {
       return Fail(error, StackPath(i) + ".height: the payload cannot pass over it: " +
                              "rail_height - height = " + FormatNumber(room) +
                              " is less than limits.min_depth = " + FormatNumber(limits.min_depth));
+    }
+    const double safe_room = SafeDepthOver(stacks[i].height);
+    if (safe_room < limits.min_depth) {
+      return Fail(error, "limits.clearance: leaves the payload no depth to pass over " +
+                             StackPath(i) + ": rail_height - height - clearance = " +
+                             FormatNumber(safe_room) + " is less than limits.min_depth = " +
+                             FormatNumber(limits.min_depth));
     }
   }
   return true;

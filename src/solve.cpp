@@ -22,6 +22,12 @@ Solution Solve(const Scenario& scenario, const SolveOptions& options,
   }
 
   const transcription::CollocationProblem problem(scenario);
+  if (!problem.grid_conflict().empty()) {
+    summary.status = SolveStatus::kInvalidInput;
+    summary.solver_status = "Invalid_Input";
+    summary.message = problem.grid_conflict();
+    return solution;
+  }
   summary.num_variables = problem.num_variables();
   summary.num_constraints = problem.num_constraints();
   summary.jacobian_nonzeros = problem.JacobianPattern().size();

@@ -28,8 +28,8 @@ const std::vector<std::string> kColumns = {
     "E_H", "F_T", "F_H",  "P_T", "P_H",  "z_T", "z_H", "stack_height", "clearance"};
 
 const std::vector<std::string> kSolveOptions = {
-    "--alpha", "--intervals",    "--degree", "--aux-degree",
-    "--out",   "--ipopt-option", "--quiet",  "--print-level"};
+    "--alpha", "--intervals",    "--degree", "--aux-degree",  "--grid",
+    "--grading", "--out",        "--ipopt-option", "--quiet", "--print-level"};
 
 constexpr int kIntervals = 20;  // small, so that every solve here takes a fraction of a second
 
@@ -276,6 +276,30 @@ TEST_F(CliTest, AlphaOptionOverridesTheScenarioFile) {
   EXPECT_EQ(solution.at("scenario").at("discretization").at("intervals"), kIntervals);
 }
 
+TEST_F(CliTest, GradedGridFromTheCommandLineIsWrittenAndReadsBack) {
+  const Result result = Run({"solve", "paper", "--intervals", std::to_string(kIntervals), "--grid",
+                             "graded", "--grading", "0.75", "--out", Out()});
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_NE(result.out.find("graded (grading 0.75) grid"), std::string::npos) << result.out;
+  const Json solution = Json::parse(ReadFile(work_ / "out" / "solution.json"));
+  const Json& discretization = solution.at("scenario").at("discretization");
+  EXPECT_EQ(discretization.at("grid"), "graded");
+  EXPECT_DOUBLE_EQ(discretization.at("grading").get<double>(), 0.75);
+  // The trajectory lies on the graded grid: its first interval is shorter than 1 / N.
+  const Json& rows = solution.at("trajectory").at("rows");
+  ASSERT_GE(rows.size(), 3u);
+  EXPECT_LT(rows[2][0].get<double>(), 0.5 / kIntervals);  // degree 1: rows 0, 2 are grid points
+
+  // The written scenario is a scenario file that solves again, to the same optimum.
+  const fs::path file = root_ / "again.json";
+  WriteFile(file, solution.at("scenario").dump(2));
+  const std::string again = (root_ / "again").string();
+  ASSERT_EQ(Run({"solve", file.string(), "--out", again, "--quiet"}).exit_code, 0);
+  const Json resolved = Json::parse(ReadFile(fs::path(again) / "solution.json"));
+  EXPECT_NEAR(resolved.at("objective").get<double>(), solution.at("objective").get<double>(),
+              1e-9);
+}
+
 TEST_F(CliTest, NonexistentScenarioFile) {
   const std::string missing = (root_ / "no_such_scenario.json").string();
   ExpectBadInput(Run({"solve", missing, "--out", Out()}), {"no_such_scenario.json"}, work_);
@@ -329,6 +353,13 @@ const BadArguments kBadArguments[] = {
     {"AuxDegreeFour",
      {"solve", "paper", "--aux-degree", "4", "--out", "OUT"},
      {"aux_degree|aux-degree", "4"}},
+    {"GridUnknown", {"solve", "paper", "--grid", "cosine", "--out", "OUT"}, {"grid", "cosine"}},
+    {"GradingAboveOne",
+     {"solve", "paper", "--grid", "graded", "--grading", "1.5", "--out", "OUT"},
+     {"grading", "1.5"}},
+    {"GradingWithoutGradedGrid",
+     {"solve", "paper", "--grading", "0.5", "--out", "OUT"},
+     {"--grading", "--grid graded"}},
     {"PrintLevelThirteen",
      {"solve", "paper", "--print-level", "13", "--out", "OUT"},
      {"print_level|print-level", "13"}},

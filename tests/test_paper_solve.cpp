@@ -2,8 +2,11 @@
 // trade-off, and the epigraph energy against the energy recomputed from the powers.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
+#include <vector>
 
 #include "model/crane_model.h"
 #include "stsopt/scenario.h"
@@ -148,6 +151,82 @@ TEST_F(PaperSolve, EpigraphEnergyBoundsTheRecomputedEnergy) {
     // ... and it is a tight bound, not a loose one.
     EXPECT_LE(solution.energy_total(), 1.05 * recomputed);
   }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Graded grids and the stack margin, checked against the stacks' step profile as written in the
+// scenario, not through the library's bounds.
+
+// With d = 1 the depth is a straight line between consecutive grid points. For every stack and
+// every interval it overlaps, the worst of h - height - y_p over the overlap is at one of its
+// ends. Returns the smallest such clearance and where it is.
+struct LineClearance {
+  double value = 1e300, x = 0.0;
+};
+
+LineClearance ClearanceOfTheLinesOverStacks(const Solution& solution) {
+  const Scenario& sc = solution.scenario;
+  std::vector<const TrajectoryPoint*> ends;
+  for (const TrajectoryPoint& p : solution.trajectory)
+    if (p.is_interval_end) ends.push_back(&p);
+  LineClearance worst;
+  for (size_t i = 0; i + 1 < ends.size(); ++i) {
+    const TrajectoryPoint& a = *ends[i];
+    const TrajectoryPoint& b = *ends[i + 1];
+    for (const Stack& stack : sc.stacks) {
+      const double from = std::max(stack.from, a.x_p), to = std::min(stack.to, b.x_p);
+      if (from > to) continue;  // the stack is not under this interval
+      for (double x : {from, to}) {
+        const double depth = a.y_p + (b.y_p - a.y_p) * (x - a.x_p) / (b.x_p - a.x_p);
+        const double clearance = sc.rail_height - stack.height - depth;
+        if (clearance < worst.value) worst = {clearance, x};
+      }
+    }
+  }
+  return worst;
+}
+
+Solution SolvePaper(const std::function<void(Scenario&)>& change) {
+  Scenario scenario = PaperScenario();
+  change(scenario);
+  return Solve(scenario, SolveOptions{});
+}
+
+TEST(GradedPaperSolve, ConvergesAndTheLinesBetweenGridPointsClearEveryStack) {
+  // The graded grid misses the stack edges 0.1 .. 0.9, so a bound at the grid points alone
+  // could let the straight line between two of them cut a stack corner.
+  const Solution solution = SolvePaper([](Scenario& s) {
+    s.discretization.grid = kGradedGrid;
+    s.discretization.grading = 0.5;
+  });
+  ASSERT_TRUE(solution.summary.converged()) << solution.summary.FullReport();
+  const transcription::CollocationProblem problem(solution.scenario);
+  int edges_on_grid = 0;
+  for (const Stack& stack : solution.scenario.stacks)
+    for (double edge : {stack.from, stack.to})
+      if (edge > 0.0 && edge < 1.0)
+        edges_on_grid += std::count(problem.grid().begin(), problem.grid().end(), edge);
+  EXPECT_EQ(edges_on_grid, 2);  // only the middle, 0.5: the end of one stack, start of the next
+  // Close to the uniform grid's optimum (1.4739): a different discretization of the same problem.
+  EXPECT_NEAR(solution.summary.objective, 1.474, 0.01);
+  for (const TrajectoryPoint& p : solution.trajectory) {
+    EXPECT_GE(p.clearance, -kBoundTolerance) << "x_p " << p.x_p;
+    EXPECT_GE(p.y_p, solution.scenario.limits.min_depth - kBoundTolerance) << "x_p " << p.x_p;
+  }
+  const LineClearance lines = ClearanceOfTheLinesOverStacks(solution);
+  EXPECT_GE(lines.value, -kBoundTolerance) << "at x_p " << lines.x;
+}
+
+TEST(ClearancePaperSolve, KeepsEveryPointTheMarginBelowTheStackTops) {
+  constexpr double kMargin = 0.02;
+  const Solution solution = SolvePaper([](Scenario& s) { s.limits.clearance = kMargin; });
+  ASSERT_TRUE(solution.summary.converged()) << solution.summary.FullReport();
+  const LineClearance lines = ClearanceOfTheLinesOverStacks(solution);
+  EXPECT_GE(lines.value, kMargin - kBoundTolerance) << "at x_p " << lines.x;
+  // The margin is active somewhere (else this test would not test it), and it costs: the
+  // paper's optimum without it is 1.4739.
+  EXPECT_LT(lines.value, kMargin + 1e-4) << "at x_p " << lines.x;
+  EXPECT_GT(solution.summary.objective, 1.4739);
 }
 
 TEST(Solve, InvalidScenarioIsReportedNotSolved) {

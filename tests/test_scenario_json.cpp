@@ -52,9 +52,12 @@ void ExpectScenariosEqual(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(a.limits.trolley_force.max, b.limits.trolley_force.max);
   EXPECT_EQ(a.limits.hoist_force.min, b.limits.hoist_force.min);
   EXPECT_EQ(a.limits.hoist_force.max, b.limits.hoist_force.max);
+  EXPECT_EQ(a.limits.clearance, b.limits.clearance);
   EXPECT_EQ(a.discretization.intervals, b.discretization.intervals);
   EXPECT_EQ(a.discretization.degree, b.discretization.degree);
   EXPECT_EQ(a.discretization.aux_degree, b.discretization.aux_degree);
+  EXPECT_EQ(a.discretization.grid, b.discretization.grid);
+  EXPECT_EQ(a.discretization.grading, b.discretization.grading);
   EXPECT_EQ(a.alpha, b.alpha);
 }
 
@@ -120,7 +123,8 @@ TEST(ScenarioJson, RoundTripsThroughScenarioToJson) {
   original.stacks = {{-0.25, 0.1, 0.3}, {0.1, 1.0 / 3.0, 0.0}, {0.6, 1.5, 0.5}};
   original.limits.rope_length = {0.1, 0.9};
   original.limits.hoist_force = {-2.0, 12.0};
-  original.discretization = {37, 4, 3};
+  original.limits.clearance = 0.1 / 3.0;
+  original.discretization = {37, 4, 3, kGradedGrid, 0.1 + 0.6};
   original.alpha = 1e-3;
   std::string error;
   ASSERT_TRUE(original.IsValid(&error)) << error;
@@ -136,6 +140,9 @@ TEST(ScenarioJson, WritesTheSchemaFieldsInOrder) {
   EXPECT_EQ(json.at("limits").at("rope_length"), Json::array({0.0, 0.75}));
   EXPECT_EQ(json.at("discretization").at("intervals"), 100);
   EXPECT_TRUE(json.at("discretization").at("degree").is_number_integer());
+  EXPECT_EQ(json.at("discretization").at("grid"), "uniform");
+  EXPECT_EQ(json.at("discretization").at("grading"), 0.5);
+  EXPECT_EQ(json.at("limits").at("clearance"), 0.0);
   const std::string text = ScenarioToJson(PaperScenario(), -1);
   EXPECT_LT(text.find("\"name\""), text.find("\"crane\""));
   EXPECT_LT(text.find("\"stacks\""), text.find("\"limits\""));
@@ -155,6 +162,34 @@ TEST(ScenarioJson, DiscretizationAndAlphaAreOptional) {
   EXPECT_EQ(scenario.discretization.intervals, Discretization().intervals);
   EXPECT_EQ(scenario.discretization.degree, Discretization().degree);
   EXPECT_EQ(scenario.discretization.aux_degree, Discretization().aux_degree);
+  EXPECT_EQ(scenario.discretization.grid, "uniform");
+  EXPECT_EQ(scenario.discretization.grading, Discretization().grading);
+}
+
+TEST(ScenarioJson, ClearanceIsOptionalAndNoneByDefault) {
+  // Scenario files written before limits.clearance existed read as before.
+  Json json = PaperJson();
+  json["limits"].erase("clearance");
+  Scenario scenario;
+  std::string error;
+  ASSERT_TRUE(ParseScenario(json.dump(), &scenario, &error)) << error;
+  EXPECT_EQ(scenario.limits.clearance, 0.0);
+  json["limits"]["clearance"] = 0.02;
+  ASSERT_TRUE(ParseScenario(json.dump(), &scenario, &error)) << error;
+  EXPECT_EQ(scenario.limits.clearance, 0.02);
+}
+
+TEST(ScenarioJson, ReadsTheGradedGrid) {
+  Json json = PaperJson();
+  json["discretization"] = {{"grid", "graded"}};
+  Scenario scenario;
+  std::string error;
+  ASSERT_TRUE(ParseScenario(json.dump(), &scenario, &error)) << error;
+  EXPECT_EQ(scenario.discretization.grid, "graded");
+  EXPECT_EQ(scenario.discretization.grading, 0.5);  // the default grading
+  json["discretization"]["grading"] = 1;
+  ASSERT_TRUE(ParseScenario(json.dump(), &scenario, &error)) << error;
+  EXPECT_EQ(scenario.discretization.grading, 1.0);
 }
 
 TEST(ScenarioJson, EachDiscretizationKeyIsOptional) {
@@ -257,6 +292,12 @@ const std::vector<BadInput> kBadInputs = {
     {"UnknownDiscretizationField",
      Edited([](Json& j) { j["discretization"]["order"] = 2; }),
      "discretization.order: unknown field"},
+    {"GridNumber", Edited([](Json& j) { j["discretization"]["grid"] = 1; }),
+     "discretization.grid: expected a string, got number"},
+    {"GradingString", Edited([](Json& j) { j["discretization"]["grading"] = "0.5"; }),
+     "discretization.grading: expected a number, got string"},
+    {"ClearanceNull", Edited([](Json& j) { j["limits"]["clearance"] = nullptr; }),
+     "limits.clearance: expected a number, got null"},
     {"DuplicateField", "{\"name\": \"a\", \"name\": \"b\"}", "name: duplicate field"},
     {"DuplicateNestedField",
      WithLiteral([](Json& j) -> Json& { return j["crane"]["gravity"]; }, "9.81, \"gravity\": 1"),
@@ -315,6 +356,14 @@ const std::vector<BadInput> kBadInputs = {
     {"AlphaZero", Edited([](Json& j) { j["alpha"] = 0; }), "alpha: must be in (0, 1]"},
     {"IntervalsOne", Edited([](Json& j) { j["discretization"]["intervals"] = 1; }),
      "discretization.intervals: must be >= 2"},
+    {"GridUnknown", Edited([](Json& j) { j["discretization"]["grid"] = "chebyshev"; }),
+     "discretization.grid: unknown grid \"chebyshev\""},
+    {"GradingAboveOne", Edited([](Json& j) { j["discretization"]["grading"] = 2; }),
+     "discretization.grading: must be in [0, 1]"},
+    {"ClearanceNegative", Edited([](Json& j) { j["limits"]["clearance"] = -0.5; }),
+     "limits.clearance: must be >= 0"},
+    {"ClearanceTooLarge", Edited([](Json& j) { j["limits"]["clearance"] = 0.1; }),
+     "limits.clearance: leaves the payload no depth to pass over stacks[4]"},
     {"StacksOverlap", Edited([](Json& j) { j["stacks"][1]["from"] = 0.05; }),
      "stacks[1]: overlaps stacks[0]"},
     {"EmptyForceRange", Edited([](Json& j) { j["limits"]["trolley_force"] = {0.5, 0.5}; }),

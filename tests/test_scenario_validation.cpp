@@ -43,6 +43,12 @@ TEST(ScenarioValidation, BoundaryValuesAreValid) {
   EXPECT_TRUE(scenario.IsValid(&error)) << error;
   scenario.discretization = {2, 1, 3};
   EXPECT_TRUE(scenario.IsValid(&error)) << error;
+  for (double grading : {0.0, 1.0}) {
+    scenario.discretization = {2, 1, 1, kGradedGrid, grading};
+    EXPECT_TRUE(scenario.IsValid(&error)) << error;
+  }
+  scenario.limits.clearance = 0.0;
+  EXPECT_TRUE(scenario.IsValid(&error)) << error;
   // Zero-height stacks and a depth exactly at the stack top or at the rope bounds are allowed.
   // (Binary-exact numbers, so that "exactly at" holds without rounding.)
   scenario.stacks = {{0.0, 0.5, 0.0}, {0.5, 1.0, 0.5}};
@@ -110,6 +116,27 @@ const std::vector<InvalidCase> kInvalidCases = {
      "discretization.aux_degree", "0..3"},
     {"AuxDegreeFour", [](Scenario& s) { s.discretization.aux_degree = 4; },
      "discretization.aux_degree", "0..3"},
+    {"UnknownGrid", [](Scenario& s) { s.discretization.grid = "cosine"; },
+     "discretization.grid", "unknown grid \"cosine\" (expected \"uniform\" or \"graded\")"},
+    {"GridNameCaseMatters", [](Scenario& s) { s.discretization.grid = "Graded"; },
+     "discretization.grid", "unknown grid"},
+    {"GradingNegative", [](Scenario& s) { s.discretization.grading = -0.1; },
+     "discretization.grading", "[0, 1]"},
+    {"GradingAboveOne",
+     [](Scenario& s) {
+       s.discretization.grid = kGradedGrid;
+       s.discretization.grading = 1.5;
+     },
+     "discretization.grading", "must be in [0, 1] (0 uniform, 1 full cosine) (got 1.5)"},
+    {"GradingNaN", [](Scenario& s) { s.discretization.grading = kNaN; },
+     "discretization.grading", "finite"},
+    {"ClearanceNegative", [](Scenario& s) { s.limits.clearance = -0.01; }, "limits.clearance",
+     "must be >= 0 (got -0.01)"},
+    {"ClearanceInfinite", [](Scenario& s) { s.limits.clearance = kInf; }, "limits.clearance",
+     "finite"},
+    // The 0.55 stack leaves 0.20 above min_depth 0.15: a 0.06 margin leaves no corridor.
+    {"ClearanceLeavesNoCorridor", [](Scenario& s) { s.limits.clearance = 0.06; },
+     "limits.clearance", "no depth to pass over stacks[4]"},
     {"RailHeightZero", [](Scenario& s) { s.rail_height = 0; }, "rail_height", "must be > 0"},
     {"ReversedStartEnd",
      [](Scenario& s) {
@@ -196,6 +223,20 @@ TEST(ScenarioValidation, StartDepthUnderATallStackNamesThePlace) {
   ASSERT_FALSE(scenario.IsValid(&error));
   EXPECT_NE(error.find("at x = 0"), std::string::npos) << error;
   EXPECT_NE(error.find("0.45"), std::string::npos) << error;
+}
+
+TEST(ScenarioValidation, ClearanceJustInsideTheCorridorIsValid) {
+  Scenario scenario = PaperScenario();
+  scenario.limits.clearance = 0.04;  // 0.20 - 0.04 = 0.16 > min_depth 0.15 over the 0.55 stack
+  std::string error;
+  EXPECT_TRUE(scenario.IsValid(&error)) << error;
+}
+
+TEST(SafeDepthOver, KeepsTheMarginOverStacksOnly) {
+  Scenario scenario = PaperScenario();
+  scenario.limits.clearance = 0.0625;
+  EXPECT_EQ(scenario.SafeDepthOver(0.25), 0.75 - 0.25 - 0.0625);
+  EXPECT_EQ(scenario.SafeDepthOver(0.0), 0.75);  // bare ground
 }
 
 TEST(StackHeightAt, OnAnEdgeBetweenStacksTakesTheHigher) {

@@ -9,8 +9,9 @@
 namespace stsopt {
 
 // Parses a scenario from JSON text. Unknown or missing fields, wrong types and non-finite
-// numbers are errors; `discretization` and `alpha` are optional. The result is also checked
-// with Scenario::IsValid. On failure returns false and names the field in *error.
+// numbers are errors; `discretization` (and each of its fields), `limits.clearance` and `alpha`
+// are optional. The result is also checked with Scenario::IsValid. On failure returns false and
+// names the field in *error.
 bool ParseScenario(const std::string& json_text, Scenario* scenario, std::string* error);
 
 // "paper" gives the built-in scenario; anything else is read as a file path.

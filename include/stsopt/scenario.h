@@ -42,12 +42,25 @@ struct Limits {
   double sway_angle = 0.1;            // |theta| <= sway_angle
   Range trolley_force{-1.0, 1.0};     // F_T
   Range hoist_force{0.0, 8.0};        // F_H
+  // Safety margin [m] kept above every stack (where s > 0) while the payload moves:
+  // y_p <= h - s(x_p) - clearance. Bare ground (s = 0) gets none, and the rest points, where
+  // the container is picked up and set down, only need to be on or above the stack top.
+  double clearance = 0.0;
 };
 
+// Grid kinds: "uniform" (the paper's) or "graded" (intervals shrink toward both ends).
+inline constexpr const char* kUniformGrid = "uniform";
+inline constexpr const char* kGradedGrid = "graded";
+
 struct Discretization {
-  int intervals = 100;  // N uniform intervals in x_p
+  int intervals = 100;  // N intervals in x_p
   int degree = 1;       // Legendre collocation points per interval (1..5)
   int aux_degree = 1;   // degree of the epigraph polynomials z_T, z_H per interval (0..3)
+  std::string grid = kUniformGrid;
+  // For the graded grid: 0 is uniform, 1 the full cosine x = x0 + L (1 - cos(pi u)) / 2, and in
+  // between the two blended. Only the full cosine makes the end intervals O(1/N^2) long in x_p,
+  // so O(1/N) in time, where the motion starts and ends at rest.
+  double grading = 0.5;
 };
 
 struct Scenario {
@@ -69,8 +82,14 @@ struct Scenario {
   // higher one; 0 (the ground) where no stack is given.
   double StackHeightAt(double x) const;
 
-  // h - s(x): the deepest the payload may hang at x.
+  // h - s(x): the deepest the payload may hang at x without touching a stack.
   double MaxDepthAt(double x) const { return rail_height - StackHeightAt(x); }
+
+  // The deepest the moving payload may hang over an obstacle of height s: h - s, less
+  // limits.clearance where s > 0 (over a stack).
+  double SafeDepthOver(double stack_height) const {
+    return rail_height - stack_height - (stack_height > 0.0 ? limits.clearance : 0.0);
+  }
 };
 
 // The paper's scenario, as reconstructed in the README.

@@ -287,9 +287,10 @@ bool ReadRange(const Json& object, const std::string& path, const char* key, Ran
 }
 
 bool ReadString(const Json& object, const std::string& path, const char* key, std::string* text,
-                std::string* error) {
+                std::string* error, bool required = true) {
   const Json* field = nullptr;
-  if (!FindField(object, path, key, true, &field, error)) return false;
+  if (!FindField(object, path, key, required, &field, error)) return false;
+  if (field == nullptr) return true;
   if (!field->is_string()) {
     return Fail(error, Join(path, key) + ": expected a string, got " + field->type_name());
   }
@@ -370,27 +371,35 @@ bool ReadScenario(const Json& root, Scenario* scenario, std::string* error) {
   const Json* limits = nullptr;
   Limits& bounds = scenario->limits;
   if (!ReadObject(root, "limits",
-                  {"min_depth", "rope_length", "sway_angle", "trolley_force", "hoist_force"}, true,
-                  &limits, error) ||
+                  {"min_depth", "rope_length", "sway_angle", "trolley_force", "hoist_force",
+                   "clearance"},
+                  true, &limits, error) ||
       !ReadNumber(*limits, "limits", "min_depth", &bounds.min_depth, error) ||
       !ReadRange(*limits, "limits", "rope_length", &bounds.rope_length, error) ||
       !ReadNumber(*limits, "limits", "sway_angle", &bounds.sway_angle, error) ||
       !ReadRange(*limits, "limits", "trolley_force", &bounds.trolley_force, error) ||
-      !ReadRange(*limits, "limits", "hoist_force", &bounds.hoist_force, error)) {
+      !ReadRange(*limits, "limits", "hoist_force", &bounds.hoist_force, error) ||
+      // Optional: files from before it existed keep working, with no margin.
+      !ReadNumber(*limits, "limits", "clearance", &bounds.clearance, error, /*required=*/false)) {
     return false;
   }
 
   // Optional; each of its keys is optional too and keeps the struct's default.
   const Json* discretization = nullptr;
-  Discretization& grid = scenario->discretization;
-  if (!ReadObject(root, "discretization", {"intervals", "degree", "aux_degree"}, false,
+  Discretization& settings = scenario->discretization;
+  if (!ReadObject(root, "discretization",
+                  {"intervals", "degree", "aux_degree", "grid", "grading"}, false,
                   &discretization, error)) {
     return false;
   }
   if (discretization != nullptr &&
-      (!ReadInteger(*discretization, "discretization", "intervals", &grid.intervals, error) ||
-       !ReadInteger(*discretization, "discretization", "degree", &grid.degree, error) ||
-       !ReadInteger(*discretization, "discretization", "aux_degree", &grid.aux_degree, error))) {
+      (!ReadInteger(*discretization, "discretization", "intervals", &settings.intervals, error) ||
+       !ReadInteger(*discretization, "discretization", "degree", &settings.degree, error) ||
+       !ReadInteger(*discretization, "discretization", "aux_degree", &settings.aux_degree, error) ||
+       !ReadString(*discretization, "discretization", "grid", &settings.grid, error,
+                   /*required=*/false) ||
+       !ReadNumber(*discretization, "discretization", "grading", &settings.grading, error,
+                   /*required=*/false))) {
     return false;
   }
 
@@ -464,10 +473,13 @@ std::string ScenarioToJson(const Scenario& scenario, int indent) {
                     {"rope_length", range(limits.rope_length)},
                     {"sway_angle", limits.sway_angle},
                     {"trolley_force", range(limits.trolley_force)},
-                    {"hoist_force", range(limits.hoist_force)}};
+                    {"hoist_force", range(limits.hoist_force)},
+                    {"clearance", limits.clearance}};
   json["discretization"] = {{"intervals", scenario.discretization.intervals},
                             {"degree", scenario.discretization.degree},
-                            {"aux_degree", scenario.discretization.aux_degree}};
+                            {"aux_degree", scenario.discretization.aux_degree},
+                            {"grid", scenario.discretization.grid},
+                            {"grading", scenario.discretization.grading}};
   json["alpha"] = scenario.alpha;
   // A name from the command line need not be valid UTF-8; never throw over it.
   return json.dump(indent, ' ', false, Ordered::error_handler_t::replace);

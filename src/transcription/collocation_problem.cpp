@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <map>
 
@@ -106,13 +107,15 @@ CollocationProblem::CollocationProblem(const Scenario& scenario)
     : scenario_(scenario),
       layout_(scenario.discretization.intervals, scenario.discretization.degree,
               scenario.discretization.aux_degree),
-      grid_(UniformGrid(scenario.start.x, scenario.end.x, scenario.discretization.intervals)),
+      grid_(GridOf(scenario)),
+      obstacles_(ObstaclesOn(scenario, grid_)),
       collocation_points_(GaussLegendrePoints(scenario.discretization.degree)),
       state_basis_(StateNodes(collocation_points_)),
       aux_basis_(AuxNodes(scenario.discretization.aux_degree)) {
   left_side_ = MakePointFunction(LeftSideFunction{});
   right_side_ = MakePointFunction(RightSideFunction{scenario.crane});
   powers_ = MakePointFunction(PowersFunction{});
+  grid_conflict_ = RestPointConflict();
   ComputeVariableBounds();
 
   for (int k = 0; k < layout_.intervals(); ++k) {
@@ -228,7 +231,7 @@ void CollocationProblem::AddEpigraphRows(int interval, double tau) {
   terms_.push_back(std::move(powers));
 }
 
-void CollocationProblem::StateBounds(double x_p, int component, double* lower,
+void CollocationProblem::StateBounds(double max_depth, int component, double* lower,
                                      double* upper) const {
   const Limits& limits = scenario_.limits;
   *lower = -kInf;
@@ -240,7 +243,7 @@ void CollocationProblem::StateBounds(double x_p, int component, double* lower,
       break;
     case model::kSpatialDepth:
       *lower = limits.min_depth;
-      *upper = scenario_.MaxDepthAt(x_p);
+      *upper = max_depth;
       break;
     case model::kSpatialRope:
       *lower = limits.rope_length.min;
@@ -256,13 +259,12 @@ void CollocationProblem::StateBounds(double x_p, int component, double* lower,
 }
 
 void CollocationProblem::AddInterpolatedBoundRows(int interval, double tau) {
-  const double h = grid_[interval + 1] - grid_[interval];
-  const double x_p = grid_[interval] + h * tau;
   const std::vector<double>& lower = variable_lower_;
   const std::vector<double>& upper = variable_upper_;
+  const double max_depth = scenario_.SafeDepthOver(obstacles_.within_interval[interval]);
   for (int i = 0; i < kNumSpatialStates; ++i) {
     double lo, hi;
-    StateBounds(x_p, i, &lo, &hi);
+    StateBounds(max_depth, i, &lo, &hi);
     if (lo == -kInf && hi == kInf) continue;
     // Skip the row when the nodes' own bounds already imply it.
     const LinearCombination c = StateCombination(interval, tau, i);
@@ -296,13 +298,15 @@ void CollocationProblem::ComputeVariableBounds() {
   }
   for (int k = 0; k < layout_.intervals(); ++k) {
     for (int r = (k == 0 ? 0 : 1); r < state_basis_.size(); ++r) {
-      const double x_p = NodePosition(k, r);
+      const double max_depth = NodeMaxDepth(k, r);
       const int node = layout_.node(k, r);
       for (int i = 0; i < kNumSpatialStates; ++i)
-        StateBounds(x_p, i, &lower[layout_.state(node, i)], &upper[layout_.state(node, i)]);
+        StateBounds(max_depth, i, &lower[layout_.state(node, i)], &upper[layout_.state(node, i)]);
     }
   }
-  // At rest at both ends, rope length equal to depth; time and energies start at zero.
+  // At rest at both ends, rope length equal to depth; time and energies start at zero. The
+  // rest depths replace the depth bounds there: they need not keep limits.clearance (see
+  // Limits), and RestPointConflict has checked that they clear the stacks beside them.
   auto fix = [&](int node, int component, double value) {
     lower[layout_.state(node, component)] = upper[layout_.state(node, component)] = value;
   };
@@ -321,6 +325,41 @@ double CollocationProblem::NodePosition(int interval, int r) const {
   // The end node is the next grid point exactly, so stack edges on grid points stay exact.
   if (r == state_basis_.size() - 1) return grid_[interval + 1];
   return grid_[interval] + (grid_[interval + 1] - grid_[interval]) * state_basis_.nodes()[r];
+}
+
+double CollocationProblem::NodeMaxDepth(int interval, int r) const {
+  // Grid points clear the stacks on both sides of them, points inside an interval the stacks
+  // in it (see grid_obstacles.h).
+  if (r == 0) return scenario_.SafeDepthOver(obstacles_.around_point[interval]);
+  if (r == state_basis_.size() - 1)
+    return scenario_.SafeDepthOver(obstacles_.around_point[interval + 1]);
+  return scenario_.SafeDepthOver(obstacles_.within_interval[interval]);
+}
+
+std::string CollocationProblem::RestPointConflict() const {
+  // A rest point deeper than the top of a stack that reaches into its interval would be joined
+  // to the next grid point through that stack: no bound of ours could stop it.
+  const int last = layout_.intervals();
+  const struct {
+    const char* name;
+    const RestPoint& point;
+    double obstacle;
+    double from, to;
+  } ends[] = {{"start", scenario_.start, obstacles_.around_point[0], grid_[0], grid_[1]},
+              {"end", scenario_.end, obstacles_.around_point[last], grid_[last - 1], grid_[last]}};
+  for (const auto& end : ends) {
+    const double room = scenario_.rail_height - end.obstacle;
+    if (end.point.depth > room) {
+      char message[400];
+      std::snprintf(message, sizeof(message),
+                    "discretization: the %s depth %.6g is below the top of a stack (height "
+                    "%.6g) that reaches into the grid interval [%.6g, %.6g] next to it, so the "
+                    "payload would cut through it; use more intervals or another grid",
+                    end.name, end.point.depth, end.obstacle, end.from, end.to);
+      return message;
+    }
+  }
+  return "";
 }
 
 void CollocationProblem::ConstraintBounds(double* lower, double* upper) const {

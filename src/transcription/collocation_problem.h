@@ -9,12 +9,14 @@
 #pragma once
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "model/crane_model.h"
 #include "nlp/problem.h"
 #include "stsopt/scenario.h"
 #include "stsopt/solve.h"
+#include "transcription/grid_obstacles.h"
 #include "transcription/lagrange_basis.h"
 #include "transcription/point_function.h"
 
@@ -62,6 +64,8 @@ class CollocationProblem final : public nlp::Problem {
 
   const VariableLayout& layout() const { return layout_; }
   const std::vector<double>& grid() const { return grid_; }
+  // Why this grid cannot hold the scenario (empty when it can): see RestPointConflict.
+  const std::string& grid_conflict() const { return grid_conflict_; }
   // Collocation points in unit coordinates.
   const std::vector<double>& collocation_points() const { return collocation_points_; }
 
@@ -89,13 +93,17 @@ class CollocationProblem final : public nlp::Problem {
   LinearCombination SlopeCombination(int interval, double tau, int component) const;
   LinearCombination AuxCombination(int interval, double tau, int drive) const;
   double NodePosition(int interval, int r) const;
-  void StateBounds(double x_p, int component, double* lower, double* upper) const;
+  double NodeMaxDepth(int interval, int r) const;
+  void StateBounds(double max_depth, int component, double* lower, double* upper) const;
+  std::string RestPointConflict() const;
   void ComputeVariableBounds();
   void BuildSparsity();
 
   Scenario scenario_;
   VariableLayout layout_;
   std::vector<double> grid_;
+  GridObstacles obstacles_;
+  std::string grid_conflict_;
   std::vector<double> collocation_points_;
   LagrangeBasis state_basis_;
   LagrangeBasis aux_basis_;

@@ -1,5 +1,7 @@
 #include "transcription/grid.h"
 
+#include <cmath>
+
 namespace stsopt::transcription {
 
 std::vector<double> UniformGrid(double x_start, double x_end, int intervals) {
@@ -10,6 +12,31 @@ std::vector<double> UniformGrid(double x_start, double x_end, int intervals) {
   for (int k = 0; k <= intervals; ++k) x[k] = x_start + length * k / intervals;
   x[intervals] = x_end;
   return x;
+}
+
+std::vector<double> GradedGrid(double x_start, double x_end, int intervals, double grading) {
+  if (grading == 0.0) return UniformGrid(x_start, x_end, intervals);
+  constexpr double kPi = 3.14159265358979323846;
+  const double length = x_end - x_start;
+  std::vector<double> x(intervals + 1);
+  // The first half from x_start, the second as its mirror image from x_end.
+  for (int k = 0; 2 * k <= intervals; ++k) {
+    const double u = static_cast<double>(k) / intervals;
+    const double unit = (1.0 - grading) * u + grading * 0.5 * (1.0 - std::cos(kPi * u));
+    x[k] = x_start + length * unit;
+    x[intervals - k] = x_end - length * unit;
+  }
+  if (intervals % 2 == 0) x[intervals / 2] = x_start + 0.5 * length;
+  x[0] = x_start;
+  x[intervals] = x_end;
+  return x;
+}
+
+std::vector<double> GridOf(const Scenario& scenario) {
+  const Discretization& d = scenario.discretization;
+  if (d.grid == kGradedGrid)
+    return GradedGrid(scenario.start.x, scenario.end.x, d.intervals, d.grading);
+  return UniformGrid(scenario.start.x, scenario.end.x, d.intervals);
 }
 
 }  // namespace stsopt::transcription

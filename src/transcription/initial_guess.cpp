@@ -43,11 +43,12 @@ double InitialGuess::Depth(double x) const {
   const double length = s.end.x - s.start.x;
   const double u = (x - s.start.x) / length;
   double depth = s.start.depth + u * (s.end.depth - s.start.depth);
-  // Each stack asks for the middle of the free band above it, and nearby the depth may fall
-  // off from that with a steep but finite slope, so the payload is lifted before the stack.
+  // Each stack asks for the middle of the free band above it (below its safety margin, if
+  // any), and nearby the depth may fall off from that with a steep but finite slope, so the
+  // payload is lifted before the stack.
   const double slope = 4.0 * (s.rail_height - s.limits.min_depth) / length;
   for (const Stack& stack : s.stacks) {
-    const double band_middle = 0.5 * (s.limits.min_depth + s.rail_height - stack.height);
+    const double band_middle = 0.5 * (s.limits.min_depth + s.SafeDepthOver(stack.height));
     const double distance = std::max({stack.from - x, x - stack.to, 0.0});
     depth = std::min(depth, band_middle + slope * distance);
   }
