@@ -264,9 +264,10 @@ bool ReadInteger(const Json& object, const std::string& path, const char* key, i
 }
 
 bool ReadString(const Json& object, const std::string& path, const char* key, std::string* text,
-                std::string* error) {
+                std::string* error, bool required) {
   const Json* field = nullptr;
-  if (!FindField(object, path, key, true, &field, error)) return false;
+  if (!FindField(object, path, key, required, &field, error)) return false;
+  if (field == nullptr) return true;
   if (!field->is_string()) {
     return Fail(error, Join(path, key) + ": expected a string, got " + field->type_name());
   }

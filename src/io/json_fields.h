@@ -41,7 +41,7 @@ bool ReadNumber(const Json& object, const std::string& path, const char* key, do
 bool ReadInteger(const Json& object, const std::string& path, const char* key, int* integer,
                  std::string* error, bool required = false);
 bool ReadString(const Json& object, const std::string& path, const char* key, std::string* text,
-                std::string* error);
+                std::string* error, bool required = true);
 
 // The sub-object `key` of the top-level `parent`, checked for unknown fields; nullptr if absent
 // and optional.
