@@ -61,6 +61,7 @@ add_executable(stsopt_cli
   app/main.cpp
   app/cli_common.cpp
   app/solve_command.cpp
+  app/discretization_arguments.cpp
   app/pareto_command.cpp
   app/alpha_list.cpp
   app/progress_bar.cpp

@@ -54,9 +54,7 @@ CLI::App* AddParetoCommand(CLI::App* app, ParetoArguments* args) {
                       "Worker processes solving side by side (default: the number of cores)");
   command->add_option("--out", args->out, "Output folder (default results/<scenario name>)");
   command->add_option("--format", args->formats, "Figure formats: png, svg or png,svg (default)");
-  command->add_option("--intervals", args->intervals, "Grid intervals N (default the scenario's)");
-  command->add_option("--degree", args->degree, "Collocation points per interval, 1..5");
-  command->add_option("--aux-degree", args->aux_degree, "Degree of z_T, z_H per interval, 0..3");
+  args->discretization.AddTo(command);
   command->add_option("--chain-length", args->chain_length,
                       "Alphas per continuation chain, each started cold at its middle "
                       "(default 25; fixed by the alphas, so --jobs never changes the front)");
@@ -73,10 +71,7 @@ int RunPareto(const ParetoArguments& args) {
   Scenario scenario;
   std::string error;
   if (!LoadScenario(args.scenario, &scenario, &error)) return Fail(kExitBadInput, error);
-  if (args.intervals) scenario.discretization.intervals = *args.intervals;
-  if (args.degree) scenario.discretization.degree = *args.degree;
-  if (args.aux_degree) scenario.discretization.aux_degree = *args.aux_degree;
-  if (!scenario.IsValid(&error)) return Fail(kExitBadInput, error);
+  if (!args.discretization.ApplyTo(&scenario, &error)) return Fail(kExitBadInput, error);
 
   ParetoOptions options;
   if (!ParseAlphaList("--alphas", args.alphas, &options.alphas, &error) ||

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "discretization_arguments.h"
+
 namespace stsopt::cli {
 
 struct ParetoArguments {
@@ -16,7 +18,7 @@ struct ParetoArguments {
   std::optional<int> jobs;  // default: the number of cores
   std::string out;
   std::string formats = "png,svg";
-  std::optional<int> intervals, degree, aux_degree;
+  DiscretizationArguments discretization;
   int chain_length = 25;
   bool cold = false;
   bool no_figures = false;

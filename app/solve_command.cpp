@@ -41,18 +41,7 @@ CLI::App* AddSolveCommand(CLI::App* app, SolveArguments* args) {
       ->required();
   command->add_option("--alpha", args->alpha,
                       "Weight of time against energy, in (0, 1]; overrides the scenario's");
-  command->add_option("--intervals", args->intervals,
-                      "Number N of grid intervals in x_p (>= 2; default 100)");
-  command->add_option("--degree", args->degree,
-                      "Legendre collocation points per interval, 1..5 (default 1)");
-  command->add_option("--aux-degree", args->aux_degree,
-                      "Degree of the epigraph polynomials z_T, z_H per interval, 0..3 "
-                      "(default 1, the paper's linear z; 0 is piecewise constant)");
-  command->add_option("--grid", args->grid,
-                      "Grid in x_p: uniform (default, the paper's) or graded (intervals shrink "
-                      "toward both rest points)");
-  command->add_option("--grading", args->grading,
-                      "For --grid graded: 0 uniform .. 1 full cosine (default 0.5)");
+  args->discretization.AddTo(command);
   command->add_option("--out", args->out, "Output folder (default results/<scenario name>)");
   command->add_option("--ipopt-option", args->ipopt_options,
                       "Expert IPOPT option as key=value; may be repeated, e.g. "
@@ -71,15 +60,7 @@ int RunSolve(const SolveArguments& args) {
   std::string error;
   if (!LoadScenario(args.scenario, &scenario, &error)) return Fail(kExitBadInput, error);
   if (args.alpha) scenario.alpha = *args.alpha;
-  if (args.intervals) scenario.discretization.intervals = *args.intervals;
-  if (args.degree) scenario.discretization.degree = *args.degree;
-  if (args.aux_degree) scenario.discretization.aux_degree = *args.aux_degree;
-  if (args.grid) scenario.discretization.grid = *args.grid;
-  if (args.grading) scenario.discretization.grading = *args.grading;
-  if (!scenario.IsValid(&error)) return Fail(kExitBadInput, error);
-  // A grading the grid ignores is a mistake, not a no-op.
-  if (args.grading && scenario.discretization.grid != kGradedGrid)
-    return Fail(kExitBadInput, "--grading: applies to the graded grid only; add --grid graded");
+  if (!args.discretization.ApplyTo(&scenario, &error)) return Fail(kExitBadInput, error);
 
   SolveOptions options;
   options.print_level = args.print_level;

@@ -8,14 +8,14 @@
 #include <string>
 #include <vector>
 
+#include "discretization_arguments.h"
+
 namespace stsopt::cli {
 
 struct SolveArguments {
   std::string scenario = "paper";
   std::optional<double> alpha;
-  std::optional<int> intervals, degree, aux_degree;
-  std::optional<std::string> grid;
-  std::optional<double> grading;
+  DiscretizationArguments discretization;
   std::string out;
   std::vector<std::string> ipopt_options;
   int print_level = 0;

@@ -1,0 +1,25 @@
+// The discretization overrides every solving command takes: --intervals, --degree,
+// --aux-degree, --grid, --grading.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <optional>
+#include <string>
+
+#include "stsopt/scenario.h"
+
+namespace stsopt::cli {
+
+struct DiscretizationArguments {
+  std::optional<int> intervals, degree, aux_degree;
+  std::optional<std::string> grid;
+  std::optional<double> grading;
+
+  // Declares the options on `command`, bound to this.
+  void AddTo(CLI::App* command);
+  // Overrides the scenario's discretization with what was given; then checks the scenario.
+  bool ApplyTo(Scenario* scenario, std::string* error) const;
+};
+
+}  // namespace stsopt::cli
