@@ -48,6 +48,9 @@ add_library(stsopt
   src/io/pareto_output.cpp
   src/report/gnuplot_figure.cpp
   src/report/pareto_figures.cpp
+  src/report/convergence_figure.cpp
+  src/study/convergence_study.cpp
+  src/io/convergence_output.cpp
   src/util/run_process.cpp
 )
 target_include_directories(stsopt
@@ -63,7 +66,8 @@ add_executable(stsopt_cli
   app/solve_command.cpp
   app/discretization_arguments.cpp
   app/pareto_command.cpp
-  app/alpha_list.cpp
+  app/convergence_command.cpp
+  app/list_arguments.cpp
   app/progress_bar.cpp
   app/verify_command.cpp
 )

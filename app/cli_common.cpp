@@ -1,5 +1,7 @@
 #include "cli_common.h"
 
+#include <unistd.h>
+
 #include <cstdio>
 
 namespace stsopt::cli {
@@ -10,6 +12,11 @@ const char* const kExitCodesHelp =
     "time-domain replay of the inputs hits a stack or could not be run (the files are written,\n"
     "with \"verified\": false and the reason), 5 results or figures could not be written.\n"
     "pareto: 3 when some alpha did not converge (the others are written).";
+
+int CoreCount() {
+  const long cores = sysconf(_SC_NPROCESSORS_ONLN);
+  return cores > 0 ? static_cast<int>(cores) : 1;
+}
 
 int Fail(int code, const std::string& message) {
   std::fprintf(stderr, "stsopt: %s\n", message.c_str());

@@ -18,6 +18,9 @@ constexpr int kExitNotVerified = 4;   // converged, but the time-domain replay d
 constexpr int kExitOutputFailed = 5;  // results or figures could not be written
 extern const char* const kExitCodesHelp;
 
+// Processors online: the default number of worker processes.
+int CoreCount();
+
 // Prints "stsopt: message" on standard error and returns `code`.
 int Fail(int code, const std::string& message);
 

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "cli_common.h"
+#include "convergence_command.h"
 #include "pareto_command.h"
 #include "solve_command.h"
 #include "verify_command.h"
@@ -26,6 +27,8 @@ int main(int argc, char** argv) {
 
   SolveArguments solve;
   CLI::App* solve_command = AddSolveCommand(&app, &solve);
+  ConvergenceArguments convergence;
+  CLI::App* convergence_command = AddConvergenceCommand(&app, &convergence);
   ParetoArguments pareto;
   CLI::App* pareto_command = AddParetoCommand(&app, &pareto);
   VerifyArguments verify;
@@ -39,6 +42,7 @@ int main(int argc, char** argv) {
   }
   if (solve_command->parsed()) return RunSolve(solve);
   if (pareto_command->parsed()) return RunPareto(pareto);
+  if (convergence_command->parsed()) return RunConvergence(convergence);
   if (verify_command->parsed()) return RunVerify(verify);
   return Fail(kExitBadInput, "no command given; see stsopt --help");
 }

@@ -1,10 +1,9 @@
 #include "pareto_command.h"
 
-#include <unistd.h>
 
 #include <cstdio>
 
-#include "alpha_list.h"
+#include "list_arguments.h"
 #include "cli_common.h"
 #include "progress_bar.h"
 #include "stsopt/figures.h"
@@ -14,20 +13,6 @@
 
 namespace stsopt::cli {
 namespace {
-
-int CoreCount() {
-  const long cores = sysconf(_SC_NPROCESSORS_ONLN);
-  return cores > 0 ? static_cast<int>(cores) : 1;
-}
-
-std::vector<std::string> SplitFormats(const std::string& text) {
-  std::vector<std::string> formats;
-  size_t begin = 0;
-  for (size_t end; (end = text.find(',', begin)) != std::string::npos; begin = end + 1)
-    formats.push_back(text.substr(begin, end - begin));
-  formats.push_back(text.substr(begin));
-  return formats;
-}
 
 std::string Describe(const ParetoPoint& p) {
   std::string text = "alpha " + AlphaLabel(p.alpha) + " " + ToString(p.status) + ", " +
@@ -84,8 +69,9 @@ int RunPareto(const ParetoArguments& args) {
   if (!options.IsValid(&error)) return Fail(kExitBadInput, "--" + error);
 
   FigureOptions figures;
-  figures.formats = SplitFormats(args.formats);
-  if (!args.no_figures && !figures.IsValid(&error)) return Fail(kExitBadInput, "--" + error);
+  if (!args.no_figures && (!ParseNameList("--format", args.formats, &figures.formats, &error) ||
+                           !figures.IsValid(&error)))
+    return Fail(kExitBadInput, error.rfind("--", 0) == 0 ? error : "--" + error);
 
   ProgressBar progress("stsopt pareto", args.quiet);
   options.progress = [&](const ParetoPoint& point, int done, int total) {

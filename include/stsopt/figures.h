@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "stsopt/convergence.h"
 #include "stsopt/pareto.h"
 
 namespace stsopt {
@@ -26,5 +27,11 @@ const std::vector<std::string>& ParetoFigureNames();
 bool DrawParetoFigures(const std::string& directory, const ParetoFront& front,
                        const FigureOptions& options, std::vector<std::string>* files,
                        std::string* error);
+
+// DIR/convergence.<format>: objective, end position error and end speed error against the
+// intervals (log scales), one line per degree and grid, at aux_degree 1 when studied.
+bool DrawConvergenceFigure(const std::string& directory, const ConvergenceStudy& study,
+                           const FigureOptions& options, std::vector<std::string>* files,
+                           std::string* error);
 
 }  // namespace stsopt

@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "stsopt/convergence.h"
 #include "stsopt/pareto.h"
 #include "stsopt/scenario.h"
 #include "stsopt/solve.h"
@@ -71,6 +72,15 @@ bool ParseSolution(const std::string& json_text, Solution* solution, std::string
 
 // ParseSolution of DIR/solution.json; errors start with the file's path.
 bool ReadSolution(const std::string& directory, Solution* solution, std::string* error);
+
+// convergence.csv: one row per case, SI units, every number exact.
+std::string ConvergenceToCsv(const ConvergenceStudy& study);
+// convergence.md: the table in mm, mm/s and %, and the study's answers: how many intervals
+// each setting needs, and whether the linear z estimates energy better than the constant one.
+std::string ConvergenceToMarkdown(const ConvergenceStudy& study);
+// Writes DIR/convergence.csv and DIR/convergence.md, each atomically.
+bool WriteConvergenceResults(const std::string& directory, const ConvergenceStudy& study,
+                             std::string* error);
 
 // Writes `contents` to `path` atomically (temporary file in the same folder, then rename).
 bool WriteFileAtomically(const std::string& path, const std::string& contents, std::string* error);

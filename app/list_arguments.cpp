@@ -1,4 +1,4 @@
-#include "alpha_list.h"
+#include "list_arguments.h"
 
 #include <cmath>
 #include <cstdio>
@@ -79,6 +79,39 @@ bool ParseAlphaList(const std::string& option, const std::string& text,
     }
     if (!ParseNumber(option, part, &alpha, error)) return false;
     alphas->push_back(alpha);
+  }
+  return true;
+}
+
+bool ParseIntegerList(const std::string& option, const std::string& text,
+                      std::vector<int>* values, std::string* error) {
+  std::vector<std::string> names;
+  if (!ParseNameList(option, text, &names, error)) return false;
+  values->clear();
+  for (const std::string& name : names) {
+    char* end = nullptr;
+    const long value = std::strtol(name.c_str(), &end, 10);
+    if (end != name.c_str() + name.size() || value < -1000000 || value > 1000000) {
+      *error = option + ": '" + name + "' is not an integer";
+      return false;
+    }
+    values->push_back(static_cast<int>(value));
+  }
+  return true;
+}
+
+bool ParseNameList(const std::string& option, const std::string& text,
+                   std::vector<std::string>* names, std::string* error) {
+  if (text.empty()) {
+    *error = option + ": the list is empty";
+    return false;
+  }
+  *names = Split(text, ',');
+  for (const std::string& name : *names) {
+    if (name.empty()) {
+      *error = option + ": an empty entry in '" + text + "'";
+      return false;
+    }
   }
   return true;
 }

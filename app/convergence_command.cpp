@@ -1,0 +1,93 @@
+#include "convergence_command.h"
+
+#include <cstdio>
+
+#include "cli_common.h"
+#include "list_arguments.h"
+#include "progress_bar.h"
+#include "stsopt/convergence.h"
+#include "stsopt/figures.h"
+#include "stsopt/io.h"
+
+namespace stsopt::cli {
+
+CLI::App* AddConvergenceCommand(CLI::App* app, ConvergenceArguments* args) {
+  CLI::App* command = app->add_subcommand(
+      "convergence",
+      "Solve one scenario on every combination of intervals, degree, aux_degree and grid, "
+      "verify each in the time domain; writes DIR/convergence.csv, convergence.md and the "
+      "figure convergence.png.");
+  command->add_option("scenario", args->scenario,
+                      "Scenario JSON file, or 'paper' for the built-in paper scenario")
+      ->required();
+  command->add_option("--alpha", args->alpha, "Weight of time, in (0, 1] (default the scenario's)");
+  command->add_option("--intervals", args->intervals, "Comma list of N (default 25,50,100,200,400)");
+  command->add_option("--degree", args->degrees, "Comma list of collocation degrees (default 1,2,3)");
+  command->add_option("--aux-degree", args->aux_degrees,
+                      "Comma list of epigraph degrees (default 0,1)");
+  command->add_option("--grid", args->grids, "Comma list of grids: uniform, graded (default both)");
+  command->add_option("--grading", args->grading,
+                      "Grading of the graded grid, 0..1 (default the scenario's)");
+  command->add_option("--jobs", args->jobs,
+                      "Worker processes solving side by side (default: the number of cores)");
+  command->add_option("--out", args->out,
+                      "Output folder (default results/<scenario name>/convergence)");
+  command->add_option("--format", args->formats, "Figure formats: png, svg or png,svg (default)");
+  command->add_flag("--no-figures", args->no_figures, "Write the tables only, no gnuplot");
+  command->add_flag("--quiet", args->quiet, "No progress and no summary on success");
+  return command;
+}
+
+int RunConvergence(const ConvergenceArguments& args) {
+  Scenario scenario;
+  std::string error;
+  if (!LoadScenario(args.scenario, &scenario, &error)) return Fail(kExitBadInput, error);
+  if (args.grading) scenario.discretization.grading = *args.grading;
+  if (!scenario.IsValid(&error)) return Fail(kExitBadInput, error);
+
+  ConvergenceOptions options;
+  options.alpha = args.alpha ? *args.alpha : scenario.alpha;
+  if (!ParseIntegerList("--intervals", args.intervals, &options.intervals, &error) ||
+      !ParseIntegerList("--degree", args.degrees, &options.degrees, &error) ||
+      !ParseIntegerList("--aux-degree", args.aux_degrees, &options.aux_degrees, &error) ||
+      !ParseNameList("--grid", args.grids, &options.grids, &error))
+    return Fail(kExitBadInput, error);
+  options.jobs = args.jobs ? *args.jobs : CoreCount();
+  if (!options.IsValid(&error)) return Fail(kExitBadInput, "--" + error);
+  FigureOptions figures;
+  if (!args.no_figures && (!ParseNameList("--format", args.formats, &figures.formats, &error) ||
+                           !figures.IsValid(&error)))
+    return Fail(kExitBadInput, error.rfind("--", 0) == 0 ? error : "--" + error);
+
+  ProgressBar progress("stsopt convergence", args.quiet);
+  options.progress = [&](int done, int total) { progress.Update(done, total, "cases"); };
+  const ConvergenceStudy study = RunConvergenceStudy(scenario, options, &error);
+  progress.Finish();
+  if (study.cases.empty()) return Fail(kExitBadInput, error);
+
+  const std::string out =
+      args.out.empty() ? "results/" + scenario.name + "/convergence" : args.out;
+  if (!WriteConvergenceResults(out, study, &error)) return Fail(kExitOutputFailed, error);
+  std::vector<std::string> files;
+  bool any_converged = false;
+  for (const ConvergenceCase& c : study.cases) any_converged = any_converged || c.converged();
+  if (!args.no_figures && any_converged &&
+      !DrawConvergenceFigure(out, study, figures, &files, &error))
+    return Fail(kExitOutputFailed, error);
+  if (!args.quiet) {
+    std::printf("%s", ConvergenceToMarkdown(study).c_str());
+    std::printf("\nwrote %s/convergence.csv and convergence.md", out.c_str());
+    for (const std::string& file : files) std::printf(", %s", file.c_str());
+    std::printf(" (%.1f s)\n", study.wall_time);
+  }
+  int failed = 0;
+  for (const ConvergenceCase& c : study.cases) failed += !c.converged();
+  if (failed > 0) {
+    return Fail(kExitNotConverged, std::to_string(failed) + " of " +
+                                       std::to_string(study.cases.size()) +
+                                       " cases did not converge (see convergence.csv)");
+  }
+  return kExitSolved;
+}
+
+}  // namespace stsopt::cli

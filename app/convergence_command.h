@@ -1,0 +1,30 @@
+// `stsopt convergence`: one scenario on many discretizations, each solve verified.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <optional>
+#include <string>
+
+namespace stsopt::cli {
+
+struct ConvergenceArguments {
+  std::string scenario = "paper";
+  std::optional<double> alpha;
+  std::string intervals = "25,50,100,200,400";
+  std::string degrees = "1,2,3";
+  std::string aux_degrees = "0,1";
+  std::string grids = "uniform,graded";
+  std::optional<double> grading;
+  std::optional<int> jobs;  // default: the number of cores
+  std::string out;
+  std::string formats = "png,svg";
+  bool no_figures = false;
+  bool quiet = false;
+};
+
+CLI::App* AddConvergenceCommand(CLI::App* app, ConvergenceArguments* args);
+
+int RunConvergence(const ConvergenceArguments& args);
+
+}  // namespace stsopt::cli
