@@ -82,6 +82,10 @@ std::string ConvergenceToMarkdown(const ConvergenceStudy& study);
 bool WriteConvergenceResults(const std::string& directory, const ConvergenceStudy& study,
                              std::string* error);
 
+// Creates `directory` and its parents as needed ("" is the working folder); names the folder
+// and the reason on failure.
+bool CreateOutputDirectory(const std::string& directory, std::string* error);
+
 // Writes `contents` to `path` atomically (temporary file in the same folder, then rename).
 bool WriteFileAtomically(const std::string& path, const std::string& contents, std::string* error);
 

@@ -5,6 +5,8 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
+#include <system_error>
 #include <random>
 #include <string>
 
@@ -39,6 +41,16 @@ int CreateTemporaryBeside(const std::string& path, std::string* temporary_path) 
 }
 
 }  // namespace
+
+bool CreateOutputDirectory(const std::string& directory, std::string* error) {
+  const std::filesystem::path folder = directory.empty() ? "." : directory;
+  std::error_code code;
+  std::filesystem::create_directories(folder, code);
+  if (!code) return true;
+  if (error != nullptr)
+    *error = "cannot create directory \"" + folder.string() + "\": " + code.message();
+  return false;
+}
 
 bool WriteFileAtomically(const std::string& path, const std::string& contents,
                          std::string* error) {

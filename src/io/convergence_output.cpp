@@ -2,7 +2,6 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
-#include <system_error>
 #include <tuple>
 
 #include "stsopt/io.h"
@@ -153,14 +152,8 @@ std::string ConvergenceToMarkdown(const ConvergenceStudy& study) {
 
 bool WriteConvergenceResults(const std::string& directory, const ConvergenceStudy& study,
                              std::string* error) {
+  if (!CreateOutputDirectory(directory, error)) return false;
   const std::filesystem::path folder = directory.empty() ? "." : directory;
-  std::error_code code;
-  std::filesystem::create_directories(folder, code);
-  if (code) {
-    if (error != nullptr)
-      *error = "cannot create directory \"" + folder.string() + "\": " + code.message();
-    return false;
-  }
   return WriteFileAtomically((folder / "convergence.csv").string(), ConvergenceToCsv(study),
                              error) &&
          WriteFileAtomically((folder / "convergence.md").string(),

@@ -1,7 +1,6 @@
 // The sweep's outputs: pareto.csv, pareto.json, tradeoff.md and the highlighted solutions.
 #include <cstdio>
 #include <filesystem>
-#include <system_error>
 
 #include "pareto/point_json.h"
 #include "stsopt/io.h"
@@ -114,14 +113,8 @@ std::string TradeoffToMarkdown(const ParetoFront& front) {
 
 bool WriteParetoResults(const std::string& directory, const ParetoFront& front,
                         std::string* error) {
+  if (!CreateOutputDirectory(directory, error)) return false;
   const std::filesystem::path folder = directory.empty() ? "." : directory;
-  std::error_code code;
-  std::filesystem::create_directories(folder, code);
-  if (code) {
-    if (error != nullptr)
-      *error = "cannot create directory \"" + folder.string() + "\": " + code.message();
-    return false;
-  }
   for (size_t i = 0; i < front.highlighted.size(); ++i) {
     const Solution& s = front.highlighted[i];
     if (!s.summary.converged()) continue;

@@ -189,10 +189,8 @@ bool WriteSolution(const std::string& directory, const Solution& solution,
     return fail(std::string("not writing a solution: the solve did not converge (status ") +
                 ToString(solution.summary.status) + ")");
   }
+  if (!CreateOutputDirectory(directory, error)) return false;
   const std::filesystem::path folder = directory.empty() ? "." : directory;
-  std::error_code code;
-  std::filesystem::create_directories(folder, code);
-  if (code) return fail("cannot create directory \"" + folder.string() + "\": " + code.message());
   // The CSV first: a complete solution.json then means both files are from this solve.
   return WriteFileAtomically((folder / "trajectory.csv").string(), TrajectoryToCsv(solution),
                              error) &&

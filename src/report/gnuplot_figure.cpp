@@ -59,10 +59,8 @@ bool DrawFigure(const std::string& directory, const GnuplotFigure& figure,
     return false;
   };
   const fs::path folder = directory.empty() ? "." : directory;
+  if (!CreateOutputDirectory((folder / "gnuplot").string(), error)) return false;
   std::error_code code;
-  fs::create_directories(folder / "gnuplot", code);
-  if (code)
-    return fail("cannot create \"" + (folder / "gnuplot").string() + "\": " + code.message());
   const std::string script_name = "gnuplot/" + figure.name + ".gp";
   if (!WriteFileAtomically((folder / script_name).string(), Preamble(figure) + figure.body,
                            error))
