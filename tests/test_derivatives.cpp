@@ -15,6 +15,7 @@
 #include "model/crane_model.h"
 #include "stsopt/scenario.h"
 #include "transcription/collocation_problem.h"
+#include "transcription/model_functions.h"
 #include "transcription/point_function.h"
 
 namespace stsopt {
@@ -34,31 +35,16 @@ bool Close(double analytic, double fd) {
 // ---------------------------------------------------------------------------------------------
 // Point-function level.
 
-struct RightSide {  // [state (10), inputs (2), z (2)] -> f
-  static constexpr int kInputs = kNumSpatialStates + kNumInputs + kNumDrives;
-  static constexpr int kOutputs = kNumSpatialStates;
-  CraneParameters crane;
-  template <class T>
-  void operator()(const T* in, T* out) const {
-    model::SpatialRightSide(crane, in, in + kNumSpatialStates,
-                            in + kNumSpatialStates + kNumInputs, out);
-  }
-};
-
-struct Powers {  // [state (10), inputs (2)] -> (P_T, P_H)
-  static constexpr int kInputs = kNumSpatialStates + kNumInputs;
-  static constexpr int kOutputs = kNumDrives;
-  template <class T>
-  void operator()(const T* in, T* out) const {
-    model::SpatialPowers(in, in + kNumSpatialStates, out);
-  }
-};
+using transcription::LeftSideFunction;
+using transcription::PowersFunction;
+using transcription::RightSideFunction;
 
 // A generic input: rope kept away from zero (the sway equation divides by it).
 std::vector<double> RandomInput(int size, std::mt19937* random) {
   std::uniform_real_distribution<double> draw(-1.0, 1.0);
   std::vector<double> input(size);
   for (double& v : input) v = draw(*random);
+  if (size < kNumSpatialStates + kNumInputs) return input;  // [speed, ds/dx]: any values
   input[model::kSpatialRope] = 0.45 + 0.25 * draw(*random);
   input[model::kSpatialSway] *= 0.3;
   input[kNumSpatialStates + model::kHoistForce] = 6.0 + 2.0 * draw(*random);
@@ -147,7 +133,7 @@ void CheckPointFunction(const transcription::PointFunction& function, unsigned s
 }
 
 TEST(PointFunctionDerivatives, SpatialRightSide) {
-  const auto function = transcription::MakePointFunction(RightSide{PaperScenario().crane});
+  const auto function = transcription::MakePointFunction(RightSideFunction{PaperScenario().crane});
   // The sway equation couples rope, rates, sway and both forces: the Hessian is not empty.
   EXPECT_FALSE(function->hessian_nonzeros().empty());
   // f_time = 1 is constant: no Jacobian entry in its row.
@@ -156,9 +142,53 @@ TEST(PointFunctionDerivatives, SpatialRightSide) {
 }
 
 TEST(PointFunctionDerivatives, SpatialPowers) {
-  const auto function = transcription::MakePointFunction(Powers{});
+  const auto function = transcription::MakePointFunction(PowersFunction{});
   EXPECT_FALSE(function->hessian_nonzeros().empty());
   CheckPointFunction(*function, 2);
+}
+
+TEST(PointFunctionDerivatives, SpatialLeftSide) {
+  const auto function = transcription::MakePointFunction(LeftSideFunction{});
+  EXPECT_EQ(function->hessian_nonzeros().size(), static_cast<size_t>(model::kNumSpatialStates));
+  CheckPointFunction(*function, 3);
+}
+
+// The hand-written second derivatives are the nested-AutoDiff ones, to round-off, on every
+// structural entry.
+template <class Functor>
+void CheckOwnHessianAgainstAutoDiff(const Functor& functor, unsigned seed) {
+  static_assert(transcription::HasOwnHessian<Functor>::value);
+  const transcription::AutoDiffPointFunction<Functor> function(functor);
+  const int n = Functor::kInputs, m = Functor::kOutputs;
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> draw(-2.0, 2.0);
+  for (int trial = 0; trial < 20; ++trial) {
+    std::vector<double> input = RandomInput(n, &random), weights(m);
+    for (double& w : weights) w = draw(random);
+    std::vector<double> own(n * n, 0.0), autodiff(n * n, 0.0);
+    function.Hessian(input.data(), weights.data(), own.data());
+    function.AutoDiffHessian(input.data(), weights.data(), autodiff.data());
+    for (const auto& [i, j] : function.hessian_nonzeros())
+      EXPECT_NEAR(own[i * n + j], autodiff[i * n + j], 1e-13 * (1.0 + std::abs(autodiff[i * n + j])))
+          << "trial " << trial << ", d2 / d" << i << " d" << j;
+    // Nothing outside the probed structure.
+    std::vector<double> lower(n * n, 0.0);
+    functor.Hessian(input.data(), weights.data(), lower.data());
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j)
+        if (lower[i * n + j] != 0.0) {
+          EXPECT_GE(i, j);
+          EXPECT_NE(std::find(function.hessian_nonzeros().begin(), function.hessian_nonzeros().end(),
+                              std::make_pair(i, j)),
+                    function.hessian_nonzeros().end())
+              << "entry outside the structure: " << i << ", " << j;
+        }
+  }
+}
+
+TEST(PointFunctionDerivatives, OwnHessiansMatchAutoDiff) {
+  CheckOwnHessianAgainstAutoDiff(LeftSideFunction{}, 4);
+  CheckOwnHessianAgainstAutoDiff(PowersFunction{}, 5);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -9,6 +9,7 @@
 #include "transcription/gauss_legendre.h"
 #include "transcription/grid.h"
 #include "transcription/initial_guess.h"
+#include "transcription/model_functions.h"
 
 namespace stsopt::transcription {
 namespace {
@@ -17,32 +18,6 @@ using model::kNumDrives;
 using model::kNumInputs;
 using model::kNumSpatialStates;
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// The point functions: thin wrappers that give the model's equations fixed-size inputs.
-struct LeftSideFunction {  // [speed, ds/dx (10)] -> speed * ds/dx
-  static constexpr int kInputs = 1 + kNumSpatialStates;
-  static constexpr int kOutputs = kNumSpatialStates;
-  template <class T>
-  void operator()(const T* in, T* out) const { model::SpatialLeftSide(in[0], in + 1, out); }
-};
-
-struct RightSideFunction {  // [state (10), inputs (2), z (2)] -> f
-  static constexpr int kInputs = kNumSpatialStates + kNumInputs + kNumDrives;
-  static constexpr int kOutputs = kNumSpatialStates;
-  CraneParameters crane;
-  template <class T>
-  void operator()(const T* in, T* out) const {
-    model::SpatialRightSide(crane, in, in + kNumSpatialStates, in + kNumSpatialStates + kNumInputs,
-                            out);
-  }
-};
-
-struct PowersFunction {  // [state (10), inputs (2)] -> (P_T, P_H)
-  static constexpr int kInputs = kNumSpatialStates + kNumInputs;
-  static constexpr int kOutputs = kNumDrives;
-  template <class T>
-  void operator()(const T* in, T* out) const { model::SpatialPowers(in, in + kNumSpatialStates, out); }
-};
 
 std::vector<double> StateNodes(const std::vector<double>& collocation) {
   std::vector<double> nodes{0.0};

@@ -8,6 +8,7 @@
 
 #include <memory>
 #include <random>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -37,6 +38,17 @@ class PointFunction {
 
 // Functor: static constexpr int kInputs, kOutputs;
 //          template <class T> void operator()(const T* input, T* output) const;
+// and optionally its own exact second derivatives, used instead of nested AutoDiff:
+//          void Hessian(const double* input, const double* weights, double* lower) const;
+// which writes d2 (sum_o weights[o] output_o) / d input_i d input_j into lower[i * kInputs + j]
+// for i >= j (entries it leaves alone must be zero). The sparsity is still probed by AutoDiff.
+template <class Functor, class = void>
+struct HasOwnHessian : std::false_type {};
+template <class Functor>
+struct HasOwnHessian<Functor, std::void_t<decltype(std::declval<const Functor&>().Hessian(
+                                  std::declval<const double*>(), std::declval<const double*>(),
+                                  std::declval<double*>()))>> : std::true_type {};
+
 template <class Functor>
 class AutoDiffPointFunction final : public PointFunction {
   static constexpr int kIn = Functor::kInputs;
@@ -70,6 +82,18 @@ class AutoDiffPointFunction final : public PointFunction {
   }
 
   void Hessian(const double* input, const double* weights, double* hessian) const override {
+    if (curved_inputs_.empty()) return;
+    if constexpr (HasOwnHessian<Functor>::value) {
+      double lower[kIn * kIn] = {};
+      functor_.Hessian(input, weights, lower);
+      for (const auto& [row, col] : hessian_nonzeros_) hessian[row * kIn + col] = lower[row * kIn + col];
+    } else {
+      AutoDiffHessian(input, weights, hessian);
+    }
+  }
+
+  // The nested-AutoDiff Hessian, whether or not the functor has its own (tests compare them).
+  void AutoDiffHessian(const double* input, const double* weights, double* hessian) const {
     if (curved_inputs_.empty()) return;
     double dense[kIn * kIn];
     SeededHessian(input, weights, curved_inputs_, dense);
