@@ -8,6 +8,7 @@
 #include <map>
 
 #include "model/crane_model.h"
+#include "stsopt/io.h"
 #include "stsopt/scenario.h"
 #include "stsopt/solve.h"
 #include "stsopt/verify.h"
@@ -211,6 +212,26 @@ TEST(PaperReplay, AgreesWithTheIndependentCheckAndShrinksWithTheGrid) {
     }
     previous = &current;
   }
+}
+
+TEST(PaperReplay, TheRecommendedSettingIsVerifiedAndTenTimesMoreAccurate) {
+  // scenarios/paper_recommended.json: the full cosine grid (N = 150, d = 1), which makes the
+  // end intervals short in time, and a 1 mm margin for the replay's remaining drift.
+  Scenario scenario;
+  std::string error;
+  ASSERT_TRUE(LoadScenario(STSOPT_SOURCE_DIR "/scenarios/paper_recommended.json", &scenario,
+                           &error))
+      << error;
+  const Solution solution = Solve(scenario, SolveOptions{});
+  ASSERT_TRUE(solution.summary.converged()) << solution.summary.FullReport();
+  const Verification v = Verify(solution);
+  ASSERT_TRUE(v.replayed) << v.reason;
+  EXPECT_TRUE(v.verified()) << VerificationReport(v);
+  EXPECT_GE(v.replay_clearance, 0.0);
+  const Verification& paper = PaperAt(100).verification;
+  EXPECT_LT(std::fabs(v.end_depth_error), 0.1 * std::fabs(paper.end_depth_error));
+  EXPECT_LT(std::fabs(v.end_speed_error), 0.1 * std::fabs(paper.end_speed_error));
+  EXPECT_LT(std::fabs(v.end_position_error), 1e-3);  // under a millimetre
 }
 
 TEST(PaperReplay, EnergyAlongTheCollocationStatesIsJustBelowTheEpigraph) {

@@ -104,6 +104,19 @@ TEST(ScenarioJson, ShippedPaperFileEqualsTheBuiltInScenario) {
   ExpectScenariosEqual(scenario, PaperScenario());
 }
 
+TEST(ScenarioJson, ShippedRecommendedFileIsThePaperWithTheRecommendedDiscretization) {
+  Scenario scenario;
+  std::string error;
+  ASSERT_TRUE(LoadScenario(STSOPT_SOURCE_DIR "/scenarios/paper_recommended.json", &scenario,
+                           &error))
+      << error;
+  Scenario expected = PaperScenario();
+  expected.name = "paper_recommended";
+  expected.limits.clearance = 0.001;
+  expected.discretization = {150, 1, 1, kGradedGrid, 1.0};
+  ExpectScenariosEqual(scenario, expected);
+}
+
 TEST(ScenarioJson, PaperNameGivesTheBuiltInScenarioWithoutAFile) {
   Scenario scenario;
   scenario.name = "something else";
