@@ -30,6 +30,8 @@ CLI::App* AddConvergenceCommand(CLI::App* app, ConvergenceArguments* args) {
                       "Grading of the graded grid, 0..1 (default the scenario's)");
   command->add_option("--jobs", args->jobs,
                       "Worker processes solving side by side (default: the number of cores)");
+  command->add_option("--max-iterations", args->max_iterations,
+                      "IPOPT iterations per case before it counts as not converged (default 500)");
   command->add_option("--out", args->out,
                       "Output folder (default results/<scenario name>/convergence)");
   command->add_option("--format", args->formats, "Figure formats: png, svg or png,svg (default)");
@@ -53,6 +55,7 @@ int RunConvergence(const ConvergenceArguments& args) {
       !ParseNameList("--grid", args.grids, &options.grids, &error))
     return Fail(kExitBadInput, error);
   options.jobs = args.jobs ? *args.jobs : CoreCount();
+  if (args.max_iterations) options.solve.max_iterations = *args.max_iterations;
   if (!options.IsValid(&error)) return Fail(kExitBadInput, "--" + error);
   FigureOptions figures;
   if (!args.no_figures && (!ParseNameList("--format", args.formats, &figures.formats, &error) ||

@@ -17,6 +17,7 @@ struct ConvergenceArguments {
   std::string grids = "uniform,graded";
   std::optional<double> grading;
   std::optional<int> jobs;  // default: the number of cores
+  std::optional<int> max_iterations;
   std::string out;
   std::string formats = "png,svg";
   bool no_figures = false;

@@ -164,6 +164,7 @@ TEST_F(ConvergenceCli, BadArgumentsExitTwoAndWriteNothing) {
       {{"--alpha", "2"}, {"alpha"}},
       {{"--intervals", "1"}, {"intervals"}},
       {{"--format", "gif"}, {"formats", "gif"}},
+      {{"--max-iterations", "0"}, {"max_iterations"}},
   };
   for (const auto& [extra, mentions] : cases) {
     std::vector<std::string> args = {"convergence", "paper", "--out", Out()};

@@ -19,7 +19,13 @@ struct ConvergenceOptions {
   std::vector<int> aux_degrees{0, 1};
   std::vector<std::string> grids{kUniformGrid, kGradedGrid};  // graded with the scenario's grading
   int jobs = 1;  // worker processes, as for the Pareto sweep
-  SolveOptions solve;
+  // Each case is capped: the fine, high-degree cases can stall for thousands of iterations
+  // (regularisation climbing to 1e8 and beyond); such a case is reported as iteration_limit.
+  SolveOptions solve = [] {
+    SolveOptions options;
+    options.max_iterations = 500;
+    return options;
+  }();
   // Called in the calling process after each case, with the number done so far.
   std::function<void(int done, int total)> progress;
 
