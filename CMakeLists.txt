@@ -42,7 +42,7 @@ add_library(stsopt
   src/pareto/continuation_chains.cpp
   src/pareto/chain_runner.cpp
   src/pareto/point_json.cpp
-  src/pareto/worker_pool.cpp
+  src/util/worker_processes.cpp
   src/pareto/pareto_front.cpp
   src/pareto/sweep.cpp
   src/io/pareto_output.cpp

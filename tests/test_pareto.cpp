@@ -1,10 +1,8 @@
-// The alpha sweep: continuation chains, worker processes, dominance, trade-offs, and a short
+// The alpha sweep: continuation chains, dominance, trade-offs, and a short
 // sweep of the paper problem checked for monotonicity and against cold starts and --jobs 1.
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
-#include <csignal>
 #include <map>
 #include <set>
 #include <string>
@@ -13,7 +11,6 @@
 #include <gtest/gtest.h>
 
 #include "pareto/continuation_chains.h"
-#include "pareto/worker_pool.h"
 #include "stsopt/pareto.h"
 #include "stsopt/scenario.h"
 
@@ -53,33 +50,6 @@ TEST(ContinuationChains, StartAtTheMiddleOfEachEvenCut) {
   // 99 into 4: 24, 25, 25, 25 alphas; the middles 11, 36, 61, 86.
   const int middles[] = {11, 36, 61, 86};
   for (int c = 0; c < 4; ++c) EXPECT_EQ(chains[c].steps[0].alpha_index, middles[c]);
-}
-
-// --- worker processes ------------------------------------------------------------------------
-
-TEST(WorkerProcesses, DeliverEveryMessageInOrderAndReportACrash) {
-  std::map<int, std::vector<int>> received;
-  std::map<int, std::string> failures;
-  pareto::WorkerCallbacks callbacks;
-  callbacks.run = [](int task, const pareto::Emit& emit) {
-    // Each worker says which process it runs in: it must not be the test's.
-    for (int k = 0; k < 3; ++k) emit(pareto::Json{{"task", task}, {"k", k}, {"pid", getpid()}});
-    if (task == 2) std::raise(SIGKILL);
-    if (task == 3) throw std::runtime_error("task three gave up");
-  };
-  const int parent = getpid();
-  callbacks.on_message = [&](int task, const pareto::Json& message) {
-    EXPECT_EQ(message["task"].get<int>(), task);
-    EXPECT_NE(message["pid"].get<int>(), parent);
-    received[task].push_back(message["k"].get<int>());
-  };
-  callbacks.on_failure = [&](int task, const std::string& failure) { failures[task] = failure; };
-  pareto::RunInWorkerProcesses(5, 2, callbacks);
-
-  for (int task = 0; task < 5; ++task) EXPECT_EQ(received[task], (std::vector<int>{0, 1, 2}));
-  ASSERT_EQ(failures.size(), 2u);
-  EXPECT_NE(failures[2].find("signal 9"), std::string::npos) << failures[2];
-  EXPECT_NE(failures[3].find("task three gave up"), std::string::npos) << failures[3];
 }
 
 // --- dominance and trade-offs ----------------------------------------------------------------

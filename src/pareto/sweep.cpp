@@ -8,7 +8,7 @@
 #include "pareto/chain_runner.h"
 #include "pareto/continuation_chains.h"
 #include "pareto/point_json.h"
-#include "pareto/worker_pool.h"
+#include "util/worker_processes.h"
 #include "stsopt/pareto.h"
 #include "util/format.h"
 
@@ -100,8 +100,8 @@ ParetoFront SweepParetoFront(const Scenario& scenario, const ParetoOptions& opti
                        });
     }
   } else {
-    pareto::WorkerCallbacks callbacks;
-    callbacks.run = [&](int task, const pareto::Emit& emit) {
+    util::WorkerCallbacks callbacks;
+    callbacks.run = [&](int task, const util::Emit& emit) {
       pareto::RunChain(scenario, alphas, chains[task], options,
                        [&](int index, const ParetoPoint& point, const Solution& solution) {
                          pareto::Json message{{"alpha_index", index},
@@ -137,7 +137,7 @@ ParetoFront SweepParetoFront(const Scenario& scenario, const ParetoOptions& opti
         record(step.alpha_index, point);
       }
     };
-    pareto::RunInWorkerProcesses(front.chains, front.jobs, callbacks);
+    util::RunInWorkerProcesses(front.chains, front.jobs, callbacks);
   }
 
   MarkDominated(&points);

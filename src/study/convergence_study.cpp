@@ -6,7 +6,7 @@
 #include <set>
 
 #include "pareto/point_json.h"
-#include "pareto/worker_pool.h"
+#include "util/worker_processes.h"
 #include "stsopt/convergence.h"
 #include "util/format.h"
 
@@ -186,8 +186,8 @@ ConvergenceStudy RunConvergenceStudy(const Scenario& scenario, const Convergence
     for (int i = 0; i < count; ++i)
       record(i, SolveCase(study.scenario, discretizations[i], options.solve));
   } else {
-    pareto::WorkerCallbacks callbacks;
-    callbacks.run = [&](int task, const pareto::Emit& emit) {
+    util::WorkerCallbacks callbacks;
+    callbacks.run = [&](int task, const util::Emit& emit) {
       emit(CaseToJson(SolveCase(study.scenario, discretizations[task], options.solve)));
     };
     callbacks.on_message = [&](int task, const pareto::Json& message) {
@@ -200,7 +200,7 @@ ConvergenceStudy RunConvergenceStudy(const Scenario& scenario, const Convergence
       failed.verification.reason = failure;
       record(task, failed);
     };
-    pareto::RunInWorkerProcesses(count, std::min(options.jobs, count), callbacks);
+    util::RunInWorkerProcesses(count, std::min(options.jobs, count), callbacks);
   }
   study.wall_time =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -1,4 +1,4 @@
-#include "pareto/worker_pool.h"
+#include "util/worker_processes.h"
 
 #include <poll.h>
 #include <sys/types.h>
@@ -12,7 +12,7 @@
 #include <exception>
 #include <vector>
 
-namespace stsopt::pareto {
+namespace stsopt::util {
 namespace {
 
 struct Worker {
@@ -160,4 +160,4 @@ void RunInWorkerProcesses(int task_count, int jobs, const WorkerCallbacks& callb
   }
 }
 
-}  // namespace stsopt::pareto
+}  // namespace stsopt::util

@@ -5,10 +5,11 @@
 #include <functional>
 #include <string>
 
-#include "pareto/point_json.h"
+#include <nlohmann/json.hpp>
 
-namespace stsopt::pareto {
+namespace stsopt::util {
 
+using Json = nlohmann::ordered_json;
 using Emit = std::function<void(const Json& message)>;
 
 struct WorkerCallbacks {
@@ -23,4 +24,4 @@ struct WorkerCallbacks {
 // returns when all have ended. Messages of one task arrive in the order they were emitted.
 void RunInWorkerProcesses(int task_count, int jobs, const WorkerCallbacks& callbacks);
 
-}  // namespace stsopt::pareto
+}  // namespace stsopt::util
