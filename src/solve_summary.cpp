@@ -5,6 +5,23 @@
 
 namespace stsopt {
 
+const std::vector<SolveStatus>& AllSolveStatuses() {
+  static const std::vector<SolveStatus> statuses{
+      SolveStatus::kConverged, SolveStatus::kInfeasible, SolveStatus::kIterationLimit,
+      SolveStatus::kFailed, SolveStatus::kInvalidInput};
+  return statuses;
+}
+
+bool SolveStatusFromString(const std::string& name, SolveStatus* status) {
+  for (SolveStatus candidate : AllSolveStatuses()) {
+    if (name == ToString(candidate)) {
+      *status = candidate;
+      return true;
+    }
+  }
+  return false;
+}
+
 const char* ToString(SolveStatus status) {
   switch (status) {
     case SolveStatus::kConverged: return "converged";

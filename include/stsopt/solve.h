@@ -27,6 +27,9 @@ struct SolveOptions {
 // kInvalidInput: the scenario or the options were refused before any solving (see message).
 enum class SolveStatus { kConverged, kInfeasible, kIterationLimit, kFailed, kInvalidInput };
 const char* ToString(SolveStatus status);
+// Every status, in declaration order; and the inverse of ToString (false for an unknown name).
+const std::vector<SolveStatus>& AllSolveStatuses();
+bool SolveStatusFromString(const std::string& name, SolveStatus* status);
 
 // What a run of the NLP solver did, in the spirit of Ceres' Solver::Summary.
 struct SolveSummary {

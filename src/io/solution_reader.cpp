@@ -22,16 +22,10 @@ using util::Format;
 std::string Number(double value) { return Json(value).dump(); }
 
 bool ToStatus(const std::string& text, SolveStatus* status, std::string* error) {
+  if (SolveStatusFromString(text, status)) return true;
   std::string expected;
-  for (SolveStatus candidate : {SolveStatus::kConverged, SolveStatus::kInfeasible,
-                                SolveStatus::kIterationLimit, SolveStatus::kFailed,
-                                SolveStatus::kInvalidInput}) {
-    if (text == ToString(candidate)) {
-      *status = candidate;
-      return true;
-    }
+  for (SolveStatus candidate : AllSolveStatuses())
     expected += std::string(expected.empty() ? "" : ", ") + ToString(candidate);
-  }
   return Fail(error, "status: unknown status \"" + text + "\" (expected one of: " + expected + ")");
 }
 

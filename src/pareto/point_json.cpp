@@ -4,12 +4,12 @@
 
 namespace stsopt::pareto {
 
-SolveStatus SolveStatusFromString(const std::string& name) {
-  for (SolveStatus status : {SolveStatus::kConverged, SolveStatus::kInfeasible,
-                             SolveStatus::kIterationLimit, SolveStatus::kFailed,
-                             SolveStatus::kInvalidInput})
-    if (name == ToString(status)) return status;
-  throw std::invalid_argument("unknown solve status '" + name + "'");
+SolveStatus StatusFromJson(const Json& json) {
+  const std::string name = json.get<std::string>();
+  SolveStatus status;
+  if (!SolveStatusFromString(name, &status))
+    throw std::invalid_argument("unknown solve status '" + name + "'");
+  return status;
 }
 
 StartKind StartKindFromString(const std::string& name) {
@@ -41,7 +41,7 @@ Json PointToJson(const ParetoPoint& p) {
 ParetoPoint PointFromJson(const Json& json) {
   ParetoPoint p;
   p.alpha = json.at("alpha").get<double>();
-  p.status = SolveStatusFromString(json.at("status").get<std::string>());
+  p.status = StatusFromJson(json.at("status"));
   p.solver_status = json.at("solver_status").get<std::string>();
   p.final_time = json.at("final_time").get<double>();
   p.energy_trolley = json.at("energy_trolley").get<double>();
@@ -75,7 +75,7 @@ Json SummaryToJson(const SolveSummary& s) {
 
 SolveSummary SummaryFromJson(const Json& json) {
   SolveSummary s;
-  s.status = SolveStatusFromString(json.at("status").get<std::string>());
+  s.status = StatusFromJson(json.at("status"));
   s.solver_status = json.at("solver_status").get<std::string>();
   s.message = json.at("message").get<std::string>();
   s.iterations = json.at("iterations").get<int>();

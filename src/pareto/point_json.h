@@ -20,8 +20,9 @@ ParetoPoint PointFromJson(const Json& json);
 SolveSummary SummaryFromJson(const Json& json);
 NlpIterate IterateFromJson(const Json& json);
 
-// The inverse of ToString(SolveStatus) / ToString(StartKind); throws std::invalid_argument.
-SolveStatus SolveStatusFromString(const std::string& name);
+// A status written by ToString(SolveStatus) / ToString(StartKind); throws
+// std::invalid_argument for an unknown name.
+SolveStatus StatusFromJson(const Json& json);
 StartKind StartKindFromString(const std::string& name);
 
 }  // namespace stsopt::pareto

@@ -69,7 +69,7 @@ pareto::Json CaseToJson(const ConvergenceCase& c) {
 ConvergenceCase CaseFromJson(const pareto::Json& json, const Discretization& discretization) {
   ConvergenceCase c;
   c.discretization = discretization;
-  c.status = pareto::SolveStatusFromString(json.at("status").get<std::string>());
+  c.status = pareto::StatusFromJson(json.at("status"));
   c.solver_status = json.at("solver_status").get<std::string>();
   c.objective = json.at("objective").get<double>();
   c.final_time = json.at("final_time").get<double>();
