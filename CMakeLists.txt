@@ -30,6 +30,8 @@ add_library(stsopt
   src/transcription/grid_obstacles.cpp
   src/transcription/collocation_problem.cpp
   src/transcription/initial_guess.cpp
+  src/transcription/characteristic_scales.cpp
+  src/nlp/scaled_problem.cpp
   src/solver/ipopt_solver.cpp
   src/io/scenario_json.cpp
   src/io/solution_json.cpp

@@ -84,6 +84,8 @@ bool Scenario::IsValid(std::string* error) const {
       {"limits.clearance", limits.clearance},
       {"discretization.grading", discretization.grading},
       {"alpha", alpha},
+      {"objective.time_scale", objective.time_scale},
+      {"objective.energy_scale", objective.energy_scale},
   };
   for (size_t i = 0; i < stacks.size(); ++i) {
     numbers.emplace_back(StackPath(i) + ".from", stacks[i].from);
@@ -113,6 +115,12 @@ bool Scenario::IsValid(std::string* error) const {
                        "slower is always cheaper, so there is no optimum (got 0)");
   }
   if (alpha < 0 || alpha > 1) return Fail(error, "alpha: must be in (0, 1]" + Got(alpha));
+  if (!(objective.time_scale > 0)) {
+    return Fail(error, "objective.time_scale: must be > 0 [s]" + Got(objective.time_scale));
+  }
+  if (!(objective.energy_scale > 0)) {
+    return Fail(error, "objective.energy_scale: must be > 0 [J]" + Got(objective.energy_scale));
+  }
 
   if (discretization.intervals < 2) {
     return Fail(error, "discretization.intervals: must be >= 2 (got " +

@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "nlp/scaled_problem.h"
 #include "solver/ipopt_solver.h"
 #include "transcription/collocation_problem.h"
 
@@ -65,13 +66,22 @@ Solution Solve(const Scenario& scenario, const SolveOptions& options,
   settings.complementarity_tolerance = options.complementarity_tolerance;
   settings.print_level = options.print_level;
   settings.options = options.ipopt_options;
-  solver::IpoptResult result = solver::SolveWithIpopt(problem, settings, warm_start);
+  // The solver sees the scenario in its characteristic units; everything it hands back is
+  // turned into SI here, so nothing after this point knows the scaling.
+  const nlp::ScaledProblem scaled(problem, problem.scaling());
+  NlpIterate scaled_warm_start;
+  if (warm_start != nullptr) scaled_warm_start = scaled.ToScaled(*warm_start);
+  solver::IpoptResult result =
+      solver::SolveWithIpopt(scaled, settings, warm_start != nullptr ? &scaled_warm_start : nullptr);
+  result.solution = scaled.FromScaled(result.solution);
 
   summary.status = result.status;
   summary.solver_status = result.status_name;
   summary.message = result.message;
   summary.iterations = result.iterations;
-  summary.objective = result.objective;
+  summary.objective = result.solution.x.size() == static_cast<size_t>(problem.num_variables())
+                          ? problem.Objective(result.solution.x.data())
+                          : result.objective * problem.scaling().objective;
   summary.evaluation_time = result.evaluation_time;
   summary.solver_time = result.total_time - result.evaluation_time;
   FillFromIterate(problem, std::move(result.solution), &solution);

@@ -63,6 +63,15 @@ struct Discretization {
   double grading = 0.5;
 };
 
+// What a second and a joule are worth against each other: the cost is
+// alpha * t_f / time_scale + (1 - alpha) * E / energy_scale. With a price per second of crane
+// time c_t and per joule c_E, time_scale = 1 / c_t and energy_scale = 1 / c_E make alpha = 0.5
+// the price-weighted cost (README, "A meaningful alpha"). 1 s and 1 J are the paper's choice.
+struct ObjectiveScales {
+  double time_scale = 1.0;    // [s]
+  double energy_scale = 1.0;  // [J]
+};
+
 struct Scenario {
   std::string name = "paper";
   CraneParameters crane;
@@ -73,6 +82,7 @@ struct Scenario {
   std::vector<Stack> stacks;  // sorted, non-overlapping, inside [start.x, end.x]
   Limits limits;
   Discretization discretization;
+  ObjectiveScales objective;
   double alpha = 0.5;  // cost weight: alpha * time + (1 - alpha) * energy
 
   // Checks every field; on failure names the field and the reason in *error.

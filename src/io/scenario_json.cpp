@@ -64,7 +64,7 @@ bool ReadStacks(const Json& root, std::vector<Stack>* stacks, std::string* error
 bool ReadScenario(const Json& root, Scenario* scenario, std::string* error) {
   if (!CheckObject(root, "",
                    {"name", "crane", "regeneration", "rail_height", "start", "end", "stacks",
-                    "limits", "discretization", "alpha"},
+                    "limits", "discretization", "objective", "alpha"},
                    error)) {
     return false;
   }
@@ -130,6 +130,20 @@ bool ReadScenario(const Json& root, Scenario* scenario, std::string* error) {
     return false;
   }
 
+  // Optional, and so is each of its keys (the paper's 1 s and 1 J).
+  const Json* objective = nullptr;
+  ObjectiveScales& scales = scenario->objective;
+  if (!ReadObject(root, "objective", {"time_scale", "energy_scale"}, false, &objective, error)) {
+    return false;
+  }
+  if (objective != nullptr &&
+      (!ReadNumber(*objective, "objective", "time_scale", &scales.time_scale, error,
+                   /*required=*/false) ||
+       !ReadNumber(*objective, "objective", "energy_scale", &scales.energy_scale, error,
+                   /*required=*/false))) {
+    return false;
+  }
+
   return ReadNumber(root, "", "alpha", &scenario->alpha, error, /*required=*/false);
 }
 
@@ -189,6 +203,8 @@ std::string ScenarioToJson(const Scenario& scenario, int indent) {
                             {"aux_degree", scenario.discretization.aux_degree},
                             {"grid", scenario.discretization.grid},
                             {"grading", scenario.discretization.grading}};
+  json["objective"] = {{"time_scale", scenario.objective.time_scale},
+                       {"energy_scale", scenario.objective.energy_scale}};
   json["alpha"] = scenario.alpha;
   // A name from the command line need not be valid UTF-8; never throw over it.
   return json.dump(indent, ' ', false, Ordered::error_handler_t::replace);

@@ -86,7 +86,8 @@ CollocationProblem::CollocationProblem(const Scenario& scenario)
       obstacles_(ObstaclesOn(scenario, grid_)),
       collocation_points_(GaussLegendrePoints(scenario.discretization.degree)),
       state_basis_(StateNodes(collocation_points_)),
-      aux_basis_(AuxNodes(scenario.discretization.aux_degree)) {
+      aux_basis_(AuxNodes(scenario.discretization.aux_degree)),
+      units_(CharacteristicScalesOf(scenario)) {
   left_side_ = MakePointFunction(LeftSideFunction{});
   right_side_ = MakePointFunction(RightSideFunction{scenario.crane});
   powers_ = MakePointFunction(PowersFunction{});
@@ -102,20 +103,26 @@ CollocationProblem::CollocationProblem(const Scenario& scenario)
     AddInterpolatedBoundRows(k, collocation_points_.back());
   }
 
+  // alpha t_f / time_scale + (1 - alpha) E / energy_scale (stsopt::ObjectiveScales).
   objective_gradient_.assign(layout_.size(), 0.0);
   const int last = layout_.num_nodes() - 1;
-  objective_gradient_[layout_.state(last, model::kTime)] = scenario_.alpha;
-  objective_gradient_[layout_.state(last, model::kTrolleyEnergy)] = 1.0 - scenario_.alpha;
-  objective_gradient_[layout_.state(last, model::kHoistEnergy)] = 1.0 - scenario_.alpha;
+  const double time_weight = scenario_.alpha / scenario_.objective.time_scale;
+  const double energy_weight = (1.0 - scenario_.alpha) / scenario_.objective.energy_scale;
+  objective_gradient_[layout_.state(last, model::kTime)] = time_weight;
+  objective_gradient_[layout_.state(last, model::kTrolleyEnergy)] = energy_weight;
+  objective_gradient_[layout_.state(last, model::kHoistEnergy)] = energy_weight;
+  ComputeVariableScales();
+  scaling_.objective = ObjectiveScale();
 
   BuildSparsity();
 }
 
 CollocationProblem::~CollocationProblem() = default;
 
-int CollocationProblem::AddRow(double lower, double upper) {
+int CollocationProblem::AddRow(double lower, double upper, double scale) {
   row_lower_.push_back(lower);
   row_upper_.push_back(upper);
+  scaling_.constraints.push_back(scale);
   return static_cast<int>(row_lower_.size()) - 1;
 }
 
@@ -159,7 +166,8 @@ void CollocationProblem::AddCollocationRows(int interval) {
   const double h = grid_[interval + 1] - grid_[interval];
   for (double tau : collocation_points_) {
     std::vector<std::vector<std::pair<int, double>>> rows(kNumSpatialStates);
-    for (int i = 0; i < kNumSpatialStates; ++i) rows[i] = {{AddRow(0.0, 0.0), 1.0}};
+    for (int i = 0; i < kNumSpatialStates; ++i)
+      rows[i] = {{AddRow(0.0, 0.0, units_.CollocationRow(i)), 1.0}};
 
     Term left;
     left.function = left_side_.get();
@@ -194,11 +202,11 @@ void CollocationProblem::AddEpigraphRows(int interval, double tau) {
   const double gammas[kNumDrives] = {scenario_.regeneration.trolley, scenario_.regeneration.hoist};
   for (int d = 0; d < kNumDrives; ++d) {
     const LinearCombination z = AuxCombination(interval, tau, d);
-    const int consumed = AddRow(0.0, kInf);
+    const int consumed = AddRow(0.0, kInf, units_.Power(d));
     AddLinear(consumed, z, 1.0);
     powers.rows[d].emplace_back(consumed, -1.0);
     if (gammas[d] != 1.0) {  // with gamma = 1 both rows are the same row
-      const int regenerated = AddRow(0.0, kInf);
+      const int regenerated = AddRow(0.0, kInf, units_.Power(d));
       AddLinear(regenerated, z, 1.0);
       if (gammas[d] != 0.0) powers.rows[d].emplace_back(regenerated, -gammas[d]);
     }
@@ -250,7 +258,7 @@ void CollocationProblem::AddInterpolatedBoundRows(int interval, double tau) {
       implied_hi += std::isnan(b) ? kInf : std::max(a, b);
     }
     if (implied_lo >= lo && implied_hi <= hi) continue;
-    AddLinear(AddRow(lo, hi), c, 1.0);
+    AddLinear(AddRow(lo, hi, units_.State(i)), c, 1.0);
   }
 }
 
@@ -294,6 +302,31 @@ void CollocationProblem::ComputeVariableBounds() {
     fix(last, i, 0.0);
   fix(last, model::kSpatialDepth, scenario_.end.depth);
   fix(last, model::kSpatialRope, scenario_.end.depth);
+}
+
+void CollocationProblem::ComputeVariableScales() {
+  std::vector<double>& scales = scaling_.variables;
+  scales.assign(layout_.size(), 1.0);
+  for (int node = 0; node < layout_.num_nodes(); ++node)
+    for (int i = 0; i < kNumSpatialStates; ++i) scales[layout_.state(node, i)] = units_.State(i);
+  for (int k = 0; k < layout_.intervals(); ++k) {
+    for (int i = 0; i < kNumInputs; ++i) scales[layout_.input(k, i)] = units_.Input(i);
+    for (int d = 0; d < kNumDrives; ++d)
+      for (int m = 0; m < aux_basis_.size(); ++m) scales[layout_.aux(k, d, m)] = units_.Power(d);
+  }
+}
+
+double CollocationProblem::ObjectiveScale() const {
+  // The objective's size where the solver starts: the guess's time and |energy|, with the
+  // energy kept from vanishing where regeneration balances it (1e-3 of the drives' scale).
+  std::vector<double> x(layout_.size());
+  InitialPoint(x.data());
+  const int last = layout_.num_nodes() - 1;
+  const double energy = std::fabs(x[layout_.state(last, model::kTrolleyEnergy)] +
+                                  x[layout_.state(last, model::kHoistEnergy)]);
+  const double floor = 1e-3 * units_.energy;
+  return objective_gradient_[layout_.state(last, model::kTime)] * x[layout_.state(last, model::kTime)] +
+         objective_gradient_[layout_.state(last, model::kTrolleyEnergy)] * std::max(energy, floor);
 }
 
 double CollocationProblem::NodePosition(int interval, int r) const {

@@ -14,8 +14,10 @@
 
 #include "model/crane_model.h"
 #include "nlp/problem.h"
+#include "nlp/scaled_problem.h"
 #include "stsopt/scenario.h"
 #include "stsopt/solve.h"
+#include "transcription/characteristic_scales.h"
 #include "transcription/grid_obstacles.h"
 #include "transcription/lagrange_basis.h"
 #include "transcription/point_function.h"
@@ -62,6 +64,10 @@ class CollocationProblem final : public nlp::Problem {
   void HessianValues(const double* x, double objective_factor, const double* multipliers,
                      double* values) const override;
 
+  // The size of every variable and row in the scenario's own units, for nlp::ScaledProblem
+  // (see characteristic_scales.h), and the objective's size at the initial guess.
+  const nlp::Scaling& scaling() const { return scaling_; }
+
   const VariableLayout& layout() const { return layout_; }
   const std::vector<double>& grid() const { return grid_; }
   // Why this grid cannot hold the scenario (empty when it can): see RestPointConflict.
@@ -87,7 +93,7 @@ class CollocationProblem final : public nlp::Problem {
   void AddCollocationRows(int interval);
   void AddEpigraphRows(int interval, double tau);
   void AddInterpolatedBoundRows(int interval, double tau);
-  int AddRow(double lower, double upper);
+  int AddRow(double lower, double upper, double scale);
   void AddLinear(int row, const LinearCombination& combination, double scale);
   LinearCombination StateCombination(int interval, double tau, int component) const;
   LinearCombination SlopeCombination(int interval, double tau, int component) const;
@@ -97,6 +103,8 @@ class CollocationProblem final : public nlp::Problem {
   void StateBounds(double max_depth, int component, double* lower, double* upper) const;
   std::string RestPointConflict() const;
   void ComputeVariableBounds();
+  void ComputeVariableScales();
+  double ObjectiveScale() const;
   void BuildSparsity();
 
   Scenario scenario_;
@@ -118,6 +126,8 @@ class CollocationProblem final : public nlp::Problem {
   std::vector<double> variable_lower_, variable_upper_;
   std::vector<double> row_lower_, row_upper_;
   std::vector<double> objective_gradient_;
+  CharacteristicScales units_;
+  nlp::Scaling scaling_;
 
   nlp::SparsityPattern jacobian_pattern_, hessian_pattern_;
   std::vector<int> linear_slots_;  // Jacobian slot of each linear entry

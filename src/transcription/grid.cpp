@@ -32,11 +32,24 @@ std::vector<double> GradedGrid(double x_start, double x_end, int intervals, doub
   return x;
 }
 
+void SnapToStackEdges(const Scenario& scenario, std::vector<double>* grid) {
+  // A grid point meant to be on a stack edge can miss it by a rounding (0.1 m is on the grid,
+  // 100 mm may be off it by 1e-14), and then it has to clear the higher stack next to it.
+  const double tolerance = 1e-9 * std::fabs(scenario.end.x - scenario.start.x);
+  for (size_t k = 1; k + 1 < grid->size(); ++k)
+    for (const Stack& stack : scenario.stacks)
+      for (double edge : {stack.from, stack.to})
+        if (std::fabs((*grid)[k] - edge) <= tolerance) (*grid)[k] = edge;
+}
+
 std::vector<double> GridOf(const Scenario& scenario) {
   const Discretization& d = scenario.discretization;
-  if (d.grid == kGradedGrid)
-    return GradedGrid(scenario.start.x, scenario.end.x, d.intervals, d.grading);
-  return UniformGrid(scenario.start.x, scenario.end.x, d.intervals);
+  std::vector<double> grid =
+      d.grid == kGradedGrid
+          ? GradedGrid(scenario.start.x, scenario.end.x, d.intervals, d.grading)
+          : UniformGrid(scenario.start.x, scenario.end.x, d.intervals);
+  SnapToStackEdges(scenario, &grid);
+  return grid;
 }
 
 }  // namespace stsopt::transcription

@@ -15,7 +15,8 @@ std::vector<double> UniformGrid(double x_start, double x_end, int intervals);
 // both ends and symmetric about the middle (mirrored, so symmetric to the last bit).
 std::vector<double> GradedGrid(double x_start, double x_end, int intervals, double grading);
 
-// The grid scenario.discretization asks for, from start.x to end.x.
+// The grid scenario.discretization asks for, from start.x to end.x, with every point within
+// 1e-9 of the length of a stack edge moved onto that edge.
 std::vector<double> GridOf(const Scenario& scenario);
 
 }  // namespace stsopt::transcription

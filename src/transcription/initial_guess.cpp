@@ -9,16 +9,19 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr int kTableSize = 4001;
 }  // namespace
 
-InitialGuess::InitialGuess(const Scenario& scenario) : scenario_(scenario) {
+double EstimatedTransferTime(const Scenario& scenario) {
   const double length = scenario.end.x - scenario.start.x;
   const CraneParameters& crane = scenario.crane;
-  // Trolley and payload accelerate together at about F / (m1 + m2); keep the cosine profile's
-  // peak acceleration at 80 % of what the weaker direction of the trolley drive allows.
   const Range& force = scenario.limits.trolley_force;
   const double usable_force = std::max(std::min(std::fabs(force.min), std::fabs(force.max)),
                                        0.1 * std::max(std::fabs(force.min), std::fabs(force.max)));
   const double peak_acceleration = 0.8 * usable_force / (crane.trolley_mass + crane.payload_mass);
-  transfer_time_ = kPi * std::sqrt(length / (2.0 * peak_acceleration));
+  return kPi * std::sqrt(std::fabs(length) / (2.0 * peak_acceleration));
+}
+
+InitialGuess::InitialGuess(const Scenario& scenario)
+    : scenario_(scenario), transfer_time_(EstimatedTransferTime(scenario)) {
+  const double length = scenario.end.x - scenario.start.x;
 
   // Energies: integrate max(P, gamma P) in time along the guess.
   table_x_.resize(kTableSize);

@@ -16,6 +16,10 @@ struct GuessPoint {
   double aux[model::kNumDrives];  // epigraph variables z_T, z_H
 };
 
+// [s] How long the guess takes: a half-cosine speed profile whose peak acceleration is 80 % of
+// what the weaker direction of the trolley drive gives trolley and payload together.
+double EstimatedTransferTime(const Scenario& scenario);
+
 class InitialGuess {
  public:
   explicit InitialGuess(const Scenario& scenario);

@@ -1,0 +1,163 @@
+// The NLP's scaling: nlp::ScaledProblem applies it correctly (finite differences, round trips),
+// and the transcription's scales make a scenario restated in other units, or a geometrically
+// similar crane, the same problem for the solver.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "nlp/scaled_problem.h"
+#include "stsopt/scenario.h"
+#include "stsopt/solve.h"
+#include "transcription/collocation_problem.h"
+
+namespace stsopt {
+namespace {
+
+// `scenario` written with a length unit of `L` m, a mass unit of `M` kg and a time unit of
+// `T` s: the same crane and move, other numbers.
+Scenario Restated(Scenario s, double L, double M, double T) {
+  const double force = M * L / (T * T), energy = force * L;
+  s.crane.trolley_mass /= M;
+  s.crane.payload_mass /= M;
+  s.crane.gravity *= T * T / L;
+  s.rail_height /= L;
+  s.start.x /= L, s.start.depth /= L, s.end.x /= L, s.end.depth /= L;
+  for (Stack& stack : s.stacks) stack.from /= L, stack.to /= L, stack.height /= L;
+  Limits& limits = s.limits;
+  limits.min_depth /= L;
+  limits.clearance /= L;
+  limits.rope_length.min /= L, limits.rope_length.max /= L;
+  limits.trolley_force.min /= force, limits.trolley_force.max /= force;
+  limits.hoist_force.min /= force, limits.hoist_force.max /= force;
+  s.objective.time_scale /= T;
+  s.objective.energy_scale /= energy;
+  return s;
+}
+
+Scenario Small(Scenario s) {
+  s.discretization.intervals = 20;
+  return s;
+}
+
+struct Evaluation {
+  std::vector<double> lower, upper, row_lower, row_upper, x0, gradient, g, jacobian, hessian;
+  double f = 0.0;
+};
+
+Evaluation Evaluate(const nlp::Problem& p) {
+  Evaluation e;
+  const int n = p.num_variables(), m = p.num_constraints();
+  e.lower.resize(n), e.upper.resize(n), e.row_lower.resize(m), e.row_upper.resize(m);
+  e.x0.resize(n), e.gradient.resize(n), e.g.resize(m);
+  p.VariableBounds(e.lower.data(), e.upper.data());
+  p.ConstraintBounds(e.row_lower.data(), e.row_upper.data());
+  p.InitialPoint(e.x0.data());
+  e.f = p.Objective(e.x0.data());
+  p.ObjectiveGradient(e.x0.data(), e.gradient.data());
+  p.Constraints(e.x0.data(), e.g.data());
+  e.jacobian.resize(p.JacobianPattern().size());
+  p.JacobianValues(e.x0.data(), e.jacobian.data());
+  std::vector<double> multipliers(m);
+  for (int j = 0; j < m; ++j) multipliers[j] = std::sin(1.0 + j);  // any fixed weights
+  e.hessian.resize(p.HessianPattern().size());
+  p.HessianValues(e.x0.data(), 0.7, multipliers.data(), e.hessian.data());
+  return e;
+}
+
+void ExpectSame(const std::vector<double>& a, const std::vector<double>& b, const char* what) {
+  ASSERT_EQ(a.size(), b.size()) << what;
+  double worst = 0.0;
+  size_t where = 0;
+  for (size_t i = 0; i < a.size(); ++i) {
+    if (std::isinf(a[i]) || std::isinf(b[i])) {
+      EXPECT_EQ(a[i], b[i]) << what << " " << i;
+      continue;
+    }
+    const double error = std::fabs(a[i] - b[i]) / std::max(1.0, std::fabs(a[i]));
+    if (error > worst) worst = error, where = i;
+  }
+  EXPECT_LT(worst, 1e-9) << what << ": entry " << where << ": " << a[where] << " vs " << b[where];
+}
+
+void ExpectSameScaledProblem(const Scenario& a, const Scenario& b) {
+  const transcription::CollocationProblem pa(a), pb(b);
+  const nlp::ScaledProblem sa(pa, pa.scaling()), sb(pb, pb.scaling());
+  const Evaluation ea = Evaluate(sa), eb = Evaluate(sb);
+  ExpectSame(ea.lower, eb.lower, "variable lower bounds");
+  ExpectSame(ea.upper, eb.upper, "variable upper bounds");
+  ExpectSame(ea.row_lower, eb.row_lower, "row lower bounds");
+  ExpectSame(ea.row_upper, eb.row_upper, "row upper bounds");
+  ExpectSame(ea.x0, eb.x0, "initial point");
+  ExpectSame({ea.f}, {eb.f}, "objective");
+  ExpectSame(ea.gradient, eb.gradient, "objective gradient");
+  ExpectSame(ea.g, eb.g, "constraints");
+  ExpectSame(ea.jacobian, eb.jacobian, "Jacobian");
+  ExpectSame(ea.hessian, eb.hessian, "Hessian");
+}
+
+TEST(ScaledProblem, JacobianAndGradientMatchFiniteDifferencesOfTheScaledFunctions) {
+  const Scenario scenario = Small(Restated(PaperScenario(), 0.02, 1e-3, 1.0));  // 50x, in g
+  const transcription::CollocationProblem problem(scenario);
+  const nlp::ScaledProblem scaled(problem, problem.scaling());
+  const int n = scaled.num_variables(), m = scaled.num_constraints();
+  std::vector<double> x(n), g(m), g_plus(m), g_minus(m), gradient(n);
+  scaled.InitialPoint(x.data());
+  std::vector<double> jacobian(scaled.JacobianPattern().size());
+  scaled.JacobianValues(x.data(), jacobian.data());
+  scaled.ObjectiveGradient(x.data(), gradient.data());
+  // Dense finite-difference columns of the scaled rows, compared entry by entry.
+  const nlp::SparsityPattern& pattern = scaled.JacobianPattern();
+  double worst = 0.0;
+  for (int i = 0; i < n; i += 7) {
+    const double step = 1e-6 * std::max(1.0, std::fabs(x[i]));
+    std::vector<double> xp = x, xm = x;
+    xp[i] += step, xm[i] -= step;
+    scaled.Constraints(xp.data(), g_plus.data());
+    scaled.Constraints(xm.data(), g_minus.data());
+    std::vector<double> column(m, 0.0);
+    for (int k = 0; k < pattern.size(); ++k)
+      if (pattern.cols[k] == i) column[pattern.rows[k]] += jacobian[k];
+    for (int j = 0; j < m; ++j)
+      worst = std::max(worst, std::fabs((g_plus[j] - g_minus[j]) / (2 * step) - column[j]));
+    const double df = (scaled.Objective(xp.data()) - scaled.Objective(xm.data())) / (2 * step);
+    EXPECT_NEAR(df, gradient[i], 1e-7);
+  }
+  EXPECT_LT(worst, 1e-6);
+}
+
+TEST(ScaledProblem, IteratesMapBackAndForthExactly) {
+  const Scenario scenario = Small(PaperScenario());
+  const transcription::CollocationProblem problem(scenario);
+  const nlp::ScaledProblem scaled(problem, problem.scaling());
+  NlpIterate iterate;
+  for (int i = 0; i < problem.num_variables(); ++i) {
+    iterate.x.push_back(std::cos(i));
+    iterate.bound_multipliers_lower.push_back(1.0 + i);
+    iterate.bound_multipliers_upper.push_back(2.0 + i);
+  }
+  for (int j = 0; j < problem.num_constraints(); ++j) iterate.constraint_multipliers.push_back(j);
+  const NlpIterate back = scaled.FromScaled(scaled.ToScaled(iterate));
+  for (int i = 0; i < problem.num_variables(); ++i) {
+    EXPECT_NEAR(back.x[i], iterate.x[i], 1e-15 * (1 + std::fabs(iterate.x[i])));
+    EXPECT_NEAR(back.bound_multipliers_lower[i], iterate.bound_multipliers_lower[i], 1e-12 * (1 + i));
+    EXPECT_NEAR(back.bound_multipliers_upper[i], iterate.bound_multipliers_upper[i], 1e-12 * (2 + i));
+  }
+  for (int j = 0; j < problem.num_constraints(); ++j)
+    EXPECT_NEAR(back.constraint_multipliers[j], j, 1e-12 * (1 + j));
+  const NlpIterate primal_only = scaled.ToScaled(NlpIterate{iterate.x, {}, {}, {}});
+  EXPECT_TRUE(primal_only.bound_multipliers_lower.empty());
+  EXPECT_TRUE(primal_only.constraint_multipliers.empty());
+}
+
+TEST(Scaling, TheSolverSeesThePaperInMillimetresAndGramsAsInMetresAndKilograms) {
+  ExpectSameScaledProblem(Small(PaperScenario()), Small(Restated(PaperScenario(), 1e-3, 1e-3, 1)));
+}
+
+TEST(Scaling, TheSolverSeesThePaperInMinutesAsInSeconds) {
+  ExpectSameScaledProblem(Small(PaperScenario()), Small(Restated(PaperScenario(), 1, 1, 60)));
+}
+
+}  // namespace
+}  // namespace stsopt
