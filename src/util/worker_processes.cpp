@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
@@ -83,21 +84,23 @@ bool Start(int task, const WorkerCallbacks& callbacks, Worker* worker, std::stri
 }
 
 // Hands every complete line to on_message; a line that is not JSON ends the worker's trust.
+// Only the parse is guarded: an exception from on_message is the caller's own and propagates.
 void DeliverLines(Worker* worker, const WorkerCallbacks& callbacks) {
   size_t begin = 0;
   for (size_t end; (end = worker->buffer.find('\n', begin)) != std::string::npos; begin = end + 1) {
     if (!worker->failure.empty()) continue;
-    const std::string line = worker->buffer.substr(begin, end - begin);
+    Json message;
     try {
-      const Json message = Json::parse(line);
+      message = Json::parse(worker->buffer.substr(begin, end - begin));
       if (message.contains("worker_error")) {
         worker->failure = "worker process threw: " + message["worker_error"].get<std::string>();
         continue;
       }
-      callbacks.on_message(worker->task, message);
     } catch (const std::exception& e) {
       worker->failure = std::string("unreadable message from the worker process: ") + e.what();
+      continue;
     }
+    callbacks.on_message(worker->task, message);
   }
   worker->buffer.erase(0, begin);
 }
@@ -110,11 +113,14 @@ std::string ExitDescription(int status) {
   return "";
 }
 
+// Closes the pipe and reaps the worker before on_failure runs, which may throw.
 void Finish(Worker* worker, const WorkerCallbacks& callbacks) {
   close(worker->fd);
+  worker->fd = -1;
   int status = 0;
   while (waitpid(worker->pid, &status, 0) < 0 && errno == EINTR) {
   }
+  worker->pid = -1;
   std::string failure = worker->failure;
   if (failure.empty()) failure = ExitDescription(status);
   if (failure.empty() && !worker->buffer.empty())
@@ -122,18 +128,40 @@ void Finish(Worker* worker, const WorkerCallbacks& callbacks) {
   if (!failure.empty()) callbacks.on_failure(worker->task, failure);
 }
 
+// Owns the running workers: when RunInWorkerProcesses leaves by an exception (from a callback,
+// or bad_alloc), every worker still running is killed and reaped, none is left behind.
+class RunningWorkers {
+ public:
+  RunningWorkers() = default;
+  RunningWorkers(const RunningWorkers&) = delete;
+  RunningWorkers& operator=(const RunningWorkers&) = delete;
+  ~RunningWorkers() {
+    for (Worker& worker : workers) {
+      if (worker.fd >= 0) close(worker.fd);
+      if (worker.pid <= 0) continue;
+      kill(worker.pid, SIGKILL);
+      while (waitpid(worker.pid, nullptr, 0) < 0 && errno == EINTR) {
+      }
+    }
+  }
+  std::vector<Worker> workers;
+};
+
 }  // namespace
 
 void RunInWorkerProcesses(int task_count, int jobs, const WorkerCallbacks& callbacks) {
-  std::vector<Worker> running;
+  RunningWorkers guard;
+  std::vector<Worker>& running = guard.workers;
+  // Room for every worker up front: a push_back that threw would lose a started child.
+  running.reserve(static_cast<size_t>(std::max(0, std::min(jobs, task_count))));
   int next_task = 0;
   while (next_task < task_count || !running.empty()) {
     while (next_task < task_count && static_cast<int>(running.size()) < jobs) {
       Worker worker;
       std::string error;
-      if (Start(next_task, callbacks, &worker, &error)) running.push_back(std::move(worker));
-      else callbacks.on_failure(next_task, "could not start a worker process: " + error);
-      ++next_task;
+      const int task = next_task++;
+      if (Start(task, callbacks, &worker, &error)) running.push_back(std::move(worker));
+      else callbacks.on_failure(task, "could not start a worker process: " + error);
     }
     if (running.empty()) continue;
 
@@ -154,8 +182,11 @@ void RunInWorkerProcesses(int task_count, int jobs, const WorkerCallbacks& callb
         DeliverLines(&running[i], callbacks);
         continue;
       }
-      Finish(&running[i], callbacks);  // end of file (or a read error): the worker is done
+      // End of file (or a read error): the worker is done. Erased first, so that an exception
+      // from on_failure cannot leave an entry the guard would try to reap again.
+      Worker done = std::move(running[i]);
       running.erase(running.begin() + static_cast<long>(i));
+      Finish(&done, callbacks);
     }
   }
 }

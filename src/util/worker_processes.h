@@ -22,6 +22,8 @@ struct WorkerCallbacks {
 
 // Runs tasks 0..task_count-1, at most `jobs` at a time, each in a process of its own, and
 // returns when all have ended. Messages of one task arrive in the order they were emitted.
+// An exception from on_message or on_failure propagates unchanged, after every worker still
+// running has been killed and reaped.
 void RunInWorkerProcesses(int task_count, int jobs, const WorkerCallbacks& callbacks);
 
 }  // namespace stsopt::util
