@@ -34,6 +34,7 @@ add_library(stsopt
   src/io/scenario_json.cpp
   src/io/solution_json.cpp
   src/io/atomic_file.cpp
+  src/io/output_directory.cpp
   src/io/json_fields.cpp
   src/io/solution_reader.cpp
   src/io/verification_json.cpp

@@ -15,7 +15,8 @@ constexpr int kExitBadInput = 2;      // refused before solving; nothing written
 constexpr int kExitNotConverged = 3;  // the solver failed; nothing written
 constexpr int kExitNotVerified = 4;   // converged, but the time-domain replay does not bear it
                                       // out (hits a stack, or could not be run); files written
-constexpr int kExitOutputFailed = 5;  // results or figures could not be written
+constexpr int kExitOutputFailed = 5;  // results or figures could not be written (the output
+                                      // folder is checked before solving, too)
 extern const char* const kExitCodesHelp;
 
 // Processors online: the default number of worker processes.

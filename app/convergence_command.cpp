@@ -61,6 +61,10 @@ int RunConvergence(const ConvergenceArguments& args) {
   if (!args.no_figures && (!ParseNameList("--format", args.formats, &figures.formats, &error) ||
                            !figures.IsValid(&error)))
     return Fail(kExitBadInput, error.rfind("--", 0) == 0 ? error : "--" + error);
+  const std::string out =
+      args.out.empty() ? "results/" + scenario.name + "/convergence" : args.out;
+  // Before the study, not after it: an unwritable folder should not cost the whole study.
+  if (!CheckOutputDirectory(out, &error)) return Fail(kExitOutputFailed, error);
 
   ProgressBar progress("stsopt convergence", args.quiet);
   options.progress = [&](int done, int total) { progress.Update(done, total, "cases"); };
@@ -68,8 +72,6 @@ int RunConvergence(const ConvergenceArguments& args) {
   progress.Finish();
   if (study.cases.empty()) return Fail(kExitBadInput, error);
 
-  const std::string out =
-      args.out.empty() ? "results/" + scenario.name + "/convergence" : args.out;
   if (!WriteConvergenceResults(out, study, &error)) return Fail(kExitOutputFailed, error);
   std::vector<std::string> files;
   bool any_converged = false;

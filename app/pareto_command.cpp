@@ -72,6 +72,10 @@ int RunPareto(const ParetoArguments& args) {
   if (!args.no_figures && (!ParseNameList("--format", args.formats, &figures.formats, &error) ||
                            !figures.IsValid(&error)))
     return Fail(kExitBadInput, error.rfind("--", 0) == 0 ? error : "--" + error);
+  if (!scenario.IsValid(&error)) return Fail(kExitBadInput, error);  // bad input first
+  const std::string out = args.out.empty() ? "results/" + scenario.name : args.out;
+  // Before the sweep, not after it: an unwritable folder should not cost the whole sweep.
+  if (!CheckOutputDirectory(out, &error)) return Fail(kExitOutputFailed, error);
 
   ProgressBar progress("stsopt pareto", args.quiet);
   options.progress = [&](const ParetoPoint& point, int done, int total) {
@@ -81,7 +85,6 @@ int RunPareto(const ParetoArguments& args) {
   progress.Finish();
   if (front.points.empty()) return Fail(kExitBadInput, error);
 
-  const std::string out = args.out.empty() ? "results/" + scenario.name : args.out;
   if (!WriteParetoResults(out, front, &error)) return Fail(kExitOutputFailed, error);
   std::vector<std::string> files;
   if (!args.no_figures && front.converged_count() > 0 &&

@@ -67,6 +67,10 @@ int RunSolve(const SolveArguments& args) {
   if (!ParseIpoptOptions(args.ipopt_options, &options.ipopt_options, &error) ||
       !options.IsValid(&error))
     return Fail(kExitBadInput, error);
+  if (!scenario.IsValid(&error)) return Fail(kExitBadInput, error);  // bad input first
+  const std::string out = args.out.empty() ? "results/" + scenario.name : args.out;
+  // Before the solve, not after it: an unwritable folder should not cost the whole solve.
+  if (!CheckOutputDirectory(out, &error)) return Fail(kExitOutputFailed, error);
 
   const Solution solution = Solve(scenario, options);
   if (solution.summary.status == SolveStatus::kInvalidInput)
@@ -82,8 +86,7 @@ int RunSolve(const SolveArguments& args) {
   std::optional<Verification> verification;
   if (!args.no_verify) verification = Verify(solution);
   const Verification* written = verification ? &*verification : nullptr;
-  const std::string out = args.out.empty() ? "results/" + scenario.name : args.out;
-  if (!WriteSolution(out, solution, written, &error)) return Fail(kExitBadInput, error);
+  if (!WriteSolution(out, solution, written, &error)) return Fail(kExitOutputFailed, error);
   if (!args.quiet) {
     PrintSolution(solution);
     std::printf("\n%s", written ? VerificationReport(*written).c_str()

@@ -13,7 +13,7 @@ CLI::App* AddVerifyCommand(CLI::App* app, VerifyArguments* args) {
   CLI::App* command = app->add_subcommand(
       "verify", "Replay the solution in DIR/solution.json (written by solve) in the time domain "
                 "and print the verification report. Exits 0 when verified, 4 when not, 2 when "
-                "the file cannot be read.");
+                "the file cannot be read, 5 when --write cannot write it.");
   command->add_option("directory", args->directory, "Folder holding solution.json")->required();
   command->add_flag("--write", args->write,
                     "Store the verification in DIR/solution.json (replaced whole, atomically)");
@@ -28,11 +28,14 @@ int RunVerify(const VerifyArguments& args) {
   std::string error;
   if (!ReadSolution(args.directory, &solution, &error)) return Fail(kExitBadInput, error);
   const std::string path = SolutionJsonPath(args.directory);
+  // Before the replay: --write into a folder that cannot take it fails at once.
+  if (args.write && !CheckOutputDirectory(args.directory, &error))
+    return Fail(kExitOutputFailed, error);
 
   const Verification verification = Verify(solution);
   // The folder's trajectory.csv holds the same trajectory, so solution.json alone is replaced.
   if (args.write && !WriteSolutionJson(args.directory, solution, &verification, &error))
-    return Fail(kExitBadInput, error);
+    return Fail(kExitOutputFailed, error);
   if (!args.quiet) {
     const Scenario& s = solution.scenario;
     std::printf("stsopt verify: %s: %s, alpha %.4g, N %d, degree %d, aux_degree %d, objective "

@@ -77,8 +77,12 @@ class CliTest : public ::testing::Test {
     fs::remove_all(root_, ignored);
   }
 
-  Result Run(const std::vector<std::string>& args) const {
-    std::string command = "cd " + Quote(work_.string()) + " && " + Quote(STSOPT_CLI);
+  // `launcher` goes before the binary (e.g. a command that drops privileges).
+  Result Run(const std::vector<std::string>& args,
+             const std::vector<std::string>& launcher = {}) const {
+    std::string command = "cd " + Quote(work_.string()) + " &&";
+    for (const std::string& word : launcher) command += " " + Quote(word);
+    command += " " + Quote(STSOPT_CLI);
     for (const std::string& arg : args) command += " " + Quote(arg);
     command += " >" + Quote((root_ / "stdout.txt").string()) + " 2>" +
                Quote((root_ / "stderr.txt").string()) + " </dev/null";

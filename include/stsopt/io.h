@@ -82,6 +82,11 @@ std::string ConvergenceToMarkdown(const ConvergenceStudy& study);
 bool WriteConvergenceResults(const std::string& directory, const ConvergenceStudy& study,
                              std::string* error);
 
+// Whether `directory` could be written, without creating anything: it is a writable folder, or
+// the nearest part of its path that exists is one (where the rest would be created). For a
+// check before a long solve; on failure names the folder, the part at fault and the OS reason.
+bool CheckOutputDirectory(const std::string& directory, std::string* error);
+
 // Creates `directory` and its parents as needed ("" is the working folder); names the folder
 // and the reason on failure.
 bool CreateOutputDirectory(const std::string& directory, std::string* error);

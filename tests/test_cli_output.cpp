@@ -1,0 +1,115 @@
+// The output folder on the command line: one that cannot be written is found before solving,
+// exits 5, names the path and the reason, and leaves nothing behind.
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "cli_harness.h"
+
+namespace stsopt::testing {
+namespace {
+
+constexpr int kExitOutputFailed = 5;
+
+// Exit 5 with the reason, before any work: nothing on stdout (a solve at --print-level 5 would
+// print IPOPT's banner there), and on stderr the error line alone (a sweep or study would print
+// a progress line per alpha or case first).
+void ExpectRefusedBeforeSolving(const Result& result, const std::vector<std::string>& mentions) {
+  EXPECT_EQ(result.exit_code, kExitOutputFailed) << result.err;
+  EXPECT_TRUE(result.out.empty()) << result.out.substr(0, 300);
+  EXPECT_EQ(SplitLines(result.err).size(), 1u) << result.err;
+  for (const std::string& mention : mentions)
+    EXPECT_NE(result.err.find(mention), std::string::npos) << mention << ": " << result.err;
+}
+
+class OutputFolderTest : public CliTest {
+ protected:
+  // A folder the binary may not write to. Root writes anywhere, so as root the binary runs
+  // without the capabilities that bypass permissions (setpriv); where that cannot be had, an
+  // empty launcher is returned and *usable is false.
+  std::vector<std::string> LockedFolder(const fs::path& folder, bool* usable) {
+    fs::create_directories(folder);
+    chmod(folder.c_str(), 0555);
+    std::vector<std::string> launcher;
+    if (geteuid() == 0)
+      launcher = {"setpriv", "--bounding-set=-dac_override,-dac_read_search"};
+    std::string probe;
+    for (const std::string& word : launcher) probe += Quote(word) + " ";
+    probe += "sh -c " + Quote("test ! -w " + Quote(folder.string())) + " 2>/dev/null";
+    *usable = std::system(probe.c_str()) == 0;
+    return launcher;
+  }
+};
+
+TEST_F(OutputFolderTest, SolveUnderAPlainFileExitsFiveBeforeSolving) {
+  WriteFile(work_ / "plain", "not a folder\n");
+  const Result result = Run({"solve", "paper", "--out", "plain/out", "--print-level", "5"});
+  ExpectRefusedBeforeSolving(result, {"\"plain/out\"", "\"plain\"", "Not a directory"});
+  EXPECT_EQ(FilesWritten(), std::vector<std::string>{"plain"});
+}
+
+TEST_F(OutputFolderTest, ParetoUnderAPlainFileExitsFiveBeforeTheSweep) {
+  WriteFile(work_ / "plain", "not a folder\n");
+  const Result result = Run({"pareto", "paper", "--alphas", "0.5,0.9", "--highlight", "0.5",
+                             "--intervals", "20", "--jobs", "1", "--no-figures", "--out",
+                             "plain/deeper/out"});
+  ExpectRefusedBeforeSolving(result, {"\"plain/deeper/out\"", "\"plain\"", "Not a directory"});
+  EXPECT_EQ(FilesWritten(), std::vector<std::string>{"plain"});
+}
+
+TEST_F(OutputFolderTest, ConvergenceIntoAPlainFileExitsFiveBeforeTheStudy) {
+  WriteFile(work_ / "plain", "not a folder\n");
+  const Result result = Run({"convergence", "paper", "--intervals", "20", "--degree", "1",
+                             "--aux-degree", "1", "--grid", "uniform", "--jobs", "1",
+                             "--no-figures", "--out", "plain"});
+  ExpectRefusedBeforeSolving(result, {"\"plain\"", "Not a directory"});
+  EXPECT_EQ(FilesWritten(), std::vector<std::string>{"plain"});
+}
+
+TEST_F(OutputFolderTest, BadInputIsStillReportedAsBadInput) {
+  WriteFile(work_ / "plain", "not a folder\n");
+  const Result result = Run({"solve", "paper", "--alpha", "1.5", "--out", "plain/out"});
+  EXPECT_EQ(result.exit_code, 2) << result.err;
+  EXPECT_NE(result.err.find("alpha"), std::string::npos) << result.err;
+}
+
+TEST_F(OutputFolderTest, AnUnwritableFolderExitsFiveBeforeSolving) {
+  bool usable = false;
+  const std::vector<std::string> launcher = LockedFolder(work_ / "locked", &usable);
+  if (!usable) GTEST_SKIP() << "cannot make a folder unwritable for the binary here";
+  for (const char* out : {"locked", "locked/new/out"}) {
+    SCOPED_TRACE(out);
+    const Result result = Run({"solve", "paper", "--out", out, "--print-level", "5"}, launcher);
+    ExpectRefusedBeforeSolving(result, {"\"" + std::string(out) + "\"", "Permission denied"});
+  }
+  const Result sweep = Run({"pareto", "paper", "--alphas", "0.5", "--highlight", "0.5",
+                            "--intervals", "20", "--jobs", "1", "--no-figures", "--out",
+                            "locked/sweep"},
+                           launcher);
+  ExpectRefusedBeforeSolving(sweep, {"\"locked/sweep\"", "\"locked\"", "Permission denied"});
+  EXPECT_TRUE(fs::is_empty(work_ / "locked"));
+  chmod((work_ / "locked").c_str(), 0755);
+}
+
+TEST_F(OutputFolderTest, VerifyWriteIntoAnUnwritableFolderExitsFive) {
+  ASSERT_EQ(Run({"solve", "paper", "--intervals", "10", "--out", "out", "--quiet", "--no-verify"})
+                .exit_code,
+            0);
+  const std::string before = ReadFile(work_ / "out" / "solution.json");
+  bool usable = false;
+  const std::vector<std::string> launcher = LockedFolder(work_ / "out", &usable);
+  if (!usable) GTEST_SKIP() << "cannot make a folder unwritable for the binary here";
+  const Result result = Run({"verify", "out", "--write"}, launcher);
+  ExpectRefusedBeforeSolving(result, {"\"out\"", "Permission denied"});
+  EXPECT_EQ(ReadFile(work_ / "out" / "solution.json"), before);
+  // Reading alone still works there.
+  EXPECT_EQ(Run({"verify", "out", "--quiet"}, launcher).exit_code, 4);
+  chmod((work_ / "out").c_str(), 0755);
+}
+
+}  // namespace
+}  // namespace stsopt::testing
