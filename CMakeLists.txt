@@ -39,6 +39,7 @@ add_library(stsopt
   src/io/solution_reader.cpp
   src/io/verification_json.cpp
   src/util/format.cpp
+  src/util/sha256.cpp
   src/verify/time_replay.cpp
   src/pareto/continuation_chains.cpp
   src/pareto/chain_runner.cpp

@@ -1,8 +1,10 @@
 // The output folder on the command line: one that cannot be written is found before solving,
-// exits 5, names the path and the reason, and leaves nothing behind.
+// exits 5, names the path and the reason, and leaves nothing behind; and the pair of files in
+// it, which verify refuses when they are not from the same run.
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -24,6 +26,16 @@ void ExpectRefusedBeforeSolving(const Result& result, const std::vector<std::str
   EXPECT_EQ(SplitLines(result.err).size(), 1u) << result.err;
   for (const std::string& mention : mentions)
     EXPECT_NE(result.err.find(mention), std::string::npos) << mention << ": " << result.err;
+}
+
+// The digest printed by coreutils' sha256sum, "" when it cannot be run.
+std::string Sha256sum(const fs::path& file) {
+  FILE* pipe = popen(("sha256sum " + Quote(file.string())).c_str(), "r");
+  if (pipe == nullptr) return "";
+  char line[256] = {};
+  const bool got = std::fgets(line, sizeof(line), pipe) != nullptr;
+  pclose(pipe);
+  return got ? SplitFields(line, ' ')[0] : "";
 }
 
 class OutputFolderTest : public CliTest {
@@ -109,6 +121,31 @@ TEST_F(OutputFolderTest, VerifyWriteIntoAnUnwritableFolderExitsFive) {
   // Reading alone still works there.
   EXPECT_EQ(Run({"verify", "out", "--quiet"}, launcher).exit_code, 4);
   chmod((work_ / "out").c_str(), 0755);
+}
+
+TEST_F(OutputFolderTest, VerifyRefusesAPairFromTwoRuns) {
+  for (const char* alpha : {"0.5", "0.9"}) {
+    ASSERT_EQ(Run({"solve", "paper", "--intervals", "10", "--alpha", alpha, "--out",
+                   std::string("alpha-") + alpha, "--quiet", "--no-verify"})
+                  .exit_code,
+              0);
+  }
+  // The digest is what sha256sum says: anyone can check a pair without stsopt.
+  const std::string digest = Sha256sum(work_ / "alpha-0.9" / "trajectory.csv");
+  ASSERT_EQ(digest.size(), 64u) << digest;
+  EXPECT_NE(ReadFile(work_ / "alpha-0.9" / "solution.json")
+                .find("\"trajectory_csv_sha256\": \"" + digest + "\""),
+            std::string::npos) << digest;
+
+  fs::copy_file(work_ / "alpha-0.9" / "trajectory.csv", work_ / "alpha-0.5" / "trajectory.csv",
+                fs::copy_options::overwrite_existing);
+  const std::string before = ReadFile(work_ / "alpha-0.5" / "solution.json");
+  const Result result = Run({"verify", "alpha-0.5", "--write"});
+  EXPECT_EQ(result.exit_code, 2) << result.err;
+  EXPECT_TRUE(result.out.empty()) << result.out;
+  EXPECT_NE(result.err.find("alpha-0.5/trajectory.csv: not the trajectory of "
+                            "alpha-0.5/solution.json"), std::string::npos) << result.err;
+  EXPECT_EQ(ReadFile(work_ / "alpha-0.5" / "solution.json"), before);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 // and every bad file is refused with the field named.
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -17,6 +18,7 @@
 #include "stsopt/scenario.h"
 #include "stsopt/solve.h"
 #include "stsopt/verify.h"
+#include "util/sha256.h"
 
 namespace stsopt {
 namespace {
@@ -29,6 +31,17 @@ const Solution& PaperSolution() {
   static const Solution solution = [] {
     Scenario scenario = PaperScenario();
     scenario.discretization.intervals = 10;
+    return Solve(scenario, SolveOptions{});
+  }();
+  return solution;
+}
+
+// Another solution of the same grid, as a second run into the same folder would write.
+const Solution& FasterSolution() {
+  static const Solution solution = [] {
+    Scenario scenario = PaperScenario();
+    scenario.discretization.intervals = 10;
+    scenario.alpha = 0.9;
     return Solve(scenario, SolveOptions{});
   }();
   return solution;
@@ -110,6 +123,81 @@ TEST_F(SolutionFile, RoundTripKeepsEveryNumber) {
   const Verification again = Verify(read);
   EXPECT_EQ(SolutionToJson(read, &again) + "\n", file);
   EXPECT_FALSE(again.verified());  // the paper at N = 10 hits the stack; a real report, then
+}
+
+// --- the pair solution.json + trajectory.csv ----------------------------------------------
+
+TEST_F(SolutionFile, SolutionJsonRecordsTheSha256OfTheTrajectoryCsvBesideIt) {
+  std::string error;
+  ASSERT_TRUE(WriteSolution(directory_.string(), PaperSolution(), &error)) << error;
+  const Json document = Json::parse(ReadFile(directory_ / "solution.json"));
+  EXPECT_EQ(document.at("trajectory_csv_sha256"),
+            util::Sha256Hex(ReadFile(directory_ / "trajectory.csv")));
+  Solution read;
+  EXPECT_TRUE(ReadSolution(directory_.string(), &read, &error)) << error;
+}
+
+// What a crash between the two renames leaves: the new trajectory.csv, the old solution.json.
+TEST_F(SolutionFile, RefusesATrajectoryCsvFromAnotherRun) {
+  ASSERT_TRUE(FasterSolution().summary.converged());
+  std::string error;
+  ASSERT_TRUE(WriteSolution(directory_.string(), PaperSolution(), &error)) << error;
+  const std::string csv_path = TrajectoryCsvPath(directory_.string());
+  ASSERT_TRUE(WriteFileAtomically(csv_path, TrajectoryToCsv(FasterSolution()), &error)) << error;
+  ASSERT_NE(TrajectoryToCsv(FasterSolution()), TrajectoryToCsv(PaperSolution()));
+
+  Solution read;
+  read.scenario.name = "untouched";
+  EXPECT_FALSE(ReadSolution(directory_.string(), &read, &error));
+  EXPECT_EQ(error.rfind(csv_path + ": not the trajectory of " +
+                            SolutionJsonPath(directory_.string()), 0), 0u) << error;
+  EXPECT_NE(error.find("interrupted"), std::string::npos) << error;
+  EXPECT_EQ(read.scenario.name, "untouched");
+
+  // Completing the interrupted write (the new solution.json) makes a pair again.
+  ASSERT_TRUE(WriteSolutionJson(directory_.string(), FasterSolution(), nullptr, &error)) << error;
+  ASSERT_TRUE(ReadSolution(directory_.string(), &read, &error)) << error;
+  EXPECT_EQ(read.scenario.alpha, 0.9);
+}
+
+TEST_F(SolutionFile, RefusesASolutionJsonWithoutItsTrajectoryCsv) {
+  std::string error;
+  ASSERT_TRUE(WriteSolution(directory_.string(), PaperSolution(), &error)) << error;
+  fs::remove(directory_ / "trajectory.csv");
+  Solution read;
+  EXPECT_FALSE(ReadSolution(directory_.string(), &read, &error));
+  EXPECT_NE(error.find("cannot read trajectory file \"" +
+                       TrajectoryCsvPath(directory_.string()) + "\""),
+            std::string::npos) << error;
+}
+
+// A crash before a rename leaves the temporary beside the file: readers and the next write
+// ignore it.
+TEST_F(SolutionFile, LeftoverTemporariesChangeNothing) {
+  std::string error;
+  ASSERT_TRUE(WriteSolution(directory_.string(), PaperSolution(), &error)) << error;
+  std::ofstream(directory_ / "trajectory.csv.tmp-a1b2c3") << TrajectoryToCsv(FasterSolution());
+  std::ofstream(directory_ / "solution.json.tmp-d4e5f6") << "{\"status\": \"conv";
+  Solution read;
+  ASSERT_TRUE(ReadSolution(directory_.string(), &read, &error)) << error;
+  EXPECT_EQ(read.scenario.alpha, 0.5);
+  ASSERT_TRUE(WriteSolution(directory_.string(), FasterSolution(), &error)) << error;
+  ASSERT_TRUE(ReadSolution(directory_.string(), &read, &error)) << error;
+  EXPECT_EQ(read.scenario.alpha, 0.9);
+  EXPECT_EQ(ReadFile(directory_ / "solution.json.tmp-d4e5f6"), "{\"status\": \"conv");
+}
+
+// verify --write: solution.json alone is replaced, and still names the trajectory.csv beside it.
+TEST_F(SolutionFile, RewritingSolutionJsonOfAReadSolutionKeepsThePair) {
+  std::string error;
+  ASSERT_TRUE(WriteSolution(directory_.string(), PaperSolution(), &error)) << error;
+  const std::string csv = ReadFile(directory_ / "trajectory.csv");
+  Solution read;
+  ASSERT_TRUE(ReadSolution(directory_.string(), &read, &error)) << error;
+  ASSERT_TRUE(WriteSolutionJson(directory_.string(), read, &PaperVerification(), &error)) << error;
+  EXPECT_EQ(ReadFile(directory_ / "trajectory.csv"), csv);
+  EXPECT_FALSE(Json::parse(ReadFile(directory_ / "solution.json")).at("verification").is_null());
+  EXPECT_TRUE(ReadSolution(directory_.string(), &read, &error)) << error;
 }
 
 TEST_F(SolutionFile, MissingFileNamesThePath) {
@@ -198,6 +286,22 @@ const BadSolution kBadSolutions[] = {
     {"TrajectoryRowMissing",
      [](Json& d) { d.at("trajectory").at("rows").erase(0); },
      {"trajectory.rows"}},
+    {"MissingTrajectoryDigest",
+     [](Json& d) { d.erase("trajectory_csv_sha256"); },
+     {"trajectory_csv_sha256: missing"}},
+    {"TrajectoryDigestNotHex",
+     [](Json& d) { d["trajectory_csv_sha256"] = "not a digest"; },
+     {"trajectory_csv_sha256", "64 lowercase hex digits"}},
+    {"TrajectoryDigestOfAnotherTrajectory",
+     [](Json& d) { d["trajectory_csv_sha256"] = util::Sha256Hex("another trajectory"); },
+     {"trajectory_csv_sha256", "but the trajectory gives"}},
+    // Within the tolerance against x, but no longer the trajectory.csv it was written with.
+    {"TrajectoryChangedInTheLastBit",
+     [](Json& d) {
+       Json& y = d.at("trajectory").at("rows")[3][3];
+       y = std::nextafter(y.get<double>(), 1e300);
+     },
+     {"trajectory_csv_sha256", "but the trajectory gives"}},
     {"MissingIterations", [](Json& d) { d.erase("iterations"); }, {"iterations: missing"}},
     {"UnknownField", [](Json& d) { d["colour"] = "blue"; }, {"colour", "unknown"}},
     {"VerificationNotAnObject", [](Json& d) { d["verification"] = 1; }, {"verification"}},

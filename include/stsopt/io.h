@@ -35,7 +35,9 @@ std::string SolutionToJson(const Solution& solution, int indent = 2);  // "verif
 std::string TrajectoryToCsv(const Solution& solution);
 
 // Writes DIR/solution.json and DIR/trajectory.csv, creating DIR; each file appears whole or
-// not at all (written beside, then renamed). Only a converged solution is written.
+// not at all (written beside, flushed to disk, then renamed). trajectory.csv goes first, and
+// solution.json records its SHA-256, so an interrupted write leaves the old pair or a pair that
+// ReadSolution refuses, never one it takes for matching. Only a converged solution is written.
 bool WriteSolution(const std::string& directory, const Solution& solution,
                    const Verification* verification, std::string* error);
 bool WriteSolution(const std::string& directory, const Solution& solution, std::string* error);
@@ -57,20 +59,25 @@ bool WriteParetoResults(const std::string& directory, const ParetoFront& front,
                         std::string* error);
 
 // Replaces DIR/solution.json alone, atomically (e.g. with a new verification); DIR must exist.
+// It records the SHA-256 of TrajectoryToCsv(solution): DIR/trajectory.csv must already be that
+// (as it is for a solution that ReadSolution read from DIR).
 bool WriteSolutionJson(const std::string& directory, const Solution& solution,
                        const Verification* verification, std::string* error);
 
-// DIR/solution.json, as the functions here spell it.
+// DIR/solution.json and DIR/trajectory.csv, as the functions here spell them.
 std::string SolutionJsonPath(const std::string& directory);
+std::string TrajectoryCsvPath(const std::string& directory);
 
 // Reads a solution.json written by SolutionToJson back: the scenario (through ParseScenario,
 // so it must still validate), the summary, final time, energies and the NLP point, whose sizes
 // must fit the scenario's transcription. The trajectory is rebuilt from nlp_solution.x and
-// must agree with the file's; the "verification" object is not read (Verify recomputes it).
+// must agree with the file's (whose numbers are kept), and trajectory_csv_sha256 must be that
+// of its CSV; the "verification" object is not read (Verify recomputes it).
 // On failure returns false and names the field in *error.
 bool ParseSolution(const std::string& json_text, Solution* solution, std::string* error);
 
-// ParseSolution of DIR/solution.json; errors start with the file's path.
+// ParseSolution of DIR/solution.json; errors start with the file's path. DIR/trajectory.csv
+// must be there and be the one solution.json records (its SHA-256), else it is refused.
 bool ReadSolution(const std::string& directory, Solution* solution, std::string* error);
 
 // convergence.csv: one row per case, SI units, every number exact.
@@ -91,7 +98,8 @@ bool CheckOutputDirectory(const std::string& directory, std::string* error);
 // and the reason on failure.
 bool CreateOutputDirectory(const std::string& directory, std::string* error);
 
-// Writes `contents` to `path` atomically (temporary file in the same folder, then rename).
+// Writes `contents` to `path` atomically and durably: a temporary file in the same folder,
+// fsync, rename, fsync of the folder. On failure names the path, the step and the OS reason.
 bool WriteFileAtomically(const std::string& path, const std::string& contents, std::string* error);
 
 }  // namespace stsopt

@@ -1,4 +1,5 @@
-// Whole-or-nothing file writes: readers of an output never see a half-written file.
+// Whole-or-nothing, durable file writes: readers of an output never see a half-written file,
+// and a file reported written survives a crash.
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -9,6 +10,7 @@
 #include <system_error>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "stsopt/io.h"
 
@@ -40,16 +42,45 @@ int CreateTemporaryBeside(const std::string& path, std::string* temporary_path) 
   return -1;
 }
 
+// fsync of a folder, so that the entries just renamed or created in it survive a crash.
+// EINVAL: the file system cannot sync a folder (some network and FUSE ones); nothing to do.
+int SyncDirectory(const std::filesystem::path& folder) {
+  const int fd = open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return errno;
+  const int result = fsync(fd) == 0 || errno == EINVAL ? 0 : errno;
+  close(fd);
+  return result;
+}
+
+std::filesystem::path FolderOf(const std::string& path) {
+  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+  return folder.empty() ? "." : folder;
+}
+
 }  // namespace
 
 bool CreateOutputDirectory(const std::string& directory, std::string* error) {
   const std::filesystem::path folder = directory.empty() ? "." : directory;
+  const auto fail = [&](const std::string& reason) {
+    if (error != nullptr) *error = "cannot create directory \"" + folder.string() + "\": " + reason;
+    return false;
+  };
+  // The folders about to be created, deepest first: each must be synced into its parent.
+  std::vector<std::filesystem::path> missing;
   std::error_code code;
+  for (std::filesystem::path p = folder; !p.empty() && !std::filesystem::exists(p, code);
+       p = p.parent_path()) {
+    missing.push_back(p);
+    if (p == p.parent_path()) break;
+  }
   std::filesystem::create_directories(folder, code);
-  if (!code) return true;
-  if (error != nullptr)
-    *error = "cannot create directory \"" + folder.string() + "\": " + code.message();
-  return false;
+  if (code) return fail(code.message());
+  for (auto p = missing.rbegin(); p != missing.rend(); ++p) {
+    const int sync_error = SyncDirectory(FolderOf(p->string()));
+    if (sync_error != 0)
+      return fail(std::string("fsync of its parent: ") + std::strerror(sync_error));
+  }
+  return true;
 }
 
 bool WriteFileAtomically(const std::string& path, const std::string& contents,
@@ -73,9 +104,23 @@ bool WriteFileAtomically(const std::string& path, const std::string& contents,
     }
     written += static_cast<size_t>(result);
   }
+  // On disk before the rename: else a crash could leave the new name on empty or partial data.
+  if (fsync(fd) != 0) {
+    const int sync_error = errno;
+    close(fd);
+    unlink(temporary_path.c_str());
+    return Fail(error, path, std::string("fsync: ") + std::strerror(sync_error));
+  }
   // close() is where some file systems (NFS) finally report a failed write.
   if (close(fd) != 0) return abandon(errno);
   if (std::rename(temporary_path.c_str(), path.c_str()) != 0) return abandon(errno);
+  // The rename itself is durable only once the folder is synced; the file is in place either
+  // way, but a caller must not take it for saved.
+  const int sync_error = SyncDirectory(FolderOf(path));
+  if (sync_error != 0) {
+    return Fail(error, path, "fsync of its folder after the rename: " +
+                                 std::string(std::strerror(sync_error)));
+  }
   return true;
 }
 

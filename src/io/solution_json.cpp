@@ -14,6 +14,7 @@
 #include "io/solution_json.h"
 #include "io/verification_json.h"
 #include "stsopt/io.h"
+#include "util/sha256.h"
 
 namespace stsopt {
 
@@ -66,6 +67,15 @@ std::vector<double> TrajectoryRow(const TrajectoryPoint& point) {
   row.reserve(kNumColumns);
   for (const Column& column : kColumns) row.push_back(point.*column.field);
   return row;
+}
+
+void SetTrajectoryRow(const std::vector<double>& row, TrajectoryPoint* point) {
+  for (int i = 0; i < kNumColumns && i < static_cast<int>(row.size()); ++i)
+    point->*kColumns[i].field = row[i];
+}
+
+std::string TrajectoryCsvSha256(const Solution& solution) {
+  return util::Sha256Hex(TrajectoryToCsv(solution));
 }
 
 }  // namespace io
@@ -126,6 +136,9 @@ std::string SolutionToJson(const Solution& solution, const Verification* verific
   // null rather than absent when not verified (--no-verify), so a reader need not guess.
   json["verification"] =
       verification != nullptr ? io::VerificationJson(*verification) : Ordered(nullptr);
+  // Ties the pair: trajectory.csv is replaced before solution.json, so a crash in between
+  // leaves a trajectory.csv that does not hash to this, which the reader refuses.
+  json["trajectory_csv_sha256"] = io::TrajectoryCsvSha256(solution);
   const auto dump = [](const Ordered& value, int spaces) {
     return value.dump(spaces, ' ', false, Ordered::error_handler_t::replace);
   };
@@ -190,10 +203,9 @@ bool WriteSolution(const std::string& directory, const Solution& solution,
                 ToString(solution.summary.status) + ")");
   }
   if (!CreateOutputDirectory(directory, error)) return false;
-  const std::filesystem::path folder = directory.empty() ? "." : directory;
-  // The CSV first: a complete solution.json then means both files are from this solve.
-  return WriteFileAtomically((folder / "trajectory.csv").string(), TrajectoryToCsv(solution),
-                             error) &&
+  // The CSV first, then the solution.json that records its SHA-256: an interrupted write
+  // leaves the old pair, or a new trajectory.csv that the old solution.json does not name.
+  return WriteFileAtomically(TrajectoryCsvPath(directory), TrajectoryToCsv(solution), error) &&
          WriteSolutionJson(directory, solution, verification, error);
 }
 
@@ -205,6 +217,10 @@ bool WriteSolutionJson(const std::string& directory, const Solution& solution,
 
 std::string SolutionJsonPath(const std::string& directory) {
   return (std::filesystem::path(directory.empty() ? "." : directory) / "solution.json").string();
+}
+
+std::string TrajectoryCsvPath(const std::string& directory) {
+  return (std::filesystem::path(directory.empty() ? "." : directory) / "trajectory.csv").string();
 }
 
 }  // namespace stsopt

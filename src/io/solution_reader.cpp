@@ -11,6 +11,7 @@
 #include "stsopt/io.h"
 #include "transcription/collocation_problem.h"
 #include "util/format.h"
+#include "util/sha256.h"
 
 namespace stsopt {
 namespace {
@@ -212,15 +213,36 @@ bool CheckAgainstTranscription(const std::vector<std::vector<double>>& rows, Sol
       }
     }
   }
+  // The file's own numbers, not the recomputed ones: they are what trajectory.csv holds, to the
+  // bit, so that the pair's SHA-256 can be checked exactly (x still gives `interval`).
+  for (size_t i = 0; i < rows.size(); ++i) io::SetTrajectoryRow(rows[i], &trajectory[i]);
   read->trajectory = std::move(trajectory);
   return true;
+}
+
+bool IsSha256Hex(const std::string& text) {
+  return text.size() == 64 && text.find_first_not_of("0123456789abcdef") == std::string::npos;
+}
+
+// The recorded SHA-256 of trajectory.csv must be that of the file's own trajectory: a reader
+// of the pair can then trust either file's copy.
+bool CheckTrajectoryDigest(const std::string& recorded, const Solution& solution,
+                           std::string* error) {
+  if (!IsSha256Hex(recorded)) {
+    return Fail(error, "trajectory_csv_sha256: expected 64 lowercase hex digits, got \"" +
+                           recorded + "\"");
+  }
+  const std::string digest = io::TrajectoryCsvSha256(solution);
+  if (recorded == digest) return true;
+  return Fail(error, "trajectory_csv_sha256: " + recorded + ", but the trajectory gives " +
+                         digest);
 }
 
 bool ReadSolutionDocument(const Json& root, Solution* solution, std::string* error) {
   if (!CheckObject(root, "",
                    {"status", "solver_status", "message", "alpha", "objective", "final_time",
                     "energy", "iterations", "timing", "problem_size", "scenario", "verification",
-                    "trajectory", "nlp_solution"},
+                    "trajectory_csv_sha256", "trajectory", "nlp_solution"},
                    error) ||
       !ReadEmbeddedScenario(root, &solution->scenario, error) ||
       !ReadSummary(root, solution, error)) {
@@ -246,10 +268,13 @@ bool ReadSolutionDocument(const Json& root, Solution* solution, std::string* err
     return Fail(error, std::string("verification: expected an object or null, got ") +
                            verification->type_name());
   }
+  std::string digest;
   std::vector<std::vector<double>> rows;
-  return ReadIterate(root, &solution->iterate, error) &&
+  return ReadString(root, "", "trajectory_csv_sha256", &digest, error) &&
+         ReadIterate(root, &solution->iterate, error) &&
          ReadTrajectoryRows(root, &rows, error) &&
-         CheckAgainstTranscription(rows, solution, error);
+         CheckAgainstTranscription(rows, solution, error) &&
+         CheckTrajectoryDigest(digest, *solution, error);
 }
 
 }  // namespace
@@ -268,7 +293,22 @@ bool ReadSolution(const std::string& directory, Solution* solution, std::string*
   std::string text;
   if (!ReadTextFile(path, "solution file", &text, error)) return false;
   std::string parse_error;
-  if (!ParseSolution(text, solution, &parse_error)) return Fail(error, path + ": " + parse_error);
+  Solution read;
+  if (!ParseSolution(text, &read, &parse_error)) return Fail(error, path + ": " + parse_error);
+  // The pair is written one file after the other; a crash in between, or a file copied from
+  // another run, leaves a trajectory.csv that is not this solution's.
+  const std::string csv_path = TrajectoryCsvPath(directory);
+  std::string csv;
+  if (!ReadTextFile(csv_path, "trajectory file", &csv, error)) return false;
+  const std::string recorded = io::TrajectoryCsvSha256(read);
+  const std::string digest = util::Sha256Hex(csv);
+  if (digest != recorded) {
+    return Fail(error, csv_path + ": not the trajectory of " + path + " (SHA-256 " + digest +
+                           ", solution.json records " + recorded +
+                           "): the pair is from two runs, or a write was interrupted; solve "
+                           "again");
+  }
+  *solution = std::move(read);
   return true;
 }
 
