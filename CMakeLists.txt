@@ -17,6 +17,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.2 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Boost 1.71 REQUIRED)  # header-only: Boost.Odeint for the time-domain replay
+find_package(OpenSSL REQUIRED)  # libcrypto: the SHA-256 tying trajectory.csv to solution.json
 
 add_library(stsopt
   src/scenario.cpp
@@ -60,7 +61,7 @@ target_include_directories(stsopt
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(stsopt PUBLIC Eigen3::Eigen PRIVATE PkgConfig::IPOPT nlohmann_json::nlohmann_json)
 target_compile_options(stsopt PRIVATE -Wall -Wextra)
-target_link_libraries(stsopt PRIVATE Boost::headers)
+target_link_libraries(stsopt PRIVATE Boost::headers OpenSSL::Crypto)
 
 add_executable(stsopt_cli
   app/main.cpp

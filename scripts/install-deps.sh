@@ -8,6 +8,7 @@ packages=(
   nlohmann-json3-dev    # scenario and solution files
   libcli11-dev          # command line
   libboost-dev          # Boost.Odeint (header-only): time-domain replay
+  libssl-dev            # libcrypto's SHA-256: solution.json names its trajectory.csv
   gnuplot-nox           # the figures of stsopt pareto
   fonts-dejavu-core     # the font the figures name (pngcairo needs one installed)
   libgtest-dev libbenchmark-dev

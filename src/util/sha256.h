@@ -1,5 +1,5 @@
-// SHA-256 (FIPS 180-4), to tie trajectory.csv to the solution.json it belongs to: the same
-// digest `sha256sum` prints, so anyone can check a pair without stsopt.
+// SHA-256 (FIPS 180-4) by OpenSSL's libcrypto, to tie trajectory.csv to the solution.json it
+// belongs to: the same digest `sha256sum` prints, so anyone can check a pair without stsopt.
 #pragma once
 
 #include <string>
