@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <utility>
+#include <vector>
 
 #include "model/crane_model.h"
 #include "stsopt/io.h"
@@ -13,6 +15,7 @@
 #include "stsopt/solve.h"
 #include "stsopt/verify.h"
 #include "transcription/collocation_problem.h"
+#include "verify/replay_sampling.h"
 
 namespace stsopt {
 namespace {
@@ -141,6 +144,51 @@ TEST(Replay, SmallSwayUnderAHeavyTrolleyHasTheFixedPivotPeriod) {
   const SwayRun run = ReleaseSway(crane, rope, 0.01, 3.2 * fixed_pivot);
   EXPECT_NEAR(run.period / fixed_pivot, 1.0, 1e-3);
   EXPECT_LT(run.rope_drift, 1e-4);
+}
+
+TEST(ReplaySampling, AStepThatRoundsOntoASampleTimeMarksIt) {
+  // Sample times 0.5 and 1 on [0, 1]. From t = 0.25 the proposal 0.25 - 2^-55 (the double just
+  // below 0.25) is shorter than the 0.25 left, so the step is not sized to reach 0.5, but
+  // 0.25 + (0.25 - 2^-55) rounds to 0.5 (the doubles below 0.5 are 2^-54 apart; the tie goes to
+  // the even 0.5). That sample must count as on the grid, or the interval's Simpson rule gets
+  // one value too few and a wrong spacing.
+  const double shorter = std::nextafter(0.25, 0.0);
+  ASSERT_LT(shorter, 0.25);
+  ASSERT_EQ(0.25 + shorter, 0.5);
+  std::vector<double> proposals = {shorter, 0.25, 0.25, 0.25};
+  size_t next = 0;
+  auto try_step = [&](double& t, double& step) {
+    t += step;
+    step = proposals.at(next++);
+    return true;
+  };
+  std::vector<std::pair<double, bool>> visited;  // (t, on the grid)
+  double t = 0.0, free_step = 0.25;
+  auto visit = [&](bool on_grid) {
+    visited.emplace_back(t, on_grid);
+    return true;
+  };
+  ASSERT_EQ(WalkSampleTimes(0.0, 1.0, 2, &t, &free_step, try_step, visit), SampleWalk::kDone);
+  const std::vector<std::pair<double, bool>> expected = {
+      {0.25, false}, {0.5, true}, {0.75, false}, {1.0, true}};
+  EXPECT_EQ(visited, expected);
+  EXPECT_EQ(free_step, 0.25);  // the rounded step was a full one: its proposal carries on
+}
+
+TEST(ReplaySampling, RejectedStepsRetryShorterAndUnderflowIsReported) {
+  double t = 0.0, free_step = 0.5;
+  int tries = 0;
+  auto halve = [&](double&, double& step) {
+    ++tries;
+    step *= 0.5;
+    return false;
+  };
+  auto visit = [](bool) { return true; };
+  EXPECT_EQ(WalkSampleTimes(0.0, 1.0, 2, &t, &free_step, halve, visit),
+            SampleWalk::kStepUnderflow);
+  EXPECT_EQ(t, 0.0);
+  EXPECT_LT(free_step, 1e-14);
+  EXPECT_GT(tries, 40);
 }
 
 TEST(Replay, RejectsSwitchTimesThatDoNotFitTheInputs) {

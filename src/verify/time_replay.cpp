@@ -9,6 +9,7 @@
 #include "stsopt/verify.h"
 #include "transcription/collocation_problem.h"
 #include "util/format.h"
+#include "verify/replay_sampling.h"
 
 namespace stsopt {
 namespace {
@@ -221,34 +222,29 @@ Replay ReplayInputsFrom(const CraneParameters& crane,
       record(interval, true);
       continue;
     }
-    for (int j = 1; j <= per_interval; ++j) {
-      const double target = j == per_interval ? end : begin + (end - begin) * j / per_interval;
-      while (t < target) {
-        const bool reaches = target - t <= free_step;
-        double step = reaches ? target - t : free_step;
-        if (stepper.try_step(system, state, t, step) != odeint::success) {
-          free_step = step;  // the controller's smaller proposal
-          if (step < 1e-14 * std::max(1.0, std::fabs(t))) {
-            replay.failure = Format("step size underflow at t = %.6g s", t);
-            return replay;
-          }
-          continue;
-        }
-        if (reaches) {
-          t = target;  // exactly, not within rounding
-        } else {
-          free_step = step;  // the controller's proposal for the next step
-        }
-        if (++replay.steps > kMaxSteps) {
-          replay.failure = Format("more than %d steps by t = %.6g s", kMaxSteps, t);
-          return replay;
-        }
-        if (!std::all_of(state.begin(), state.end(), [](double v) { return std::isfinite(v); })) {
-          replay.failure = Format("the state became non-finite at t = %.6g s", t);
-          return replay;
-        }
-        record(interval, reaches);
+    auto try_step = [&](double& at, double& step) {
+      return stepper.try_step(system, state, at, step) == odeint::success;
+    };
+    std::string failure;
+    auto visit = [&](bool on_grid) {
+      if (++replay.steps > kMaxSteps) {
+        failure = Format("more than %d steps by t = %.6g s", kMaxSteps, t);
+      } else if (!std::all_of(state.begin(), state.end(),
+                              [](double v) { return std::isfinite(v); })) {
+        failure = Format("the state became non-finite at t = %.6g s", t);
+      } else {
+        record(interval, on_grid);
+        return true;
       }
+      return false;
+    };
+    const SampleWalk walk =
+        WalkSampleTimes(begin, end, per_interval, &t, &free_step, try_step, visit);
+    if (walk == SampleWalk::kStepUnderflow)
+      failure = Format("step size underflow at t = %.6g s", t);
+    if (walk != SampleWalk::kDone) {
+      replay.failure = failure;
+      return replay;
     }
   }
   replay.completed = true;
