@@ -243,5 +243,78 @@ TEST(RestPoints, DeeperThanAStackInTheirFirstIntervalAreRefused) {
   EXPECT_EQ(CollocationProblem(scenario).grid_conflict(), "");
 }
 
+// ---------------------------------------------------------------------------------------------
+// The margin next to a rest point (issue 15, item 1). The rest points need only be on the stack
+// top; the moving payload keeps limits.clearance. With d = 1 the interpolated midpoint of the
+// first interval leans half on the fixed start node, so a full margin there would force node 1
+// down to h - s - 2 clearance.
+
+// Start on top of a 0.5 stack over [0, 0.5] (h - s = 0.25), end on top of a 0.45 one.
+Scenario StartOnTheStackTop(double clearance, int degree) {
+  Scenario scenario = PaperScenario();
+  scenario.stacks = {{0.0, 0.5, 0.5}, {0.5, 1.0, 0.45}};
+  scenario.start.depth = 0.25;
+  scenario.end.depth = 0.30;
+  scenario.limits.clearance = clearance;
+  scenario.discretization.intervals = 20;
+  scenario.discretization.degree = degree;
+  return scenario;
+}
+
+TEST(RestIntervalMargin, TheNodeNextToTheRestPointNeedsTheMarginOnce) {
+  // The issue's reproduction: at clearance 0.06, h - s - 2 clearance = 0.13 is below min_depth,
+  // and the solve was Infeasible_Problem_Detected.
+  const Solution infeasible_before = Solve(StartOnTheStackTop(0.06, 1), SolveOptions{});
+  EXPECT_TRUE(infeasible_before.summary.converged()) << infeasible_before.summary.FullReport();
+
+  // At 0.04 the old rows held node 1 (x_p = 0.05) at h - s - 2 clearance = 0.17 exactly.
+  const Solution solution = Solve(StartOnTheStackTop(0.04, 1), SolveOptions{});
+  ASSERT_TRUE(solution.summary.converged()) << solution.summary.FullReport();
+  const TrajectoryPoint* node1 = nullptr;
+  for (const TrajectoryPoint& p : solution.trajectory)
+    if (p.is_interval_end && p.interval == 1) node1 = &p;
+  ASSERT_NE(node1, nullptr);
+  ASSERT_DOUBLE_EQ(node1->x_p, 0.05);
+  const double top = 0.75 - 0.5;
+  EXPECT_LE(node1->y_p, top - 0.04 + 1e-7);  // the moving node keeps the margin ...
+  EXPECT_GT(node1->y_p, top - 2 * 0.04 + 0.01);  // ... once
+}
+
+TEST(RestIntervalMargin, WhatTheValidationAcceptsIsFeasible) {
+  // With d = 1 the node bounds are all the depth rows ask for, and Scenario::IsValid checks
+  // them: h - s - clearance >= min_depth. Up to clearance 0.1, where that is min_depth exactly:
+  // every node over the first stack then hangs at min_depth, the start 0.1 deeper.
+  for (double clearance : {0.04, 0.08, 0.1}) {
+    SCOPED_TRACE(testing::Message() << "clearance " << clearance);
+    const Scenario scenario = StartOnTheStackTop(clearance, 1);
+    std::string error;
+    ASSERT_TRUE(scenario.IsValid(&error)) << error;
+    EXPECT_EQ(CollocationProblem(scenario).grid_conflict(), "");
+    const Solution solution = Solve(scenario, SolveOptions{});
+    EXPECT_TRUE(solution.summary.converged()) << solution.summary.FullReport();
+  }
+  Scenario too_much = StartOnTheStackTop(0.1 + 1e-9, 1);
+  std::string error;
+  EXPECT_FALSE(too_much.IsValid(&error));
+  EXPECT_EQ(error.rfind("limits.clearance:", 0), 0u) << error;
+}
+
+TEST(RestIntervalMargin, ARowNoNodeValuesCanMeetIsRefusedBeforeSolving) {
+  // d = 2, same boundary case: the quadratic from the start at 0.25 through nodes held at 0.15
+  // (tau = 0.21 and 1) is at 0.15 - 0.577 * 0.1 at the last Gauss point (tau = 0.79), below
+  // min_depth. No solver can meet that, so the grid check says so instead of IPOPT
+  // reporting an infeasible problem.
+  const Scenario scenario = StartOnTheStackTop(0.1, 2);
+  std::string error;
+  ASSERT_TRUE(scenario.IsValid(&error)) << error;
+  const std::string conflict = CollocationProblem(scenario).grid_conflict();
+  EXPECT_EQ(conflict.rfind("discretization: in the grid interval [0, 0.05] y_p", 0), 0u)
+      << conflict;
+  const Solution solution = Solve(scenario, SolveOptions{});
+  EXPECT_EQ(solution.summary.status, SolveStatus::kInvalidInput);
+  // With room left the same degree passes the check.
+  EXPECT_EQ(CollocationProblem(StartOnTheStackTop(0.04, 2)).grid_conflict(), "");
+}
+
 }  // namespace
 }  // namespace stsopt::transcription

@@ -91,7 +91,7 @@ CollocationProblem::CollocationProblem(const Scenario& scenario)
   right_side_ = MakePointFunction(RightSideFunction{scenario.crane});
   powers_ = MakePointFunction(PowersFunction{});
   grid_conflict_ = RestPointConflict();
-  ComputeVariableBounds();
+  ComputeVariableBounds();  // before the rows: AddInterpolatedBoundRows checks against them
 
   for (int k = 0; k < layout_.intervals(); ++k) {
     AddEpigraphRows(k, 0.0);
@@ -233,15 +233,35 @@ void CollocationProblem::StateBounds(double max_depth, int component, double* lo
   }
 }
 
+double CollocationProblem::InterpolatedMaxDepth(int interval, double tau) const {
+  // The moving payload keeps limits.clearance, the rest points need not (see Limits). Next to a
+  // rest point the interpolated state leans on the fixed rest node with weight w, so the margin
+  // is asked for only in the share 1 - w (w clipped to [0, 1]) the moving nodes carry: a rest
+  // point on the stack top and moving nodes at h - s - clearance always meet it. The full margin
+  // would force the d = 1 midpoint's other node down to h - s - 2 clearance.
+  const double height = obstacles_.within_interval[interval];
+  double share = 1.0;
+  int rest_node = -1;
+  if (interval == 0) rest_node = 0;
+  if (interval == layout_.intervals() - 1) rest_node = state_basis_.size() - 1;
+  if (rest_node >= 0) share = 1.0 - std::clamp(state_basis_.Values(tau)[rest_node], 0.0, 1.0);
+  const double margin = height > 0.0 ? share * scenario_.limits.clearance : 0.0;
+  return scenario_.rail_height - height - margin;
+}
+
 void CollocationProblem::AddInterpolatedBoundRows(int interval, double tau) {
+  static const char* const kStateNames[kNumSpatialStates] = {
+      "t", "dx_p", "y_p", "dy_p", "l", "dl", "theta", "dtheta", "E_T", "E_H"};
   const std::vector<double>& lower = variable_lower_;
   const std::vector<double>& upper = variable_upper_;
-  const double max_depth = scenario_.SafeDepthOver(obstacles_.within_interval[interval]);
+  const double max_depth = InterpolatedMaxDepth(interval, tau);
   for (int i = 0; i < kNumSpatialStates; ++i) {
     double lo, hi;
     StateBounds(max_depth, i, &lo, &hi);
     if (lo == -kInf && hi == kInf) continue;
-    // Skip the row when the nodes' own bounds already imply it.
+    // What the nodes' own bounds allow at tau: the row is implied when that lies within it,
+    // and can never be met when the two do not meet (this row is the only one on the state's
+    // value in the interval, so that check is exact).
     const LinearCombination c = StateCombination(interval, tau, i);
     double implied_lo = 0.0, implied_hi = 0.0;
     for (const auto& [variable, weight] : c) {
@@ -250,6 +270,17 @@ void CollocationProblem::AddInterpolatedBoundRows(int interval, double tau) {
       implied_hi += std::isnan(b) ? kInf : std::max(a, b);
     }
     if (implied_lo >= lo && implied_hi <= hi) continue;
+    if ((implied_hi < lo || implied_lo > hi) && grid_conflict_.empty()) {
+      char message[500];
+      std::snprintf(message, sizeof(message),
+                    "discretization: in the grid interval [%.6g, %.6g] %s at the last "
+                    "collocation point must lie in [%.6g, %.6g], but its node bounds only allow "
+                    "[%.6g, %.6g] there (degree %d); use another degree or grid, or leave more "
+                    "room between limits.min_depth and the stack tops less limits.clearance",
+                    grid_[interval], grid_[interval + 1], kStateNames[i], lo, hi, implied_lo,
+                    implied_hi, layout_.degree());
+      grid_conflict_ = message;
+    }
     AddLinear(AddRow(lo, hi), c, 1.0);
   }
 }

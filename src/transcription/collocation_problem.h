@@ -64,7 +64,8 @@ class CollocationProblem final : public nlp::Problem {
 
   const VariableLayout& layout() const { return layout_; }
   const std::vector<double>& grid() const { return grid_; }
-  // Why this grid cannot hold the scenario (empty when it can): see RestPointConflict.
+  // Why this grid cannot hold the scenario (empty when it can): a rest point that would cut a
+  // stack (RestPointConflict), or an interpolated bound row no node values can meet.
   const std::string& grid_conflict() const { return grid_conflict_; }
   // Collocation points in unit coordinates.
   const std::vector<double>& collocation_points() const { return collocation_points_; }
@@ -94,6 +95,7 @@ class CollocationProblem final : public nlp::Problem {
   LinearCombination AuxCombination(int interval, double tau, int drive) const;
   double NodePosition(int interval, int r) const;
   double NodeMaxDepth(int interval, int r) const;
+  double InterpolatedMaxDepth(int interval, double tau) const;
   void StateBounds(double max_depth, int component, double* lower, double* upper) const;
   std::string RestPointConflict() const;
   void ComputeVariableBounds();
