@@ -177,8 +177,11 @@ bool Scenario::IsValid(std::string* error) const {
   if (limits.clearance < 0) {
     return Fail(error, "limits.clearance: must be >= 0" + Got(limits.clearance));
   }
-  if (limits.rope_length.min < 0) {
-    return Fail(error, "limits.rope_length: min must be >= 0" + Got(limits.rope_length.min));
+  // The sway equation divides by the rope length, so l must stay away from 0 (the NLP's bound
+  // on l is this minimum).
+  if (!(limits.rope_length.min > 0)) {
+    return Fail(error, "limits.rope_length: min must be > 0, the sway dynamics divide by the "
+                       "rope length" + Got(limits.rope_length.min));
   }
   if (limits.rope_length.min > limits.rope_length.max) {
     return Fail(error, "limits.rope_length: min must be <= max (got [" +

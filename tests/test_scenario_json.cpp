@@ -150,7 +150,7 @@ TEST(ScenarioJson, RoundTripsThroughScenarioToJson) {
 
 TEST(ScenarioJson, WritesTheSchemaFieldsInOrder) {
   const Json json = Json::parse(ScenarioToJson(PaperScenario()));
-  EXPECT_EQ(json.at("limits").at("rope_length"), Json::array({0.0, 0.75}));
+  EXPECT_EQ(json.at("limits").at("rope_length"), Json::array({0.05, 0.75}));
   EXPECT_EQ(json.at("discretization").at("intervals"), 100);
   EXPECT_TRUE(json.at("discretization").at("degree").is_number_integer());
   EXPECT_EQ(json.at("discretization").at("grid"), "uniform");

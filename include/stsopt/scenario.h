@@ -38,7 +38,9 @@ struct Range {
 
 struct Limits {
   double min_depth = 0.15;            // y_p >= min_depth
-  Range rope_length{0.0, 0.75};       // l
+  // l; min > 0: the sway dynamics divide by l. 0.05 never binds in the paper scenario, where
+  // l >= y_p >= min_depth.
+  Range rope_length{0.05, 0.75};
   double sway_angle = 0.1;            // |theta| <= sway_angle
   Range trolley_force{-1.0, 1.0};     // F_T
   Range hoist_force{0.0, 8.0};        // F_H
