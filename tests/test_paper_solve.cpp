@@ -1,5 +1,6 @@
-// The paper scenario end to end: convergence, every bound at every point, the time/energy
-// trade-off, and the epigraph energy against the energy recomputed from the powers.
+// The paper scenario end to end: convergence, every bound at every point and between them,
+// lower bounds on time and energy derived from the model alone, the time/energy trade-off, and
+// the epigraph energy against the energy recomputed from the powers.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -42,13 +43,62 @@ TEST_F(PaperSolve, ConvergesAtEveryAlpha) {
   }
 }
 
-TEST_F(PaperSolve, MatchesTheReferenceObjectiveAtAlphaHalf) {
-  // Issue 2: objective about 1.474, final time about 2.75 s, energy about 0.195 J.
+TEST_F(PaperSolve, MatchesTheRegressionValueAtAlphaHalf) {
+  // Not an independent number: the program's own optimum on main 037101e (README, "The built-in
+  // paper scenario"), kept so that a change of the result cannot go unnoticed. The scenario's
+  // rail and stacks are ours, so the paper has no number to compare with; the independent
+  // checks are the bounds below and the replay.
   const Solution& s = At(0.5);
-  EXPECT_NEAR(s.summary.objective, 1.474, 1e-3);
-  EXPECT_NEAR(s.final_time, 2.75, 0.01);
-  EXPECT_NEAR(s.energy_total(), 0.195, 0.002);
+  EXPECT_NEAR(s.summary.objective, 1.4738862, 1e-6);
+  EXPECT_NEAR(s.final_time, 2.753, 1e-3);
+  EXPECT_NEAR(s.energy_total(), 0.1947, 1e-3);
   EXPECT_NEAR(s.summary.objective, 0.5 * s.final_time + 0.5 * s.energy_total(), 1e-9);
+}
+
+// Lower bounds from the model and the limits alone, derived without any solve:
+// - Time. Trolley and payload change their horizontal momentum only by F_T:
+//   m1 x_T'' + m2 x_p'' = F_T. At both rest points theta = 0, so their centre of mass goes from
+//   start.x to end.x from rest to rest with |x_cm''| <= F_max / (m1 + m2); bang-bang gives
+//   T >= 2 sqrt(L (m1 + m2) / F_max).
+// - Energy, with the same gamma for both drives and equal start and end depths. The net work
+//   of the drives is the change of mechanical energy, 0, so E = sum_d (int P_d+ - gamma int
+//   P_d-) = (1 - gamma) sum_d int P_d+. The positive work is at least the largest mechanical
+//   energy gained on the way, at least lifting the payload to h - s_max over the highest stack:
+//   E >= (1 - gamma) m2 g (start.depth - (h - s_max)).
+struct LowerBounds {
+  double time, energy;
+};
+
+LowerBounds IndependentLowerBounds(const Scenario& sc) {
+  const double length = sc.end.x - sc.start.x;
+  const double mass = sc.crane.trolley_mass + sc.crane.payload_mass;
+  const double force = std::max(-sc.limits.trolley_force.min, sc.limits.trolley_force.max);
+  double highest = 0.0;
+  for (const Stack& stack : sc.stacks) highest = std::max(highest, stack.height);
+  const double lift = sc.start.depth - (sc.rail_height - highest);
+  return {2.0 * std::sqrt(length * mass / force),
+          (1.0 - sc.regeneration.trolley) * sc.crane.payload_mass * sc.crane.gravity * lift};
+}
+
+TEST_F(PaperSolve, RespectsTheIndependentLowerBoundsAndComesCloseAtEachEnd) {
+  const Scenario& sc = At(0.5).scenario;
+  ASSERT_EQ(sc.regeneration.trolley, sc.regeneration.hoist);
+  ASSERT_EQ(sc.start.depth, sc.end.depth);
+  const LowerBounds bound = IndependentLowerBounds(sc);
+  EXPECT_NEAR(bound.time, 2.683282, 1e-6);   // 2 sqrt(1.8)
+  EXPECT_NEAR(bound.energy, 0.117720, 1e-6);  // 0.2 * 0.6 * 9.81 * 0.1
+  for (const auto& [alpha, solution] : solutions_) {
+    SCOPED_TRACE(::testing::Message() << "alpha " << alpha);
+    EXPECT_GE(solution.final_time, bound.time);
+    EXPECT_GE(solution.energy_total(), bound.energy);
+    EXPECT_GE(solution.summary.objective,
+              alpha * bound.time + (1.0 - alpha) * bound.energy);
+  }
+  // The ends of the front approach their bound: the fast end is nearly bang-bang (the sway
+  // limit keeps it off), the cheap end lifts little more than it must. Measured: 1.5 % above
+  // the time bound at alpha 0.99, 13.3 % above the energy bound at alpha 0.01.
+  EXPECT_LT(At(0.99).final_time, 1.025 * bound.time);
+  EXPECT_LT(At(0.01).energy_total(), 1.2 * bound.energy);
 }
 
 TEST_F(PaperSolve, EveryBoundHoldsAtEveryPoint) {
@@ -75,6 +125,55 @@ TEST_F(PaperSolve, EveryBoundHoldsAtEveryPoint) {
       EXPECT_GE(p.z_H, p.P_H - kBoundTolerance);
       EXPECT_GE(p.z_H, sc.regeneration.hoist * p.P_H - kBoundTolerance);
     }
+  }
+}
+
+// Between the points the NLP constrains: the state polynomials sampled densely in every
+// interval against the stacks' step profile and the limits, and the epigraph z against
+// max(P, gamma P), which is imposed only at the interval ends and collocation points.
+TEST_F(PaperSolve, EveryBoundHoldsBetweenThePoints) {
+  constexpr int kSamples = 64;  // per interval
+  for (const auto& [alpha, solution] : solutions_) {
+    SCOPED_TRACE(::testing::Message() << "alpha " << alpha);
+    const Scenario& sc = solution.scenario;
+    const Limits& lim = sc.limits;
+    const transcription::CollocationProblem problem(sc);
+    const double* x = solution.iterate.x.data();
+    const double gamma[2] = {sc.regeneration.trolley, sc.regeneration.hoist};
+    double worst_clearance = 1e300, worst_epigraph_gap = -1e300, largest_power = 0.0;
+    for (int k = 0; k < problem.layout().intervals(); ++k) {
+      const double from = problem.grid()[k], to = problem.grid()[k + 1];
+      for (int j = 0; j <= kSamples; ++j) {
+        const double tau = static_cast<double>(j) / kSamples;
+        const double x_p = j == kSamples ? to : from + (to - from) * tau;
+        double st[model::kNumSpatialStates], u[2], z[2], power[2];
+        problem.StateAt(x, k, tau, st);
+        problem.InputsOf(x, k, u);
+        problem.AuxAt(x, k, tau, z);
+        model::SpatialPowers(st, u, power);
+        worst_clearance = std::min(worst_clearance, sc.MaxDepthAt(x_p) - st[model::kSpatialDepth]);
+        EXPECT_GE(st[model::kTime], -kBoundTolerance) << "x_p " << x_p;
+        EXPECT_GE(st[model::kSpatialSpeed], -kBoundTolerance) << "x_p " << x_p;
+        EXPECT_GE(st[model::kSpatialDepth], lim.min_depth - kBoundTolerance) << "x_p " << x_p;
+        EXPECT_GE(st[model::kSpatialRope], lim.rope_length.min - kBoundTolerance);
+        EXPECT_LE(st[model::kSpatialRope], lim.rope_length.max + kBoundTolerance);
+        EXPECT_LE(std::fabs(st[model::kSpatialSway]), lim.sway_angle + kBoundTolerance);
+        for (int d = 0; d < 2; ++d) {
+          worst_epigraph_gap =
+              std::max(worst_epigraph_gap, model::SuppliedPower(power[d], gamma[d]) - z[d]);
+          largest_power = std::max(largest_power, std::fabs(power[d]));
+        }
+      }
+    }
+    // With d = 1 the depth is a straight line between grid points that lie on every stack
+    // edge, so it clears the step profile everywhere, not only at the points.
+    EXPECT_GE(worst_clearance, -kBoundTolerance);
+    // z is linear, P is not: between the three points per interval where z >= max(P, gamma P)
+    // is imposed, the power may exceed z. It does, but barely: measured at most 6.3e-6 W
+    // (alpha 0.01; 4.1e-7 W at 0.5, 3.3e-6 W at 0.99) against powers up to 5.3-6.9 W, i.e.
+    // 1.2e-6 of the largest power. Bound: 1e-5 of it.
+    EXPECT_LE(worst_epigraph_gap, 1e-5 * largest_power);
+    EXPECT_GT(largest_power, 1.0);
   }
 }
 
@@ -147,9 +246,10 @@ TEST_F(PaperSolve, EpigraphEnergyBoundsTheRecomputedEnergy) {
     SCOPED_TRACE(::testing::Message() << "alpha " << alpha << " epigraph "
                                       << solution.energy_total() << " recomputed " << recomputed);
     EXPECT_GT(recomputed, 0.0);
-    EXPECT_GE(solution.energy_total(), recomputed - 1e-3 * recomputed);
+    EXPECT_GE(solution.energy_total(), recomputed - 1e-4 * recomputed);
     // ... and it is a tight bound, not a loose one.
-    EXPECT_LE(solution.energy_total(), 1.05 * recomputed);
+    // Measured overestimates: 0.036 % (alpha 0.01), 0.25 % (0.5), 0.59 % (0.99).
+    EXPECT_LE(solution.energy_total(), 1.01 * recomputed);
   }
 }
 

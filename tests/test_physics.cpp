@@ -1,7 +1,7 @@
 // Physics checks: the drive powers are the rate of change of the mechanical energy along a
 // simulated motion, the spatial model is the time model divided by the speed, and an optimal
 // solve with full regeneration spends exactly the change of mechanical energy (up to the
-// discretization error).
+// discretization error), and so does its time-domain replay (up to the quadrature error).
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -13,6 +13,7 @@
 #include "model/crane_model.h"
 #include "stsopt/scenario.h"
 #include "stsopt/solve.h"
+#include "stsopt/verify.h"
 
 namespace stsopt {
 namespace {
@@ -273,6 +274,31 @@ TEST(FullRegeneration, EpigraphEnergyIsTheChangeOfMechanicalEnergy) {
       << "N = 25: " << coarse_error << ", N = 50: " << balance.error() << ", N = 100: "
       << fine_error;
   EXPECT_LT(fine_error, 0.01 * balance.mechanical);
+}
+
+TEST(FullRegeneration, ReplayEnergyIsTheChangeOfTheReplaysMechanicalEnergy) {
+  // With gamma = 1 for both drives max(P, gamma P) = P, and P_T + P_H is the rate of change of
+  // the mechanical energy, so the replay's energy must be E_mech(replay end) - E_mech(start),
+  // whatever the end state the replay drifts to. The end state comes from the verification's
+  // end errors; the energy from its Simpson quadrature of the sampled powers.
+  const Solution solution = SolveFullRegeneration(50);
+  ASSERT_TRUE(solution.summary.converged()) << solution.summary.FullReport();
+  const Verification v = Verify(solution);
+  ASSERT_TRUE(v.replayed) << v.reason;
+  const Scenario& sc = solution.scenario;
+  const double start[kNumTimeStates] = {sc.start.x, 0, sc.start.depth, 0, sc.start.depth, 0, 0, 0};
+  const double end[kNumTimeStates] = {sc.end.x + v.end_position_error, v.end_speed_error,
+                                      sc.end.depth + v.end_depth_error, v.end_depth_rate_error,
+                                      sc.end.depth + v.end_rope_error, v.end_rope_rate_error,
+                                      v.end_sway_error, v.end_sway_rate_error};
+  const double change =
+      model::MechanicalEnergy(sc.crane, end) - model::MechanicalEnergy(sc.crane, start);
+  // The replay's own end, not the plan's: at N = 50 it ends 147 mm too deep and still moving,
+  // so its change (-0.565 J) is far from the planned lift (+0.294 J).
+  // Tolerance: dopri5 holds each step's error to 1e-10 (absolute and relative) on states of
+  // order 1, so a few thousand steps stay well below 1e-7 J, and Simpson's rule on 50 samples
+  // of a smooth power per interval is far more accurate still. Measured: 8e-9 J.
+  EXPECT_NEAR(v.replay_energy, change, 1e-7);
 }
 
 }  // namespace
