@@ -18,7 +18,9 @@ struct SolveOptions {
   double complementarity_tolerance = 1e-9;
   int print_level = 0;           // IPOPT `print_level` (0 = silent, 5 = IPOPT's default)
   // Expert settings passed to IPOPT verbatim, after ours (so they win): name -> value.
-  // The type (integer, number, text) is taken from the value's spelling.
+  // Each value is parsed as the type IPOPT registered for that option (integer, number or
+  // text), whatever its spelling: "1" sets a number option to 1.0; an unknown name or a value
+  // that does not parse whole as the option's type is refused.
   std::map<std::string, std::string> ipopt_options;
 
   bool IsValid(std::string* error) const;
