@@ -92,6 +92,50 @@ TEST(Tradeoffs, PercentLessEnergyAndMoreTimeAgainstTheFasterOne) {
             "alpha = 0.50 uses 50.0 % less energy than alpha = 0.99 and takes 20.0 % longer");
 }
 
+// A lowering transfer regenerates more than it uses: every energy is negative. The numbers are
+// those of the paper scenario lowered from depth 0.2 to 0.4 at N 20 (issue 15): alpha 0.20
+// uses less energy than 0.50 (-0.8046 J < -0.7531 J).
+TEST(Tradeoffs, NegativeEnergiesSayLessForTheLowerEnergyRelativeToItsMagnitude) {
+  const std::vector<ParetoPoint> points = {Point(0.2, 3.0231, -0.8046), Point(0.5, 2.9384, -0.7531),
+                                           Point(0.9, 2.9022, -0.6351)};
+  const std::vector<Tradeoff> tradeoffs = ComputeTradeoffs(points, {0.2, 0.5, 0.9});
+  ASSERT_EQ(tradeoffs.size(), 3u);
+  EXPECT_NEAR(tradeoffs[0].energy_saving, -0.7531 - -0.8046, 1e-12);
+  EXPECT_NEAR(tradeoffs[0].energy_saving_percent, 100.0 * 0.0515 / 0.7531, 1e-9);
+  EXPECT_EQ(tradeoffs[0].Sentence(),
+            "alpha = 0.20 uses 6.8 % less energy than alpha = 0.50 and takes 2.9 % longer");
+  EXPECT_EQ(tradeoffs[1].Sentence(),
+            "alpha = 0.20 uses 26.7 % less energy than alpha = 0.90 and takes 4.2 % longer");
+  // Mixed signs: 0.1 J against -0.1 J is 0.2 J more, 200 % of |E_ref|.
+  const std::vector<Tradeoff> mixed =
+      ComputeTradeoffs({Point(0.1, 4.0, 0.1), Point(0.9, 2.0, -0.1)}, {0.1, 0.9});
+  ASSERT_EQ(mixed.size(), 1u);
+  EXPECT_EQ(mixed[0].Sentence(),
+            "alpha = 0.10 uses 200.0 % more energy than alpha = 0.90 and takes 100.0 % longer");
+  // A reference of exactly 0 J has no percentage: the difference in joules instead.
+  const std::vector<Tradeoff> zero =
+      ComputeTradeoffs({Point(0.1, 4.0, -0.25), Point(0.9, 2.0, 0.0)}, {0.1, 0.9});
+  ASSERT_EQ(zero.size(), 1u);
+  EXPECT_EQ(zero[0].Sentence(),
+            "alpha = 0.10 uses 0.25 J less energy than alpha = 0.90 and takes 100.0 % longer");
+}
+
+TEST(Dominance, NegativeEnergiesUseTheMagnitudeForTheMargin) {
+  std::vector<ParetoPoint> points = {
+      Point(0.1, 3.0, -0.8),
+      // Faster, and 1e-7 (relative) MORE energy: a tie, it must not dominate 0.1. The old
+      // margin E * (1 - 1e-6) moved the threshold up for negative E and flagged 0.1.
+      Point(0.2, 2.9, -0.8 * (1 - 1e-7)),
+      Point(0.3, 2.85, -0.7),
+      Point(0.4, 3.1, -0.8 * (1 - 1e-5)),  // slower and more energy than 0.1: dominated
+      // Energies at 0 J: 1e-20 J less is below any accuracy (the margin's floor), no dominance.
+      Point(0.5, 2.5, -1e-20), Point(0.6, 2.6, 0.0),
+  };
+  MarkDominated(&points);
+  const std::vector<bool> expected = {false, false, false, true, false, false};
+  for (size_t i = 0; i < points.size(); ++i) EXPECT_EQ(points[i].dominated, expected[i]) << i;
+}
+
 TEST(AlphaLabels, TwoDecimalsUnlessMoreAreNeeded) {
   EXPECT_EQ(AlphaLabel(0.5), "0.50");
   EXPECT_EQ(AlphaLabel(0.01), "0.01");

@@ -182,6 +182,40 @@ TEST_F(ParetoCli, PlainProgressLinesWhenNotATerminal) {
   EXPECT_EQ(quiet.out, "");
 }
 
+// A lowering transfer (depth 0.2 to 0.4) regenerates more than it uses: every energy is
+// negative, and the trade-offs must still say "less" for the lower energy (issue 15).
+TEST_F(ParetoCli, TradeoffsOfNegativeEnergiesFollowThePointsEnergies) {
+  Json scenario = Json::parse(ReadFile(fs::path(STSOPT_SOURCE_DIR) / "scenarios" / "paper.json"));
+  scenario["start"]["depth"] = 0.2;
+  scenario["end"]["depth"] = 0.4;
+  const fs::path file = root_ / "lowering.json";
+  WriteFile(file, scenario.dump(2));
+  const Result result = Run({"pareto", file.string(), "--alphas", "0.2,0.5,0.9", "--highlight",
+                             "0.2,0.5,0.9", "--intervals", "20", "--jobs", "1", "--no-figures",
+                             "--no-verify", "--quiet", "--out", Out()});
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  std::map<double, double> energy;  // alpha -> energy_total, from pareto.csv
+  for (const auto& row : ReadCsv(work_ / "out" / "pareto.csv")) {
+    energy[std::stod(row.at("alpha"))] = std::stod(row.at("energy_total"));
+    EXPECT_LT(std::stod(row.at("energy_total")), 0) << "the premise: net regeneration";
+    EXPECT_EQ(row.at("dominated"), "false");
+  }
+  const Json front = Json::parse(ReadFile(work_ / "out" / "pareto.json"));
+  ASSERT_EQ(front.at("tradeoffs").size(), 3u);
+  const std::string md = ReadFile(work_ / "out" / "tradeoff.md");
+  for (const Json& t : front.at("tradeoffs")) {
+    const double e = energy.at(t.at("alpha").get<double>());
+    const double e_ref = energy.at(t.at("reference_alpha").get<double>());
+    const std::string sentence = t.at("sentence");
+    const std::string word = e < e_ref ? "% less energy" : "% more energy";
+    EXPECT_NE(sentence.find(word), std::string::npos) << sentence << " (" << e << " J against "
+                                                      << e_ref << " J)";
+    EXPECT_NEAR(t.at("energy_saving_percent").get<double>(),
+                100.0 * (e_ref - e) / std::fabs(e_ref), 1e-9);
+    EXPECT_NE(md.find(sentence), std::string::npos) << md;
+  }
+}
+
 struct BadArguments {
   std::vector<std::string> args;
   std::vector<std::string> mentions;

@@ -46,10 +46,13 @@ struct ParetoPoint {
 };
 
 // "alpha = 0.5 uses 25.6 % less energy than alpha = 0.99 and takes 3.4 % longer".
+// Energies may be negative (a lowering transfer regenerates more than it uses), so percentages
+// are of |E_ref|, and a positive saving always means less energy.
 struct Tradeoff {
   double alpha = 0.0;            // the cheaper, slower solution
   double reference_alpha = 0.0;  // the faster one it is compared with
-  double energy_saving_percent = 0.0;  // 100 (E_ref - E) / E_ref
+  double energy_saving = 0.0;          // [J] E_ref - E
+  double energy_saving_percent = 0.0;  // 100 (E_ref - E) / |E_ref| (not finite when E_ref = 0)
   double time_increase_percent = 0.0;  // 100 (t - t_ref) / t_ref
   std::string Sentence() const;
 };
@@ -104,7 +107,8 @@ ParetoFront SweepParetoFront(const Scenario& scenario, const ParetoOptions& opti
                              std::string* error = nullptr);
 
 // Marks dominated points: another converged point is faster and cheaper by more than the
-// solver's accuracy (relative 1e-6), so that ties along a kink of the front are not flagged.
+// solver's accuracy (1e-6 of the larger magnitude, whatever the sign of the energies), so that
+// ties along a kink of the front are not flagged.
 void MarkDominated(std::vector<ParetoPoint>* points);
 
 // For each pair of converged highlighted points (slower one first).

@@ -71,6 +71,7 @@ std::string ParetoToJson(const ParetoFront& front, int indent) {
   for (const Tradeoff& t : front.tradeoffs) {
     tradeoffs.push_back({{"alpha", t.alpha},
                          {"reference_alpha", t.reference_alpha},
+                         {"energy_saving", t.energy_saving},
                          {"energy_saving_percent", t.energy_saving_percent},
                          {"time_increase_percent", t.time_increase_percent},
                          {"sentence", t.Sentence()}});
@@ -101,11 +102,12 @@ std::string TradeoffToMarkdown(const ParetoFront& front) {
   if (front.tradeoffs.empty()) md += "Fewer than two highlighted solutions converged.\n";
   for (const Tradeoff& t : front.tradeoffs) md += "- " + t.Sentence() + ".\n";
   if (!front.tradeoffs.empty()) {
-    md += "\n| alpha | against alpha | energy saved [%] | time added [%] |\n|---|---|---|---|\n";
+    md += "\n| alpha | against alpha | energy saved [J] | energy saved [% of abs(E_ref)] | "
+          "time added [%] |\n|---|---|---|---|---|\n";
     for (const Tradeoff& t : front.tradeoffs) {
-      md += util::Format("| %s | %s | %.1f | %.1f |\n", AlphaLabel(t.alpha).c_str(),
-                         AlphaLabel(t.reference_alpha).c_str(), t.energy_saving_percent,
-                         t.time_increase_percent);
+      md += util::Format("| %s | %s | %.4f | %.1f | %.1f |\n", AlphaLabel(t.alpha).c_str(),
+                         AlphaLabel(t.reference_alpha).c_str(), t.energy_saving,
+                         t.energy_saving_percent, t.time_increase_percent);
     }
   }
   return md;

@@ -33,13 +33,28 @@ std::string AlphaLabel(double alpha) {
 }
 
 std::string Tradeoff::Sentence() const {
-  const char* energy_word = energy_saving_percent >= 0 ? "less" : "more";
+  const char* energy_word = energy_saving >= 0 ? "less" : "more";
   const char* time_word = time_increase_percent >= 0 ? "longer" : "shorter";
-  return util::Format("alpha = %s uses %.1f %% %s energy than alpha = %s and takes %.1f %% %s",
-                      AlphaLabel(alpha).c_str(), std::fabs(energy_saving_percent), energy_word,
+  // A reference energy of 0 J has no percentages: say the difference in joules.
+  const std::string amount = std::isfinite(energy_saving_percent)
+                                 ? util::Format("%.1f %%", std::fabs(energy_saving_percent))
+                                 : util::Format("%.4g J", std::fabs(energy_saving));
+  return util::Format("alpha = %s uses %s %s energy than alpha = %s and takes %.1f %% %s",
+                      AlphaLabel(alpha).c_str(), amount.c_str(), energy_word,
                       AlphaLabel(reference_alpha).c_str(), std::fabs(time_increase_percent),
                       time_word);
 }
+
+namespace {
+
+// a < b by more than `relative` of the larger magnitude: sign-safe, so that it also holds for
+// the negative energies of a transfer that regenerates more than it uses.
+bool ClearlyLess(double a, double b, double relative) {
+  constexpr double kTiny = 1e-12;  // [s] or [J]: keeps the margin positive at 0
+  return a < b - relative * std::max({std::fabs(a), std::fabs(b), kTiny});
+}
+
+}  // namespace
 
 void MarkDominated(std::vector<ParetoPoint>* points) {
   constexpr double kMargin = 1e-6;  // relative: the solver's accuracy on t and E
@@ -48,8 +63,8 @@ void MarkDominated(std::vector<ParetoPoint>* points) {
     if (!p.converged()) continue;
     for (const ParetoPoint& q : *points) {
       if (!q.converged()) continue;
-      if (q.final_time < p.final_time * (1 - kMargin) &&
-          q.energy_total() < p.energy_total() * (1 - kMargin)) {
+      if (ClearlyLess(q.final_time, p.final_time, kMargin) &&
+          ClearlyLess(q.energy_total(), p.energy_total(), kMargin)) {
         p.dominated = true;
         break;
       }
@@ -81,9 +96,12 @@ std::vector<Tradeoff> ComputeTradeoffs(const std::vector<ParetoPoint>& points,
       Tradeoff t;
       t.alpha = slow->alpha;
       t.reference_alpha = fast->alpha;
-      t.energy_saving_percent =
-          100.0 * (fast->energy_total() - slow->energy_total()) / fast->energy_total();
-      t.time_increase_percent = 100.0 * (slow->final_time - fast->final_time) / fast->final_time;
+      // Against the magnitude of the reference: a positive saving is less energy even when
+      // both energies are negative (net regeneration).
+      t.energy_saving = fast->energy_total() - slow->energy_total();
+      t.energy_saving_percent = 100.0 * t.energy_saving / std::fabs(fast->energy_total());
+      t.time_increase_percent =
+          100.0 * (slow->final_time - fast->final_time) / std::fabs(fast->final_time);
       tradeoffs.push_back(t);
     }
   }

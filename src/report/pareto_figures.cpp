@@ -89,7 +89,10 @@ std::string StackObjects(const Scenario& scenario) {
 std::string ParetoScript(const ParetoFront& front, const std::vector<double>& highlight) {
   const ParetoPoint* slow = front.slowest();
   const ParetoPoint* fast = front.fastest();
-  const double t_ref = slow->final_time, e_ref = fast->energy_total();
+  // Divided by |E_fast| so that a negative (regenerating) reference keeps "up" meaning more
+  // energy; by 1 J when it is 0.
+  const double t_ref = slow->final_time;
+  const double e_ref = fast->energy_total() != 0 ? std::fabs(fast->energy_total()) : 1.0;
   std::vector<std::array<double, 2>> line, dominated;
   for (const ParetoPoint& p : front.points) {
     if (!p.converged()) continue;
@@ -99,8 +102,10 @@ std::string ParetoScript(const ParetoFront& front, const std::vector<double>& hi
   if (!dominated.empty()) text += report::DataBlock("dominated", dominated);
   text += Format("set xlabel \"time relative to alpha = %s:  t_f / %.4g s\"\n",
                  AlphaLabel(slow->alpha).c_str(), t_ref);
-  text += Format("set ylabel \"energy relative to alpha = %s:  E / %.4g J\"\n",
-                 AlphaLabel(fast->alpha).c_str(), e_ref);
+  text += fast->energy_total() != 0
+              ? Format("set ylabel \"energy relative to alpha = %s:  E / |%.4g J|\"\n",
+                       AlphaLabel(fast->alpha).c_str(), fast->energy_total())
+              : std::string("set ylabel \"energy E [J]\"\n");
   text += "set key top right\nset offsets graph 0.03, graph 0.03, graph 0.05, graph 0.05\n";
   std::string plot =
       "plot $front using 1:2 with linespoints lw 1.5 lc rgb \"#555555\" pt 7 ps 0.5 "
