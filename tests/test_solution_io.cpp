@@ -173,6 +173,19 @@ const BadSolution kBadSolutions[] = {
     {"ShortConstraintMultipliers",
      [](Json& d) { d.at("nlp_solution").at("constraint_multipliers").erase(0); },
      {"nlp_solution.constraint_multipliers", "constraints"}},
+    // Some multipliers without the others warm-start neither way: refused, the empty one named.
+    {"EmptyUpperMultipliersOnly",
+     [](Json& d) { d.at("nlp_solution")["bound_multipliers_upper"] = Json::array(); },
+     {"nlp_solution.bound_multipliers_upper", "empty", "all three"}},
+    {"EmptyConstraintMultipliersOnly",
+     [](Json& d) { d.at("nlp_solution")["constraint_multipliers"] = Json::array(); },
+     {"nlp_solution.constraint_multipliers", "empty"}},
+    {"OnlyLowerMultipliers",
+     [](Json& d) {
+       d.at("nlp_solution")["bound_multipliers_upper"] = Json::array();
+       d.at("nlp_solution")["constraint_multipliers"] = Json::array();
+     },
+     {"nlp_solution.bound_multipliers_upper", "bound_multipliers_lower"}},
     {"MissingScenarioField",
      [](Json& d) { d.at("scenario").erase("limits"); },
      {"scenario: limits: missing"}},

@@ -66,7 +66,8 @@ struct TrajectoryPoint {
   int interval = 0;           // interval index (the last node belongs to the last interval)
 };
 
-// The NLP's primal and dual point, so that a neighbouring problem can start from it.
+// The NLP's primal and dual point, so that a neighbouring problem can start from it. The three
+// multiplier arrays are all given or all empty (a primal-only point).
 struct NlpIterate {
   std::vector<double> x, bound_multipliers_lower, bound_multipliers_upper, constraint_multipliers;
   bool empty() const { return x.empty(); }
@@ -84,7 +85,10 @@ struct Solution {
 };
 
 // Solves the spatial-coordinate time/energy problem of the paper for `scenario`.
-// `warm_start`, when given and of the right size, is the starting point (primal and dual).
+// `warm_start`, when given and its x of the transcription's size, is the starting point: primal
+// and dual when it holds all three multiplier arrays, the primal point alone (IPOPT estimates
+// the multipliers) when it holds none. Some multipliers without the others, or of the wrong
+// size, are refused (kInvalidInput, the array named). An x of another size starts cold.
 // Invalid input is reported through summary.status = kInvalidInput and summary.message.
 Solution Solve(const Scenario& scenario, const SolveOptions& options,
                const NlpIterate* warm_start = nullptr);

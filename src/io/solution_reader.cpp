@@ -155,6 +155,26 @@ bool CheckSize(const std::vector<double>& values, const char* field, size_t expe
                             expected, what));
 }
 
+// A warm start takes the primal and dual point, or the primal point alone: some multipliers
+// without the others start neither.
+bool CheckMultipliersAllOrNone(const NlpIterate& iterate, std::string* error) {
+  const std::pair<const char*, const std::vector<double>*> arrays[] = {
+      {"bound_multipliers_lower", &iterate.bound_multipliers_lower},
+      {"bound_multipliers_upper", &iterate.bound_multipliers_upper},
+      {"constraint_multipliers", &iterate.constraint_multipliers}};
+  const char* given = nullptr;
+  for (const auto& [name, values] : arrays)
+    if (!values->empty()) given = name;
+  if (given == nullptr) return true;
+  for (const auto& [name, values] : arrays) {
+    if (values->empty()) {
+      return Fail(error, Format("nlp_solution.%s: empty, but %s is not; give all three "
+                                "multiplier arrays, or none (a primal-only point)", name, given));
+    }
+  }
+  return true;
+}
+
 // The NLP point must be one of the scenario's transcription, and everything derived from it
 // (final time, energies, trajectory) must be what it gives: a stored solution is replayed from
 // x, so a file whose summary says something else would report on a solution it does not hold.
@@ -173,7 +193,8 @@ bool CheckAgainstTranscription(const std::vector<std::vector<double>>& rows, Sol
       !CheckSize(iterate.bound_multipliers_upper, "bound_multipliers_upper", n, "variables", true,
                  discretization, error) ||
       !CheckSize(iterate.constraint_multipliers, "constraint_multipliers", m, "constraints", true,
-                 discretization, error))
+                 discretization, error) ||
+      !CheckMultipliersAllOrNone(iterate, error))
     return false;
   if (static_cast<size_t>(summary.num_variables) != n ||
       static_cast<size_t>(summary.num_constraints) != m) {

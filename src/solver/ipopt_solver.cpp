@@ -9,6 +9,8 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "util/format.h"
+
 namespace stsopt::solver {
 namespace {
 
@@ -21,6 +23,11 @@ double ToIpoptBound(double value) {
   if (value == -INFINITY) return -1e20;
   if (value == INFINITY) return 1e20;
   return value;
+}
+
+bool HasMultipliers(const NlpIterate& iterate) {
+  return !iterate.bound_multipliers_lower.empty() || !iterate.bound_multipliers_upper.empty() ||
+         !iterate.constraint_multipliers.empty();
 }
 
 class TnlpAdapter : public Ipopt::TNLP {
@@ -47,27 +54,29 @@ class TnlpAdapter : public Ipopt::TNLP {
     return true;
   }
 
-  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number* z_L, Number* z_U,
-                          Index m, bool init_lambda, Number* lambda) override {
+  bool get_starting_point(Index, bool init_x, Number* x, bool init_z, Number* z_L, Number* z_U,
+                          Index, bool init_lambda, Number* lambda) override {
     const bool warm = warm_start_ != nullptr;
     if (init_x) {
       if (warm) std::copy(warm_start_->x.begin(), warm_start_->x.end(), x);
       else problem_.InitialPoint(x);
     }
-    if (init_z || init_lambda) {
-      if (!warm || warm_start_->bound_multipliers_lower.size() != static_cast<size_t>(n) ||
-          warm_start_->constraint_multipliers.size() != static_cast<size_t>(m))
-        return false;
-      if (init_z) {
-        std::copy(warm_start_->bound_multipliers_lower.begin(),
-                  warm_start_->bound_multipliers_lower.end(), z_L);
-        std::copy(warm_start_->bound_multipliers_upper.begin(),
-                  warm_start_->bound_multipliers_upper.end(), z_U);
-      }
-      if (init_lambda)
-        std::copy(warm_start_->constraint_multipliers.begin(),
-                  warm_start_->constraint_multipliers.end(), lambda);
+    // IPOPT asks for multipliers only with warm_start_init_point=yes, which SolveWithIpopt sets
+    // only when the warm start has all of them (sizes checked there); an expert option can
+    // still force it for a primal-only start.
+    if ((init_z || init_lambda) && !(warm && HasMultipliers(*warm_start_))) {
+      duals_missing_ = true;
+      return false;
     }
+    if (init_z) {
+      std::copy(warm_start_->bound_multipliers_lower.begin(),
+                warm_start_->bound_multipliers_lower.end(), z_L);
+      std::copy(warm_start_->bound_multipliers_upper.begin(),
+                warm_start_->bound_multipliers_upper.end(), z_U);
+    }
+    if (init_lambda)
+      std::copy(warm_start_->constraint_multipliers.begin(),
+                warm_start_->constraint_multipliers.end(), lambda);
     return true;
   }
 
@@ -128,6 +137,7 @@ class TnlpAdapter : public Ipopt::TNLP {
   }
 
   double evaluation_seconds() const { return evaluation_seconds_; }
+  bool duals_missing() const { return duals_missing_; }
 
  private:
   struct Timer {
@@ -141,6 +151,7 @@ class TnlpAdapter : public Ipopt::TNLP {
   const NlpIterate* warm_start_;
   IpoptResult* result_;
   double evaluation_seconds_ = 0.0;
+  bool duals_missing_ = false;
 };
 
 const char* StatusName(Ipopt::ApplicationReturnStatus status) {
@@ -238,6 +249,29 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> MakeApplication() {
   return app;
 }
 
+// A warm start has all three multiplier arrays of the problem's sizes (a primal-dual start)
+// or none (a primal-only start: IPOPT then estimates the multipliers itself).
+bool CheckWarmStartMultipliers(const NlpIterate& warm_start, size_t n, size_t m,
+                               std::string* error) {
+  if (!HasMultipliers(warm_start)) return true;
+  const struct {
+    const std::vector<double>& values;
+    const char* name;
+    size_t size;
+    const char* what;
+  } arrays[] = {{warm_start.bound_multipliers_lower, "bound_multipliers_lower", n, "variables"},
+                {warm_start.bound_multipliers_upper, "bound_multipliers_upper", n, "variables"},
+                {warm_start.constraint_multipliers, "constraint_multipliers", m, "constraints"}};
+  for (const auto& array : arrays) {
+    if (array.values.size() == array.size) continue;
+    *error = util::Format("warm start: %s holds %zu numbers, the problem has %zu %s; give all "
+                          "three multiplier arrays, or none to start from the primal point alone",
+                          array.name, array.values.size(), array.size, array.what);
+    return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 bool ValidateIpoptOptions(const std::map<std::string, std::string>& options, std::string* error) {
@@ -251,8 +285,16 @@ bool ValidateIpoptOptions(const std::map<std::string, std::string>& options, std
 IpoptResult SolveWithIpopt(const nlp::Problem& problem, const IpoptSettings& settings,
                            const NlpIterate* warm_start) {
   IpoptResult result;
-  if (warm_start != nullptr && warm_start->x.size() != static_cast<size_t>(problem.num_variables()))
+  const size_t n = problem.num_variables(), m = problem.num_constraints();
+  if (warm_start != nullptr && warm_start->x.size() != n)
     warm_start = nullptr;  // a different discretization: start cold
+  if (warm_start != nullptr &&
+      !CheckWarmStartMultipliers(*warm_start, n, m, &result.message)) {
+    result.status = SolveStatus::kInvalidInput;
+    result.status_name = "Invalid_Warm_Start";
+    return result;
+  }
+  const bool primal_dual_start = warm_start != nullptr && HasMultipliers(*warm_start);
 
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = MakeApplication();
   Ipopt::OptionsList& options = *app->Options();
@@ -267,7 +309,20 @@ IpoptResult SolveWithIpopt(const nlp::Problem& problem, const IpoptSettings& set
   // The guess is already well inside its bounds; pushing it further (default 1e-2) costs the
   // paper problem a third more iterations.
   options.SetNumericValue("bound_push", 1e-4);
-  if (warm_start != nullptr) {
+  if (warm_start != nullptr && !primal_dual_start) {
+    // The primal point alone: IPOPT estimates the constraint multipliers by least squares;
+    // small pushes keep the point where it is, and bound multipliers mu / slack (not 1) make
+    // it near-complementary for a small mu. Measured from the converged neighbour on the paper
+    // (N 100; 7 pairs from 0.5 -> 0.5 to 0.02 -> 0.01): 652 iterations with IPOPT's defaults
+    // for these, 273 with these (8 for the same alpha; mu_init 1e-6: 309, 1e-8: 293).
+    options.SetNumericValue("bound_push", 1e-6);
+    options.SetNumericValue("bound_frac", 1e-9);
+    options.SetNumericValue("slack_bound_push", 1e-6);
+    options.SetNumericValue("slack_bound_frac", 1e-9);
+    options.SetStringValue("bound_mult_init_method", "mu-based");
+    options.SetNumericValue("mu_init", 1e-7);
+  }
+  if (primal_dual_start) {
     // Continuation from a neighbouring solution: keep the iterate close to where it is, with
     // a small barrier, and let the adaptive rule re-centre it. Measured on the hard ends of
     // the paper's sweep (alpha 0.01-0.13, 0.87-0.99, steps of 0.01): pushes of 1e-6 with the
@@ -301,6 +356,9 @@ IpoptResult SolveWithIpopt(const nlp::Problem& problem, const IpoptSettings& set
   result.evaluation_time = adapter->evaluation_seconds();
   result.status_name = StatusName(status);
   Classify(status, &result);
+  if (adapter->duals_missing())
+    result.message = "warm_start_init_point=yes needs the warm start's multipliers, and it has "
+                     "none: drop that option for a primal-only warm start";
   if (Ipopt::IsValid(app->Statistics())) result.iterations = app->Statistics()->IterationCount();
   return result;
 }

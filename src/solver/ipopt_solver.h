@@ -32,7 +32,8 @@ struct IpoptResult {
 // Checks that every expert option exists and its value parses as the option's type.
 bool ValidateIpoptOptions(const std::map<std::string, std::string>& options, std::string* error);
 
-// `warm_start`, if not null and of the problem's size, starts IPOPT there (primal and dual).
+// `warm_start`, if not null and its x of the problem's size, starts IPOPT there: primal and
+// dual with all three multiplier arrays, primal only with none; anything else is kInvalidInput.
 IpoptResult SolveWithIpopt(const nlp::Problem& problem, const IpoptSettings& settings,
                            const NlpIterate* warm_start);
 
