@@ -7,7 +7,7 @@ namespace stsopt {
 
 const std::vector<SolveStatus>& AllSolveStatuses() {
   static const std::vector<SolveStatus> statuses{
-      SolveStatus::kConverged, SolveStatus::kInfeasible, SolveStatus::kIterationLimit,
+      SolveStatus::kConverged, SolveStatus::kAcceptable, SolveStatus::kInfeasible, SolveStatus::kIterationLimit,
       SolveStatus::kFailed, SolveStatus::kInvalidInput};
   return statuses;
 }
@@ -25,6 +25,7 @@ bool SolveStatusFromString(const std::string& name, SolveStatus* status) {
 const char* ToString(SolveStatus status) {
   switch (status) {
     case SolveStatus::kConverged: return "converged";
+    case SolveStatus::kAcceptable: return "acceptable";
     case SolveStatus::kInfeasible: return "infeasible";
     case SolveStatus::kIterationLimit: return "iteration_limit";
     case SolveStatus::kFailed: return "failed";

@@ -26,8 +26,13 @@ struct SolveOptions {
   bool IsValid(std::string* error) const;
 };
 
+// kConverged: IPOPT met `tol` and `compl_inf_tol` (SolveOptions), the only status that counts
+// as a solution.
+// kAcceptable: IPOPT stopped at its acceptable level (Solved_To_Acceptable_Level), tolerances
+// about 100x looser than ours: not a solution (not written, not on the front, no warm start).
 // kInvalidInput: the scenario or the options were refused before any solving (see message).
-enum class SolveStatus { kConverged, kInfeasible, kIterationLimit, kFailed, kInvalidInput };
+enum class SolveStatus {
+  kConverged, kAcceptable, kInfeasible, kIterationLimit, kFailed, kInvalidInput };
 const char* ToString(SolveStatus status);
 // Every status, in declaration order; and the inverse of ToString (false for an unknown name).
 const std::vector<SolveStatus>& AllSolveStatuses();

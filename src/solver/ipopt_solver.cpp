@@ -185,8 +185,12 @@ void Classify(Ipopt::ApplicationReturnStatus status, IpoptResult* result) {
       result->status = SolveStatus::kConverged;
       break;
     case Ipopt::Solved_To_Acceptable_Level:
-      result->status = SolveStatus::kConverged;
-      result->message = "converged to IPOPT's acceptable (looser) tolerances only";
+      // IPOPT's acceptable_tol and acceptable_compl_inf_tol are about 100x looser than the
+      // tolerances this program argues for: a point there is not reported as a solution.
+      result->status = SolveStatus::kAcceptable;
+      result->message = "IPOPT stopped at its acceptable level (acceptable_tol, about 100x "
+                        "looser than tol) without meeting tol and compl_inf_tol: not a solution; "
+                        "--ipopt-option acceptable_iter=0 keeps IPOPT going toward tol";
       break;
     case Ipopt::Infeasible_Problem_Detected:
       result->status = SolveStatus::kInfeasible;
