@@ -99,5 +99,30 @@ TEST_F(WarmStart, ForcingWarmStartInitPointWithoutMultipliersSaysWhy) {
       << s.summary.message;
 }
 
+// Issue 15: mu_init on warm starts did nothing under the adaptive rule; what does take effect is
+// keeping it out of its monotone fall-back (and mu <= 1e-4). Measured on the chain 0.93 (cold)
+// -> 0.87: 149 warm iterations with the cold start's rule, 93 with the warm start's.
+TEST_F(WarmStart, AChainDownTheHardEndTakesFewerIterationsThanWithTheColdRule) {
+  const Solution start = Solve(PaperAt(0.93), SolveOptions{});
+  ASSERT_TRUE(start.summary.converged()) << start.summary.FullReport();
+  SolveOptions cold_rule;  // the adaptive rule's IPOPT defaults, as on a cold start
+  cold_rule.ipopt_options = {{"adaptive_mu_globalization", "obj-constr-filter"},
+                             {"mu_max", "1e5"}};
+  const auto chain_iterations = [&](const SolveOptions& options) {
+    int iterations = 0;
+    NlpIterate previous = start.iterate;
+    for (double alpha : {0.92, 0.91, 0.90, 0.89, 0.88, 0.87}) {
+      const Solution s = Solve(PaperAt(alpha), options, &previous);
+      EXPECT_TRUE(s.summary.converged()) << alpha << ": " << s.summary.FullReport();
+      iterations += s.summary.iterations;
+      previous = s.iterate;
+    }
+    return iterations;
+  };
+  const int ours = chain_iterations(SolveOptions{});
+  const int with_cold_rule = chain_iterations(cold_rule);
+  EXPECT_LT(ours, 0.8 * with_cold_rule) << ours << " against " << with_cold_rule;
+}
+
 }  // namespace
 }  // namespace stsopt

@@ -327,17 +327,22 @@ IpoptResult SolveWithIpopt(const nlp::Problem& problem, const IpoptSettings& set
     options.SetNumericValue("mu_init", 1e-7);
   }
   if (primal_dual_start) {
-    // Continuation from a neighbouring solution: keep the iterate close to where it is, with
-    // a small barrier, and let the adaptive rule re-centre it. Measured on the hard ends of
-    // the paper's sweep (alpha 0.01-0.13, 0.87-0.99, steps of 0.01): pushes of 1e-6 with the
-    // adaptive rule need 1260 iterations in all; 1e-9 with a monotone mu from 1e-6, 2357.
+    // Continuation from a neighbouring solution: keep the iterate close to where it is.
+    // mu_init does nothing here: the adaptive rule takes its first mu from the warm point
+    // (1e-1 to 1e-9 give bit-identical solves). What does take effect, measured on the hard
+    // ends of the paper's sweep (alpha 0.01-0.13 + 0.87-0.99, steps of 0.01, iterations in
+    // all, the two cold starts included): the adaptive rule as for a cold start 885 + 418 =
+    // 1303; never falling back to the monotone mode 782 + 280 = 1062; that and mu capped at
+    // 1e-4, 769 + 272 = 1041; the kkt-error globalization 1116; the monotone rule from
+    // mu_init 1e-7 / 1e-6 / 1e-5 / 1e-4: 1350 / 2086 / 2372 / 2269.
     options.SetStringValue("warm_start_init_point", "yes");
     options.SetNumericValue("warm_start_bound_push", 1e-6);
     options.SetNumericValue("warm_start_bound_frac", 1e-9);
     options.SetNumericValue("warm_start_slack_bound_push", 1e-6);
     options.SetNumericValue("warm_start_slack_bound_frac", 1e-9);
     options.SetNumericValue("warm_start_mult_bound_push", 1e-6);
-    options.SetNumericValue("mu_init", 1e-6);
+    options.SetStringValue("adaptive_mu_globalization", "never-monotone-mode");
+    options.SetNumericValue("mu_max", 1e-4);
   }
   for (const auto& [name, value] : settings.options) {
     if (!ApplyOption(*app, name, value, &result.message)) {
