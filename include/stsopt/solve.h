@@ -18,14 +18,21 @@ struct SolveOptions {
   double complementarity_tolerance = 1e-9;
   int print_level = 0;           // IPOPT `print_level` (0 = silent, 5 = IPOPT's default)
   // Expert settings passed to IPOPT verbatim, after ours (so they win): name -> value.
-  // The type (integer, number, text) is taken from the value's spelling.
+  // Each value is parsed as the type IPOPT registered for that option (integer, number or
+  // text), whatever its spelling: "1" sets a number option to 1.0; an unknown name or a value
+  // that does not parse whole as the option's type is refused.
   std::map<std::string, std::string> ipopt_options;
 
   bool IsValid(std::string* error) const;
 };
 
+// kConverged: IPOPT met `tol` and `compl_inf_tol` (SolveOptions), the only status that counts
+// as a solution.
+// kAcceptable: IPOPT stopped at its acceptable level (Solved_To_Acceptable_Level), tolerances
+// about 100x looser than ours: not a solution (not written, not on the front, no warm start).
 // kInvalidInput: the scenario or the options were refused before any solving (see message).
-enum class SolveStatus { kConverged, kInfeasible, kIterationLimit, kFailed, kInvalidInput };
+enum class SolveStatus {
+  kConverged, kAcceptable, kInfeasible, kIterationLimit, kFailed, kInvalidInput };
 const char* ToString(SolveStatus status);
 // Every status, in declaration order; and the inverse of ToString (false for an unknown name).
 const std::vector<SolveStatus>& AllSolveStatuses();
@@ -64,7 +71,8 @@ struct TrajectoryPoint {
   int interval = 0;           // interval index (the last node belongs to the last interval)
 };
 
-// The NLP's primal and dual point, so that a neighbouring problem can start from it.
+// The NLP's primal and dual point, so that a neighbouring problem can start from it. The three
+// multiplier arrays are all given or all empty (a primal-only point).
 struct NlpIterate {
   std::vector<double> x, bound_multipliers_lower, bound_multipliers_upper, constraint_multipliers;
   bool empty() const { return x.empty(); }
@@ -82,7 +90,10 @@ struct Solution {
 };
 
 // Solves the spatial-coordinate time/energy problem of the paper for `scenario`.
-// `warm_start`, when given and of the right size, is the starting point (primal and dual).
+// `warm_start`, when given and its x of the transcription's size, is the starting point: primal
+// and dual when it holds all three multiplier arrays, the primal point alone (IPOPT estimates
+// the multipliers) when it holds none. Some multipliers without the others, or of the wrong
+// size, are refused (kInvalidInput, the array named). An x of another size starts cold.
 // Invalid input is reported through summary.status = kInvalidInput and summary.message.
 Solution Solve(const Scenario& scenario, const SolveOptions& options,
                const NlpIterate* warm_start = nullptr);
