@@ -19,11 +19,28 @@ find_package(CLI11 REQUIRED)
 find_package(Boost 1.71 REQUIRED)  # header-only: Boost.Odeint for the time-domain replay
 find_package(OpenSSL REQUIRED)  # libcrypto: the SHA-256 tying trajectory.csv to solution.json
 
+# The built-in real-scale scenarios: scenarios/<file>.json, compiled in as <file> with '-' for '_'.
+set(STSOPT_PRESETS post_panamax_discharge megamax_load)
+set(STSOPT_PRESET_TABLE "")
+foreach(preset ${STSOPT_PRESETS})
+  set(preset_file ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/${preset}.json)
+  file(READ ${preset_file} preset_text)
+  string(REPLACE "_" "-" preset_name ${preset})
+  string(APPEND STSOPT_PRESET_TABLE "      {\"${preset_name}\", R\"stsopt(${preset_text})stsopt\"},\n")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${preset_file})
+endforeach()
+configure_file(src/io/builtin_scenarios.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenarios.cpp
+               @ONLY)
+
 add_library(stsopt
+  ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenarios.cpp
   src/scenario.cpp
   src/solve.cpp
   src/solve_summary.cpp
   src/solve_options.cpp
+  src/power_peaks.cpp
+  src/result_report.cpp
+  src/util/human_units.cpp
   src/model/crane_model.cpp
   src/transcription/gauss_legendre.cpp
   src/transcription/lagrange_basis.cpp

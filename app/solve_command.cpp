@@ -23,10 +23,7 @@ void PrintSolution(const Solution& s) {
   std::printf("stsopt solve: %s, alpha %.4g, N %d, degree %d, aux_degree %d, %s grid\n",
               s.scenario.name.c_str(), s.scenario.alpha, d.intervals, d.degree, d.aux_degree,
               grid);
-  std::printf("  objective    %.6f\n", s.summary.objective);
-  std::printf("  final time   %.4f s\n", s.final_time);
-  std::printf("  energy       %.4f J  (trolley %.4f J, hoist %.4f J)\n", s.energy_total(),
-              s.energy_trolley, s.energy_hoist);
+  std::printf("%s", ResultReport(s).c_str());
   std::printf("\n%s", s.summary.FullReport().c_str());
 }
 

@@ -244,6 +244,12 @@ double Scenario::StackHeightAt(double x) const {
   return height;
 }
 
+double AlphaForPrices(const ObjectiveScales& scales, double price_per_second,
+                      double price_per_joule) {
+  const double time_weight = price_per_second * scales.time_scale;
+  return time_weight / (time_weight + price_per_joule * scales.energy_scale);
+}
+
 Scenario PaperScenario() {
   Scenario s;
   s.name = "paper";

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "stsopt/convergence.h"
 #include "stsopt/pareto.h"
@@ -19,6 +20,9 @@ bool ParseScenario(const std::string& json_text, Scenario* scenario, std::string
 
 // "paper" gives the built-in scenario; anything else is read as a file path.
 bool LoadScenario(const std::string& name_or_path, Scenario* scenario, std::string* error);
+
+// The names LoadScenario knows without a file: "paper" and the real-scale presets.
+std::vector<std::string> BuiltInScenarioNames();
 
 // The scenario in the schema ParseScenario reads.
 std::string ScenarioToJson(const Scenario& scenario, int indent = 2);

@@ -104,6 +104,12 @@ struct Scenario {
   }
 };
 
+// The alpha at which the cost is proportional to money: a crane second costs
+// `price_per_second`, a joule `price_per_joule` (any one currency), so that
+// alpha / time_scale : (1 - alpha) / energy_scale = price_per_second : price_per_joule.
+double AlphaForPrices(const ObjectiveScales& scales, double price_per_second,
+                      double price_per_joule);
+
 // The paper's scenario, as reconstructed in the README.
 Scenario PaperScenario();
 

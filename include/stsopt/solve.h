@@ -89,6 +89,19 @@ struct Solution {
   NlpIterate iterate;
 };
 
+// The largest powers along a solution's trajectory points [W]: motoring (drawn, > 0) and
+// regenerating (given back, as a negative number) per drive, and the grid's
+// max(P_T, gamma_T P_T) + max(P_H, gamma_H P_H).
+struct PowerPeaks {
+  double trolley = 0, hoist = 0, grid = 0;
+  double trolley_regenerating = 0, hoist_regenerating = 0, grid_regenerating = 0;
+};
+PowerPeaks PeakPowersOf(const Solution& solution);
+
+// What a solution means, for people: the objective and its two terms, the time, the energies
+// and the peak powers, in s, kWh and kW at crane scale (J and W at lab scale). Several lines.
+std::string ResultReport(const Solution& solution);
+
 // Solves the spatial-coordinate time/energy problem of the paper for `scenario`.
 // `warm_start`, when given and its x of the transcription's size, is the starting point: primal
 // and dual when it holds all three multiplier arrays, the primal point alone (IPOPT estimates

@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/builtin_scenarios.h"
 #include "io/json_fields.h"
 #include "stsopt/io.h"
 
@@ -164,6 +165,13 @@ bool LoadScenario(const std::string& name_or_path, Scenario* scenario, std::stri
     *scenario = PaperScenario();
     return true;
   }
+  for (const io::BuiltInScenario& builtin : io::BuiltInScenarios()) {
+    if (name_or_path != builtin.name) continue;
+    std::string parse_error;
+    if (!ParseScenario(builtin.json, scenario, &parse_error))
+      return Fail(error, std::string("built-in scenario ") + builtin.name + ": " + parse_error);
+    return true;
+  }
   std::string text;
   if (!ReadTextFile(name_or_path, "scenario file", &text, error)) return false;
   std::string parse_error;
@@ -171,6 +179,12 @@ bool LoadScenario(const std::string& name_or_path, Scenario* scenario, std::stri
     return Fail(error, name_or_path + ": " + parse_error);
   }
   return true;
+}
+
+std::vector<std::string> BuiltInScenarioNames() {
+  std::vector<std::string> names{"paper"};
+  for (const io::BuiltInScenario& builtin : io::BuiltInScenarios()) names.push_back(builtin.name);
+  return names;
 }
 
 std::string ScenarioToJson(const Scenario& scenario, int indent) {

@@ -1,0 +1,108 @@
+#!/usr/bin/env python3
+"""Writes the built-in real-scale scenarios (scenarios/*.json) from the published figures that
+README "Real cranes: the presets" cites. The profiles are built, not measured: ship rows at
+2.5 m pitch with ISO boxes of 2.591 m stacked on hatch covers, the hull side, the quay and the
+truck lanes under the portal. x is measured from the waterside crane rail, positive seaward, so
+a discharge runs toward -x and a load toward +x. Run it again after changing a number here."""
+import json
+import pathlib
+
+TIER = 2.591           # m, ISO 668 box height
+ROW_PITCH = 2.5        # m, Liftech row pitch
+BOX_WIDTH = 2.438      # m, ISO 668
+CHASSIS_DECK = 1.5     # m above the quay, a typical terminal chassis (estimate)
+HEADROOM = 2.0         # m from the trolley rail down to the spreader's underside at full lift (estimate)
+
+
+def stacks_for(rows, hatch_height, first_row_x, hull_side_x, truck_lanes):
+    """The step profile: truck lanes (chassis, or chassis with a box), the hull side and one
+    stack per ship row, sorted and non-overlapping (rows leave the 62 mm gaps between boxes)."""
+    stacks = []
+    for x, loaded in truck_lanes:
+        height = CHASSIS_DECK + (TIER if loaded else 0.0)
+        stacks.append({"from": x - 1.25, "to": x + 1.25, "height": round(height, 3)})
+    stacks.append({"from": hull_side_x, "to": hull_side_x + 1.0, "height": hatch_height + 0.5})
+    for i, tiers in enumerate(rows):
+        centre = first_row_x + i * ROW_PITCH
+        stacks.append({"from": round(centre - BOX_WIDTH / 2, 4), "to": round(centre + BOX_WIDTH / 2, 4),
+                       "height": round(hatch_height + tiers * TIER, 4)})
+    return sorted(stacks, key=lambda s: s["from"])
+
+
+def clipped(stacks, a, b):
+    """The stacks over the travel [min(a, b), max(a, b)], cut at its ends."""
+    lo, hi = min(a, b), max(a, b)
+    return [dict(s, **{"from": max(s["from"], lo), "to": min(s["to"], hi)})
+            for s in stacks if s["to"] > lo and s["from"] < hi]
+
+
+def row_x(first_row_x, row):
+    return first_row_x + row * ROW_PITCH
+
+
+def post_panamax_discharge():
+    # 18 rows across (Liftech: 47.4-51.4 m outreach); hatch covers 14 m above the quay (estimate).
+    first_row, hatch = 8.0, 14.0
+    rows = [5, 6, 6, 7, 7, 7, 7, 7, 7, 7, 6, 6, 6, 5, 5, 4, 4, 3]
+    pick_row = 8                     # the box on top of its 8th tier, neighbours at 7 tiers
+    rail = 38.0 + HEADROOM           # 38 m lift under spreader
+    lanes = [(-10.0, False), (-14.0, True), (-6.0, True)]
+    stacks = stacks_for(rows, hatch, first_row, 5.0, lanes)
+    start_x = row_x(first_row, pick_row)
+    box_bottom = hatch + rows[pick_row] * TIER   # it sits on the 7 tiers left behind
+    payload, trolley = 65000.0, 35000.0
+    return {
+        "name": "post-panamax-discharge",
+        "crane": {"trolley_mass": trolley, "payload_mass": payload, "gravity": 9.81},
+        "regeneration": {"trolley": 0.8, "hoist": 0.8},
+        "rail_height": rail,
+        "start": {"x": start_x, "depth": round(rail - box_bottom, 4)},
+        "end": {"x": -10.0, "depth": round(rail - CHASSIS_DECK, 4)},
+        "stacks": clipped(stacks, start_x, -10.0),
+        "limits": {"min_depth": HEADROOM + TIER, "rope_length": [1.0, rail],
+                   "sway_angle": 0.1,
+                   # 0.78 m/s^2 trolley and 0.67 m/s^2 hoist acceleration (Gdynia ramp times)
+                   "trolley_force": [-78000.0, 78000.0],
+                   "hoist_force": [0.0, round(payload * (9.81 + 0.67))],
+                   "clearance": 0.5},
+        "discretization": {"intervals": 100, "degree": 1, "aux_degree": 1, "grid": "uniform"},
+        "objective": {"time_scale": 60.0, "energy_scale": 3.6e6},
+        "alpha": 0.5,
+    }
+
+
+def megamax_load():
+    # 25 rows (73 m outreach), hatch covers 16 m above the quay (estimate), 51 m lift.
+    first_row, hatch = 10.0, 16.0
+    rows = [6, 7, 8, 8, 9, 9, 9, 9, 9, 9, 9, 9, 9, 9, 9, 9, 8, 8, 8, 7, 7, 6, 5, 4, 3]
+    place_row = 20                   # onto 7 tiers, its neighbours at 7 and 6
+    rail = 51.0 + HEADROOM
+    lanes = [(-10.0, False), (-14.0, True), (-6.0, True)]
+    end_x = row_x(first_row, place_row)
+    stacks = stacks_for(rows, hatch, first_row, 7.0, lanes)
+    payload, trolley = 37000.0, 40000.0
+    return {
+        "name": "megamax-load",
+        "crane": {"trolley_mass": trolley, "payload_mass": payload, "gravity": 9.81},
+        "regeneration": {"trolley": 0.8, "hoist": 0.8},
+        "rail_height": rail,
+        "start": {"x": -10.0, "depth": round(rail - CHASSIS_DECK, 4)},
+        "end": {"x": end_x, "depth": round(rail - (hatch + rows[place_row] * TIER), 4)},
+        "stacks": clipped(stacks, -10.0, end_x),
+        "limits": {"min_depth": HEADROOM + TIER, "rope_length": [1.0, rail],
+                   "sway_angle": 0.1,
+                   "trolley_force": [-60000.0, 60000.0],
+                   "hoist_force": [0.0, round(payload * (9.81 + 0.67))],
+                   "clearance": 0.5},
+        "discretization": {"intervals": 100, "degree": 1, "aux_degree": 1, "grid": "uniform"},
+        "objective": {"time_scale": 60.0, "energy_scale": 3.6e6},
+        "alpha": 0.5,
+    }
+
+
+if __name__ == "__main__":
+    folder = pathlib.Path(__file__).resolve().parent.parent / "scenarios"
+    for scenario in (post_panamax_discharge(), megamax_load()):
+        path = folder / (scenario["name"].replace("-", "_") + ".json")
+        path.write_text(json.dumps(scenario, indent=1) + "\n")
+        print("wrote", path)

@@ -1,0 +1,41 @@
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "stsopt/solve.h"
+#include "util/format.h"
+#include "util/human_units.h"
+
+namespace stsopt {
+
+std::string ResultReport(const Solution& s) {
+  using util::Format;
+  const ObjectiveScales& scales = s.scenario.objective;
+  const double alpha = s.scenario.alpha;
+  const util::EnergyUnit energy = util::EnergyUnitFor(
+      std::max({std::fabs(s.energy_total()), std::fabs(s.energy_trolley), std::fabs(s.energy_hoist)}));
+  const util::EnergyUnit scale_unit = util::EnergyUnitFor(scales.energy_scale);
+  std::string out;
+  out += Format("  objective    %.6f = %.4g x %.4f s / %.4g s + %.4g x %s / %s\n",
+                s.summary.objective, alpha, s.final_time, scales.time_scale, 1.0 - alpha,
+                util::FormatEnergy(s.energy_total(), energy).c_str(),
+                util::FormatEnergy(scales.energy_scale, scale_unit).c_str());
+  out += Format("  final time   %.4f s\n", s.final_time);
+  out += Format("  energy       %s  (trolley %s, hoist %s)\n",
+                util::FormatEnergy(s.energy_total(), energy).c_str(),
+                util::FormatEnergy(s.energy_trolley, energy).c_str(),
+                util::FormatEnergy(s.energy_hoist, energy).c_str());
+  const PowerPeaks peaks = PeakPowersOf(s);
+  const util::PowerUnit power = util::PowerUnitFor(std::max(
+      {peaks.trolley, peaks.hoist, peaks.grid, -peaks.trolley_regenerating, -peaks.hoist_regenerating}));
+  out += Format("  peak power   grid %s, trolley %s, hoist %s (drawn); trolley %s, hoist %s "
+                "(given back)\n",
+                util::FormatPower(peaks.grid, power).c_str(),
+                util::FormatPower(peaks.trolley, power).c_str(),
+                util::FormatPower(peaks.hoist, power).c_str(),
+                util::FormatPower(-peaks.trolley_regenerating, power).c_str(),
+                util::FormatPower(-peaks.hoist_regenerating, power).c_str());
+  return out;
+}
+
+}  // namespace stsopt
