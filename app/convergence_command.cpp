@@ -18,7 +18,7 @@ CLI::App* AddConvergenceCommand(CLI::App* app, ConvergenceArguments* args) {
       "verify each in the time domain; writes DIR/convergence.csv, convergence.md and the "
       "figure convergence.png.");
   command->add_option("scenario", args->scenario,
-                      "Scenario JSON file, or 'paper' for the built-in paper scenario")
+                      "Scenario JSON file, or a built-in scenario: paper, post-panamax-discharge, megamax-load")
       ->required();
   command->add_option("--alpha", args->alpha, "Weight of time, in (0, 1] (default the scenario's)");
   command->add_option("--intervals", args->intervals, "Comma list of N (default 25,50,100,200,400)");

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "alpha_command.h"
 #include "cli_common.h"
 #include "convergence_command.h"
 #include "pareto_command.h"
@@ -33,6 +34,8 @@ int main(int argc, char** argv) {
   CLI::App* pareto_command = AddParetoCommand(&app, &pareto);
   VerifyArguments verify;
   CLI::App* verify_command = AddVerifyCommand(&app, &verify);
+  AlphaArguments alpha;
+  CLI::App* alpha_command = AddAlphaCommand(&app, &alpha);
 
   try {
     app.parse(argc, argv);
@@ -44,5 +47,6 @@ int main(int argc, char** argv) {
   if (pareto_command->parsed()) return RunPareto(pareto);
   if (convergence_command->parsed()) return RunConvergence(convergence);
   if (verify_command->parsed()) return RunVerify(verify);
+  if (alpha_command->parsed()) return RunAlpha(alpha);
   return Fail(kExitBadInput, "no command given; see stsopt --help");
 }

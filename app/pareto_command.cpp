@@ -28,7 +28,7 @@ CLI::App* AddParetoCommand(CLI::App* app, ParetoArguments* args) {
       "Sweep alpha: the time/energy Pareto front. Writes DIR/pareto.csv, pareto.json, "
       "tradeoff.md, alpha-X.XX/ for the highlighted alphas, and the figures.");
   command->add_option("scenario", args->scenario,
-                      "Scenario JSON file, or 'paper' for the built-in paper scenario")
+                      "Scenario JSON file, or a built-in scenario: paper, post-panamax-discharge, megamax-load")
       ->required();
   command->add_option("--alphas", args->alphas,
                       "start:step:stop or a comma list, each in (0, 1] (default 0.01:0.01:0.99)");

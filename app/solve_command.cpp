@@ -34,7 +34,7 @@ CLI::App* AddSolveCommand(CLI::App* app, SolveArguments* args) {
       "solve", "Solve one transfer, verify it by a time-domain replay of its inputs, and write "
                "DIR/solution.json and DIR/trajectory.csv.");
   command->add_option("scenario", args->scenario,
-                      "Scenario JSON file, or 'paper' for the built-in paper scenario")
+                      "Scenario JSON file, or a built-in scenario: paper, post-panamax-discharge, megamax-load")
       ->required();
   command->add_option("--alpha", args->alpha,
                       "Weight of time against energy, in (0, 1]; overrides the scenario's");

@@ -1,3 +1,3 @@
 find_package(benchmark REQUIRED)
-add_executable(stsopt_bench solve_benchmark.cpp pareto_benchmark.cpp)
+add_executable(stsopt_bench solve_benchmark.cpp pareto_benchmark.cpp real_scale_benchmark.cpp)
 target_link_libraries(stsopt_bench PRIVATE stsopt benchmark::benchmark)

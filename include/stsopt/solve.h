@@ -12,10 +12,11 @@ namespace stsopt {
 struct SolveOptions {
   int max_iterations = 3000;
   double tolerance = 1e-8;       // IPOPT `tol`
-  // IPOPT `compl_inf_tol`, unscaled. IPOPT's own 1e-4 lets `tol` be met through the scaling
-  // by the large multipliers here while the objective is still ~3e-6 (relative) above the
-  // optimum; 1e-9 makes neighbouring solves comparable to 1e-7.
-  double complementarity_tolerance = 1e-9;
+  // IPOPT `compl_inf_tol`, in the NLP's characteristic units (nlp::ScaledProblem), so the
+  // same for every crane. IPOPT's own 1e-4 lets `tol` be met through the scaling by the large
+  // multipliers here while the objective is still ~3e-6 (relative) above the optimum; 1e-10
+  // makes neighbouring solves comparable to 1e-7 (1e-9 left the paper at alpha 0.45 1.4e-7 high).
+  double complementarity_tolerance = 1e-10;
   int print_level = 0;           // IPOPT `print_level` (0 = silent, 5 = IPOPT's default)
   // Expert settings passed to IPOPT verbatim, after ours (so they win): name -> value.
   // Each value is parsed as the type IPOPT registered for that option (integer, number or

@@ -13,7 +13,7 @@ namespace stsopt::solver {
 struct IpoptSettings {
   int max_iterations = 3000;
   double tolerance = 1e-8;
-  double complementarity_tolerance = 1e-9;
+  double complementarity_tolerance = 1e-10;
   int print_level = 0;
   std::map<std::string, std::string> options;  // expert options, applied last
 };
