@@ -40,6 +40,32 @@ def row_x(first_row_x, row):
     return first_row_x + row * ROW_PITCH
 
 
+TROLLEY_ACCELERATION = 0.78  # m/s^2, derived from the BCT Gdynia tender's ramp times
+HOIST_ACCELERATION = 0.67    # m/s^2 up, laden, the same source
+
+
+def move(name, trolley, payload, rail, start, end, stacks):
+    """A scenario: start and end are (x, depth); the force limits give the published
+    accelerations to trolley and payload together (trolley) and to the payload (hoist)."""
+    return {
+        "name": name,
+        "crane": {"trolley_mass": trolley, "payload_mass": payload, "gravity": 9.81},
+        "regeneration": {"trolley": 0.8, "hoist": 0.8},
+        "rail_height": rail,
+        "start": {"x": start[0], "depth": round(start[1], 4)},
+        "end": {"x": end[0], "depth": round(end[1], 4)},
+        "stacks": clipped(stacks, start[0], end[0]),
+        "limits": {"min_depth": HEADROOM + TIER, "rope_length": [1.0, rail], "sway_angle": 0.1,
+                   "trolley_force": [-round((trolley + payload) * TROLLEY_ACCELERATION, -3),
+                                     round((trolley + payload) * TROLLEY_ACCELERATION, -3)],
+                   "hoist_force": [0.0, round(payload * (9.81 + HOIST_ACCELERATION))],
+                   "clearance": 0.5},
+        "discretization": {"intervals": 100, "degree": 1, "aux_degree": 1, "grid": "uniform"},
+        "objective": {"time_scale": 60.0, "energy_scale": 3.6e6},
+        "alpha": 0.5,
+    }
+
+
 def post_panamax_discharge():
     # 18 rows across (Liftech: 47.4-51.4 m outreach); hatch covers 14 m above the quay (estimate).
     first_row, hatch = 8.0, 14.0
@@ -47,28 +73,11 @@ def post_panamax_discharge():
     pick_row = 8                     # the box on top of its 8th tier, neighbours at 7 tiers
     rail = 38.0 + HEADROOM           # 38 m lift under spreader
     lanes = [(-10.0, False), (-14.0, True), (-6.0, True)]
-    stacks = stacks_for(rows, hatch, first_row, 5.0, lanes)
     start_x = row_x(first_row, pick_row)
     box_bottom = hatch + rows[pick_row] * TIER   # it sits on the 7 tiers left behind
-    payload, trolley = 65000.0, 35000.0
-    return {
-        "name": "post-panamax-discharge",
-        "crane": {"trolley_mass": trolley, "payload_mass": payload, "gravity": 9.81},
-        "regeneration": {"trolley": 0.8, "hoist": 0.8},
-        "rail_height": rail,
-        "start": {"x": start_x, "depth": round(rail - box_bottom, 4)},
-        "end": {"x": -10.0, "depth": round(rail - CHASSIS_DECK, 4)},
-        "stacks": clipped(stacks, start_x, -10.0),
-        "limits": {"min_depth": HEADROOM + TIER, "rope_length": [1.0, rail],
-                   "sway_angle": 0.1,
-                   # 0.78 m/s^2 trolley and 0.67 m/s^2 hoist acceleration (Gdynia ramp times)
-                   "trolley_force": [-78000.0, 78000.0],
-                   "hoist_force": [0.0, round(payload * (9.81 + 0.67))],
-                   "clearance": 0.5},
-        "discretization": {"intervals": 100, "degree": 1, "aux_degree": 1, "grid": "uniform"},
-        "objective": {"time_scale": 60.0, "energy_scale": 3.6e6},
-        "alpha": 0.5,
-    }
+    return move("post-panamax-discharge", 35000.0, 65000.0, rail,
+                (start_x, rail - box_bottom), (-10.0, rail - CHASSIS_DECK),
+                stacks_for(rows, hatch, first_row, 5.0, lanes))
 
 
 def megamax_load():
@@ -79,25 +88,9 @@ def megamax_load():
     rail = 51.0 + HEADROOM
     lanes = [(-10.0, False), (-14.0, True), (-6.0, True)]
     end_x = row_x(first_row, place_row)
-    stacks = stacks_for(rows, hatch, first_row, 7.0, lanes)
-    payload, trolley = 37000.0, 40000.0
-    return {
-        "name": "megamax-load",
-        "crane": {"trolley_mass": trolley, "payload_mass": payload, "gravity": 9.81},
-        "regeneration": {"trolley": 0.8, "hoist": 0.8},
-        "rail_height": rail,
-        "start": {"x": -10.0, "depth": round(rail - CHASSIS_DECK, 4)},
-        "end": {"x": end_x, "depth": round(rail - (hatch + rows[place_row] * TIER), 4)},
-        "stacks": clipped(stacks, -10.0, end_x),
-        "limits": {"min_depth": HEADROOM + TIER, "rope_length": [1.0, rail],
-                   "sway_angle": 0.1,
-                   "trolley_force": [-60000.0, 60000.0],
-                   "hoist_force": [0.0, round(payload * (9.81 + 0.67))],
-                   "clearance": 0.5},
-        "discretization": {"intervals": 100, "degree": 1, "aux_degree": 1, "grid": "uniform"},
-        "objective": {"time_scale": 60.0, "energy_scale": 3.6e6},
-        "alpha": 0.5,
-    }
+    return move("megamax-load", 40000.0, 37000.0, rail,
+                (-10.0, rail - CHASSIS_DECK), (end_x, rail - (hatch + rows[place_row] * TIER)),
+                stacks_for(rows, hatch, first_row, 7.0, lanes))
 
 
 if __name__ == "__main__":

@@ -313,6 +313,11 @@ IpoptResult SolveWithIpopt(const nlp::Problem& problem, const IpoptSettings& set
   // The guess is already well inside its bounds; pushing it further (default 1e-2) costs the
   // paper problem a third more iterations.
   options.SetNumericValue("bound_push", 1e-4);
+  // IPOPT relaxes every bound by 1e-8 of its size and, by default, projects the final point
+  // back onto the original bounds: that moves a node resting on a stack bound by up to 1e-8 of
+  // the bound without its neighbours, a collocation defect of ~1e-6 (scaled) on a 70 m move.
+  // Keep the converged point as it is; it is within 1e-8 (relative) of every bound.
+  options.SetStringValue("honor_original_bounds", "no");
   if (warm_start != nullptr && !primal_dual_start) {
     // The primal point alone: IPOPT estimates the constraint multipliers by least squares;
     // small pushes keep the point where it is, and bound multipliers mu / slack (not 1) make
