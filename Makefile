@@ -3,7 +3,7 @@ BUILD_DIR ?= build
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 STSOPT := $(BUILD_DIR)/stsopt
 
-.PHONY: deps build demo test bench figures clean
+.PHONY: deps build demo demo-real test bench figures clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -23,6 +23,14 @@ demo: build
 	  echo "make demo: exit 4 is expected: the paper's discretization converges but is NOT verified (its replay hits a stack; README, Verification)"; \
 	elif [ $$code -ne 0 ]; then exit $$code; fi
 	@echo "figures: results/paper/*.png (and .svg); trade-offs: results/paper/tradeoff.md"
+
+# A real crane's front: the mega-max load move (README, Real cranes), nine alphas.
+demo-real: build
+	@echo "$(STSOPT) pareto megamax-load --alphas 0.1:0.1:0.9 --out results/megamax-load"
+	@$(STSOPT) pareto megamax-load --alphas 0.1:0.1:0.9 --out results/megamax-load; code=$$?; \
+	if [ $$code -eq 4 ]; then \
+	  echo "make demo-real: exit 4: the open-loop replay of a 70 m move drifts off the plan (README, Real cranes)"; \
+	elif [ $$code -ne 0 ]; then exit $$code; fi
 
 # The figures the README shows, regenerated from a fresh sweep.
 figures: build

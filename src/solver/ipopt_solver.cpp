@@ -318,6 +318,11 @@ IpoptResult SolveWithIpopt(const nlp::Problem& problem, const IpoptSettings& set
   // the bound without its neighbours, a collocation defect of ~1e-6 (scaled) on a 70 m move.
   // Keep the converged point as it is; it is within 1e-8 (relative) of every bound.
   options.SetStringValue("honor_original_bounds", "no");
+  // Bound multipliers mu / slack rather than 1 at the start. In the scaled NLP the constant
+  // 1 left the paper with a 2 cm margin (limits.clearance) at the iteration limit; mu-based
+  // converges there in 180. Six cold solves (the paper at alpha 0.5, 0.99, 0.01; a 40 t crane
+  // at 0.5, 0.99, 0.1) take 890 iterations in all against 821, none failing.
+  options.SetStringValue("bound_mult_init_method", "mu-based");
   if (warm_start != nullptr && !primal_dual_start) {
     // The primal point alone: IPOPT estimates the constraint multipliers by least squares;
     // small pushes keep the point where it is, and bound multipliers mu / slack (not 1) make
