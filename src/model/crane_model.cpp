@@ -4,7 +4,7 @@ namespace stsopt::model {
 
 double MechanicalEnergy(const CraneParameters& p, const double* x) {
   const double trolley_speed =
-      x[kSpeed] - std::sin(x[kSway]) * x[kRopeRate] - x[kRope] * std::cos(x[kSway]) * x[kSwayRate];
+      TrolleySpeed(x[kSpeed], x[kRope], x[kRopeRate], x[kSway], x[kSwayRate]);
   const double kinetic = 0.5 * p.trolley_mass * trolley_speed * trolley_speed +
                          0.5 * p.payload_mass * (x[kSpeed] * x[kSpeed] + x[kDepthRate] * x[kDepthRate]);
   const double potential = -p.payload_mass * p.gravity * x[kDepth];  // depth grows downwards

@@ -62,13 +62,20 @@ void TimeDynamics(const CraneParameters& p, const T* x, const T* u, T* dxdt) {
   dxdt[kSwayRate] = a.sway;
 }
 
-// P_T = F_T * dx_T/dt with the trolley at x_T = x_p - l sin(theta).
+// dx_T/dt, the trolley at x_T = x_p - l sin(theta) from the payload's speed dx_p.
+template <class T>
+T TrolleySpeed(const T& speed, const T& rope, const T& rope_rate, const T& sway,
+               const T& sway_rate) {
+  using std::cos;
+  using std::sin;
+  return speed - sin(sway) * rope_rate - rope * cos(sway) * sway_rate;
+}
+
+// P_T = F_T * dx_T/dt.
 template <class T>
 T TrolleyPower(const T& speed, const T& rope, const T& rope_rate, const T& sway,
                const T& sway_rate, const T& trolley_force) {
-  using std::cos;
-  using std::sin;
-  return trolley_force * (speed - sin(sway) * rope_rate - rope * cos(sway) * sway_rate);
+  return trolley_force * TrolleySpeed(speed, rope, rope_rate, sway, sway_rate);
 }
 
 // P_H = -F_H * dl/dt: paying out rope (dl > 0) under tension gives power back.
@@ -104,6 +111,13 @@ void SpatialRightSide(const CraneParameters& p, const T* s, const T* u, const T*
   f[kSpatialSwayRate] = a.sway;
   f[kTrolleyEnergy] = z[kTrolleyDrive];
   f[kHoistEnergy] = z[kHoistDrive];
+}
+
+// dx_T/dt at a spatial state.
+template <class T>
+T SpatialTrolleySpeed(const T* s) {
+  return TrolleySpeed(s[kSpatialSpeed], s[kSpatialRope], s[kSpatialRopeRate], s[kSpatialSway],
+                      s[kSpatialSwayRate]);
 }
 
 // Drive powers at a spatial state.

@@ -70,4 +70,18 @@ struct PowersFunction {  // [state (10), inputs (2)] -> (P_T, P_H)
   }
 };
 
+// [dx_p, l, dl, theta, dtheta] -> dx_T/dt, for limits.trolley_speed. Four curved inputs:
+// nested AutoDiff is cheap enough here.
+struct TrolleySpeedFunction {
+  static constexpr int kInputs = 5;
+  static constexpr int kOutputs = 1;
+  static constexpr int kStates[kInputs] = {model::kSpatialSpeed, model::kSpatialRope,
+                                           model::kSpatialRopeRate, model::kSpatialSway,
+                                           model::kSpatialSwayRate};
+  template <class T>
+  void operator()(const T* in, T* out) const {
+    out[0] = model::TrolleySpeed(in[0], in[1], in[2], in[3], in[4]);
+  }
+};
+
 }  // namespace stsopt::transcription
