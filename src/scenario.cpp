@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -31,6 +32,19 @@ bool Fail(std::string* error, const std::string& message) {
 std::string Got(double value) { return " (got " + FormatNumber(value) + ")"; }
 
 std::string StackPath(size_t index) { return "stacks[" + std::to_string(index) + "]"; }
+
+// The optional drive limits by their paths in a scenario file.
+std::vector<std::pair<std::string, std::optional<double>>> DriveLimits(const Limits& limits) {
+  return {{"limits.trolley_speed", limits.trolley_speed},
+          {"limits.hoist_speed", limits.hoist_speed},
+          {"limits.trolley_power", limits.trolley_power},
+          {"limits.hoist_power", limits.hoist_power},
+          {"limits.grid_power", limits.grid_power}};
+}
+
+std::string DriveLimitUnit(const std::string& path) {
+  return path.find("speed") != std::string::npos ? "m/s" : "W";
+}
 
 // A rest point must be reachable: inside the free space below the rail and within the rope
 // limits, since at rest the rope hangs straight down (rope length = depth).
@@ -87,6 +101,9 @@ bool Scenario::IsValid(std::string* error) const {
       {"objective.time_scale", objective.time_scale},
       {"objective.energy_scale", objective.energy_scale},
   };
+  for (const auto& [path, limit] : DriveLimits(limits)) {
+    if (limit.has_value()) numbers.emplace_back(path, *limit);
+  }
   for (size_t i = 0; i < stacks.size(); ++i) {
     numbers.emplace_back(StackPath(i) + ".from", stacks[i].from);
     numbers.emplace_back(StackPath(i) + ".to", stacks[i].to);
@@ -205,6 +222,15 @@ bool Scenario::IsValid(std::string* error) const {
     if (!(range.min < range.max)) {
       return Fail(error, std::string(path) + ": empty range, min must be < max (got [" +
                              FormatNumber(range.min) + ", " + FormatNumber(range.max) + "])");
+    }
+  }
+
+  // Each drive limit leaves a move possible, however slow, as long as it is > 0: the rest
+  // points need no speed and no power (holding the payload still takes none), and every speed
+  // and power of a move shrinks when it is done more slowly.
+  for (const auto& [path, limit] : DriveLimits(limits)) {
+    if (limit.has_value() && !(*limit > 0)) {
+      return Fail(error, path + ": must be > 0 [" + DriveLimitUnit(path) + "]" + Got(*limit));
     }
   }
 

@@ -53,6 +53,11 @@ void ExpectScenariosEqual(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(a.limits.hoist_force.min, b.limits.hoist_force.min);
   EXPECT_EQ(a.limits.hoist_force.max, b.limits.hoist_force.max);
   EXPECT_EQ(a.limits.clearance, b.limits.clearance);
+  EXPECT_EQ(a.limits.trolley_speed, b.limits.trolley_speed);
+  EXPECT_EQ(a.limits.hoist_speed, b.limits.hoist_speed);
+  EXPECT_EQ(a.limits.trolley_power, b.limits.trolley_power);
+  EXPECT_EQ(a.limits.hoist_power, b.limits.hoist_power);
+  EXPECT_EQ(a.limits.grid_power, b.limits.grid_power);
   EXPECT_EQ(a.discretization.intervals, b.discretization.intervals);
   EXPECT_EQ(a.discretization.degree, b.discretization.degree);
   EXPECT_EQ(a.discretization.aux_degree, b.discretization.aux_degree);
@@ -137,6 +142,9 @@ TEST(ScenarioJson, RoundTripsThroughScenarioToJson) {
   original.limits.rope_length = {0.1, 0.9};
   original.limits.hoist_force = {-2.0, 12.0};
   original.limits.clearance = 0.1 / 3.0;
+  original.limits.trolley_speed = 0.1 + 0.2;
+  original.limits.hoist_power = 1.0 / 7.0;
+  original.limits.grid_power = 3e5;  // trolley_power and hoist_speed stay absent
   original.discretization = {37, 4, 3, kGradedGrid, 0.1 + 0.6};
   original.alpha = 1e-3;
   std::string error;
@@ -190,6 +198,29 @@ TEST(ScenarioJson, ClearanceIsOptionalAndNoneByDefault) {
   json["limits"]["clearance"] = 0.02;
   ASSERT_TRUE(ParseScenario(json.dump(), &scenario, &error)) << error;
   EXPECT_EQ(scenario.limits.clearance, 0.02);
+}
+
+TEST(ScenarioJson, DriveLimitsAreOptionalAndAbsentByDefault) {
+  Scenario scenario;
+  std::string error;
+  ASSERT_TRUE(ParseScenario(PaperJson().dump(), &scenario, &error)) << error;
+  EXPECT_FALSE(scenario.limits.trolley_speed.has_value());
+  EXPECT_FALSE(scenario.limits.grid_power.has_value());
+  // Not written back when absent: "no limit" has no number.
+  EXPECT_FALSE(PaperJson().at("limits").contains("trolley_speed"));
+  Json json = PaperJson();
+  json["limits"]["trolley_speed"] = 4.0;
+  json["limits"]["hoist_speed"] = 1.5;
+  json["limits"]["trolley_power"] = 3.2e5;
+  json["limits"]["hoist_power"] = 1.2e6;
+  json["limits"]["grid_power"] = 1.4e6;
+  ASSERT_TRUE(ParseScenario(json.dump(), &scenario, &error)) << error;
+  EXPECT_EQ(scenario.limits.trolley_speed, 4.0);
+  EXPECT_EQ(scenario.limits.hoist_speed, 1.5);
+  EXPECT_EQ(scenario.limits.trolley_power, 3.2e5);
+  EXPECT_EQ(scenario.limits.hoist_power, 1.2e6);
+  EXPECT_EQ(scenario.limits.grid_power, 1.4e6);
+  EXPECT_EQ(Json::parse(ScenarioToJson(scenario)).at("limits").at("grid_power"), 1.4e6);
 }
 
 TEST(ScenarioJson, ReadsTheGradedGrid) {
@@ -373,6 +404,14 @@ const std::vector<BadInput> kBadInputs = {
      "discretization.grid: unknown grid \"chebyshev\""},
     {"GradingAboveOne", Edited([](Json& j) { j["discretization"]["grading"] = 2; }),
      "discretization.grading: must be in [0, 1]"},
+    {"TrolleySpeedNull", Edited([](Json& j) { j["limits"]["trolley_speed"] = nullptr; }),
+     "limits.trolley_speed: expected a number, got null"},
+    {"HoistSpeedText", Edited([](Json& j) { j["limits"]["hoist_speed"] = "1.5 m/s"; }),
+     "limits.hoist_speed: expected a number, got string"},
+    {"TrolleyPowerNegative", Edited([](Json& j) { j["limits"]["trolley_power"] = -1.0; }),
+     "limits.trolley_power: must be > 0 [W] (got -1)"},
+    {"GridPowerZero", Edited([](Json& j) { j["limits"]["grid_power"] = 0; }),
+     "limits.grid_power: must be > 0 [W] (got 0)"},
     {"ClearanceNegative", Edited([](Json& j) { j["limits"]["clearance"] = -0.5; }),
      "limits.clearance: must be >= 0"},
     {"ClearanceTooLarge", Edited([](Json& j) { j["limits"]["clearance"] = 0.1; }),
@@ -521,7 +560,8 @@ Solution DummySolution() {
 
 const std::vector<std::string> kExpectedColumns = {
     "x_p", "t",   "dx_p", "y_p", "dy_p", "l",   "dl",  "theta",        "dtheta",   "E_T",
-    "E_H", "F_T", "F_H",  "P_T", "P_H",  "z_T", "z_H", "stack_height", "clearance"};
+    "E_H", "F_T", "F_H",  "P_T", "P_H",  "z_T", "z_H", "stack_height", "clearance",
+    "trolley_speed", "P_grid"};
 
 TEST(SolutionJson, ColumnsAreTheDocumentedOnes) {
   int count = 0;

@@ -137,6 +137,19 @@ const std::vector<InvalidCase> kInvalidCases = {
     // The 0.55 stack leaves 0.20 above min_depth 0.15: a 0.06 margin leaves no corridor.
     {"ClearanceLeavesNoCorridor", [](Scenario& s) { s.limits.clearance = 0.06; },
      "limits.clearance", "no depth to pass over stacks[4]"},
+    {"TrolleySpeedZero", [](Scenario& s) { s.limits.trolley_speed = 0.0; },
+     "limits.trolley_speed", "must be > 0 [m/s] (got 0)"},
+    {"HoistSpeedNegative", [](Scenario& s) { s.limits.hoist_speed = -1.5; },
+     "limits.hoist_speed", "must be > 0 [m/s] (got -1.5)"},
+    {"TrolleyPowerNegative", [](Scenario& s) { s.limits.trolley_power = -2.0; },
+     "limits.trolley_power", "must be > 0 [W] (got -2)"},
+    {"HoistPowerNaN", [](Scenario& s) { s.limits.hoist_power = kNaN; }, "limits.hoist_power",
+     "finite"},
+    // Both drives draw power to start the move: no move keeps their sum <= 0.
+    {"GridPowerZero", [](Scenario& s) { s.limits.grid_power = 0.0; }, "limits.grid_power",
+     "must be > 0 [W] (got 0)"},
+    {"GridPowerInfinite", [](Scenario& s) { s.limits.grid_power = kInf; }, "limits.grid_power",
+     "finite"},
     {"RailHeightZero", [](Scenario& s) { s.rail_height = 0; }, "rail_height", "must be > 0"},
     {"ReversedStartEnd",
      [](Scenario& s) {
@@ -225,6 +238,19 @@ TEST(ScenarioValidation, StartDepthUnderATallStackNamesThePlace) {
   ASSERT_FALSE(scenario.IsValid(&error));
   EXPECT_NE(error.find("at x = 0"), std::string::npos) << error;
   EXPECT_NE(error.find("0.45"), std::string::npos) << error;
+}
+
+TEST(ScenarioValidation, DriveLimitsAreOptionalAndAnyPositiveValueIsValid) {
+  Scenario scenario = PaperScenario();
+  EXPECT_FALSE(scenario.limits.trolley_speed || scenario.limits.hoist_speed ||
+               scenario.limits.trolley_power || scenario.limits.hoist_power ||
+               scenario.limits.grid_power);
+  // However tight: a slower move needs less speed and less power.
+  scenario.limits.trolley_speed = 1e-3, scenario.limits.hoist_speed = 1e-3;
+  scenario.limits.trolley_power = 1e-3, scenario.limits.hoist_power = 1e-3;
+  scenario.limits.grid_power = 1e-3;
+  std::string error;
+  EXPECT_TRUE(scenario.IsValid(&error)) << error;
 }
 
 TEST(ScenarioValidation, ClearanceJustInsideTheCorridorIsValid) {

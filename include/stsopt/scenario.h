@@ -1,6 +1,7 @@
 // A crane transfer problem: the crane, the site, the limits and how to discretize it.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,15 @@ struct Limits {
   // y_p <= h - s(x_p) - clearance. Bare ground (s = 0) gets none, and the rest points, where
   // the container is picked up and set down, only need to be on or above the stack top.
   double clearance = 0.0;
+  // Drive limits, each > 0 and absent when the drive has none. Held at every interval end and
+  // collocation point, where the epigraph rows are.
+  std::optional<double> trolley_speed;  // [m/s] |dx_T/dt|, x_T = x_p - l sin(theta)
+  std::optional<double> hoist_speed;    // [m/s] |dl/dt|
+  std::optional<double> trolley_power;  // [W] |P_T|, motoring or regenerating
+  std::optional<double> hoist_power;    // [W] |P_H|
+  // [W] z_T + z_H, the epigraph bounds on the power both drives draw together: an upper bound
+  // on max(P_T, gamma_T P_T) + max(P_H, gamma_H P_H), so the grid's own limit holds too.
+  std::optional<double> grid_power;
 };
 
 // Grid kinds: "uniform" (the paper's) or "graded" (intervals shrink toward both ends).

@@ -1,4 +1,5 @@
 // Scenario files: the schema of issue 2, read strictly so that a typo is an error, not a default.
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -30,6 +31,18 @@ bool ReadRange(const Json& object, const std::string& path, const char* key, Ran
   const Json* field = nullptr;
   if (!FindField(object, path, key, true, &field, error)) return false;
   return ToRange(*field, Join(path, key), range, error);
+}
+
+// An optional number that stays absent (std::nullopt) when the file does not give it.
+bool ReadOptionalNumber(const Json& object, const std::string& path, const char* key,
+                        std::optional<double>* number, std::string* error) {
+  const Json* field = nullptr;
+  if (!FindField(object, path, key, false, &field, error)) return false;
+  if (field == nullptr) return true;
+  double value = 0.0;
+  if (!ToNumber(*field, Join(path, key), &value, error)) return false;
+  *number = value;
+  return true;
 }
 
 bool ReadRestPoint(const Json& root, const char* key, RestPoint* point, std::string* error) {
@@ -99,7 +112,8 @@ bool ReadScenario(const Json& root, Scenario* scenario, std::string* error) {
   Limits& bounds = scenario->limits;
   if (!ReadObject(root, "limits",
                   {"min_depth", "rope_length", "sway_angle", "trolley_force", "hoist_force",
-                   "clearance"},
+                   "clearance", "trolley_speed", "hoist_speed", "trolley_power", "hoist_power",
+                   "grid_power"},
                   true, &limits, error) ||
       !ReadNumber(*limits, "limits", "min_depth", &bounds.min_depth, error) ||
       !ReadRange(*limits, "limits", "rope_length", &bounds.rope_length, error) ||
@@ -107,7 +121,13 @@ bool ReadScenario(const Json& root, Scenario* scenario, std::string* error) {
       !ReadRange(*limits, "limits", "trolley_force", &bounds.trolley_force, error) ||
       !ReadRange(*limits, "limits", "hoist_force", &bounds.hoist_force, error) ||
       // Optional: files from before it existed keep working, with no margin.
-      !ReadNumber(*limits, "limits", "clearance", &bounds.clearance, error, /*required=*/false)) {
+      !ReadNumber(*limits, "limits", "clearance", &bounds.clearance, error, /*required=*/false) ||
+      // The drive limits: absent means the drive has none.
+      !ReadOptionalNumber(*limits, "limits", "trolley_speed", &bounds.trolley_speed, error) ||
+      !ReadOptionalNumber(*limits, "limits", "hoist_speed", &bounds.hoist_speed, error) ||
+      !ReadOptionalNumber(*limits, "limits", "trolley_power", &bounds.trolley_power, error) ||
+      !ReadOptionalNumber(*limits, "limits", "hoist_power", &bounds.hoist_power, error) ||
+      !ReadOptionalNumber(*limits, "limits", "grid_power", &bounds.grid_power, error)) {
     return false;
   }
 
@@ -198,6 +218,13 @@ std::string ScenarioToJson(const Scenario& scenario, int indent) {
                     {"trolley_force", range(limits.trolley_force)},
                     {"hoist_force", range(limits.hoist_force)},
                     {"clearance", limits.clearance}};
+  const std::pair<const char*, const std::optional<double>&> drive_limits[] = {
+      {"trolley_speed", limits.trolley_speed}, {"hoist_speed", limits.hoist_speed},
+      {"trolley_power", limits.trolley_power}, {"hoist_power", limits.hoist_power},
+      {"grid_power", limits.grid_power}};
+  for (const auto& [key, limit] : drive_limits) {
+    if (limit.has_value()) json["limits"][key] = *limit;  // absent: no limit
+  }
   json["discretization"] = {{"intervals", scenario.discretization.intervals},
                             {"degree", scenario.discretization.degree},
                             {"aux_degree", scenario.discretization.aux_degree},
