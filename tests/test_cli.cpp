@@ -32,7 +32,8 @@ using Json = nlohmann::json;
 // change of the library's table shows up as a failure.
 const std::vector<std::string> kColumns = {
     "x_p", "t",   "dx_p", "y_p", "dy_p", "l",   "dl",  "theta",        "dtheta",   "E_T",
-    "E_H", "F_T", "F_H",  "P_T", "P_H",  "z_T", "z_H", "stack_height", "clearance"};
+    "E_H", "F_T", "F_H",  "P_T", "P_H",  "z_T", "z_H", "stack_height", "clearance",
+    "trolley_speed", "P_grid"};
 
 const std::vector<std::string> kSolveOptions = {
     "--alpha", "--intervals",    "--degree", "--aux-degree",  "--grid",

@@ -147,6 +147,18 @@ TEST(PointFunctionDerivatives, SpatialPowers) {
   CheckPointFunction(*function, 2);
 }
 
+TEST(PointFunctionDerivatives, TrolleySpeed) {
+  const auto function = transcription::MakePointFunction(transcription::TrolleySpeedFunction{});
+  // Linear in dx_p, curved in the rope, its rate, the sway and its rate.
+  EXPECT_FALSE(function->hessian_nonzeros().empty());
+  // The value is the trolley's speed, dx_p - sin(theta) dl - l cos(theta) dtheta.
+  const double in[] = {1.3, 0.4, -0.2, 0.07, 0.5};
+  double out = 0.0;
+  function->Value(in, &out);
+  EXPECT_NEAR(out, 1.3 + std::sin(0.07) * 0.2 - 0.4 * std::cos(0.07) * 0.5, 1e-15);
+  CheckPointFunction(*function, 6);
+}
+
 TEST(PointFunctionDerivatives, SpatialLeftSide) {
   const auto function = transcription::MakePointFunction(LeftSideFunction{});
   EXPECT_EQ(function->hessian_nonzeros().size(), static_cast<size_t>(model::kNumSpatialStates));
@@ -197,11 +209,13 @@ TEST(PointFunctionDerivatives, OwnHessiansMatchAutoDiff) {
 struct Case {
   int intervals, degree, aux_degree;
   double gamma_trolley, gamma_hoist;
+  bool drive_limits = false;  // every limits.*_speed and *_power set, so their rows are there
 };
 
 std::ostream& operator<<(std::ostream& os, const Case& c) {
   return os << "N=" << c.intervals << " d=" << c.degree << " q=" << c.aux_degree
-            << " gamma=(" << c.gamma_trolley << ", " << c.gamma_hoist << ")";
+            << " gamma=(" << c.gamma_trolley << ", " << c.gamma_hoist << ")"
+            << (c.drive_limits ? " drive limits" : "");
 }
 
 class CollocationDerivatives : public testing::TestWithParam<Case> {
@@ -212,6 +226,11 @@ class CollocationDerivatives : public testing::TestWithParam<Case> {
     scenario.discretization = {c.intervals, c.degree, c.aux_degree};
     scenario.regeneration = {c.gamma_trolley, c.gamma_hoist};
     scenario.alpha = 0.3;
+    if (c.drive_limits) {
+      Limits& limits = scenario.limits;
+      limits.trolley_speed = 0.5, limits.hoist_speed = 0.3;
+      limits.trolley_power = 0.4, limits.hoist_power = 0.6, limits.grid_power = 0.7;
+    }
     problem_ = std::make_unique<transcription::CollocationProblem>(scenario);
     n_ = problem_->num_variables();
     m_ = problem_->num_constraints();
@@ -405,7 +424,8 @@ INSTANTIATE_TEST_SUITE_P(
     SmallGrids, CollocationDerivatives,
     testing::Values(Case{4, 1, 1, 0.8, 0.8}, Case{4, 1, 0, 0.8, 0.8}, Case{4, 2, 1, 0.8, 0.8},
                     Case{4, 3, 2, 0.8, 0.8}, Case{6, 2, 2, 0.8, 0.8}, Case{6, 3, 0, 0.8, 0.8},
-                    Case{4, 2, 1, 1.0, 1.0}, Case{4, 2, 1, 0.0, 0.0}, Case{6, 1, 2, 1.0, 0.0}));
+                    Case{4, 2, 1, 1.0, 1.0}, Case{4, 2, 1, 0.0, 0.0}, Case{6, 1, 2, 1.0, 0.0},
+                    Case{4, 1, 1, 0.8, 0.8, true}, Case{4, 3, 2, 0.8, 0.8, true}));
 
 }  // namespace
 }  // namespace stsopt

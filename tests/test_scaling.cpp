@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "nlp/scaled_problem.h"
@@ -18,7 +19,7 @@ namespace {
 // `scenario` written with a length unit of `L` m, a mass unit of `M` kg and a time unit of
 // `T` s: the same crane and move, other numbers.
 Scenario Restated(Scenario s, double L, double M, double T) {
-  const double force = M * L / (T * T), energy = force * L;
+  const double force = M * L / (T * T), energy = force * L, speed = L / T, power = energy / T;
   s.crane.trolley_mass /= M;
   s.crane.payload_mass /= M;
   s.crane.gravity *= T * T / L;
@@ -31,6 +32,11 @@ Scenario Restated(Scenario s, double L, double M, double T) {
   limits.rope_length.min /= L, limits.rope_length.max /= L;
   limits.trolley_force.min /= force, limits.trolley_force.max /= force;
   limits.hoist_force.min /= force, limits.hoist_force.max /= force;
+  for (std::optional<double>* limit : {&limits.trolley_speed, &limits.hoist_speed})
+    if (*limit) **limit /= speed;
+  for (std::optional<double>* limit :
+       {&limits.trolley_power, &limits.hoist_power, &limits.grid_power})
+    if (*limit) **limit /= power;
   s.objective.time_scale /= T;
   s.objective.energy_scale /= energy;
   return s;
@@ -38,6 +44,13 @@ Scenario Restated(Scenario s, double L, double M, double T) {
 
 Scenario Small(Scenario s) {
   s.discretization.intervals = 20;
+  return s;
+}
+
+// The paper with every drive limit set, tight enough that the initial guess is slowed by them.
+Scenario DriveLimited(Scenario s) {
+  s.limits.trolley_speed = 0.5, s.limits.hoist_speed = 0.2;
+  s.limits.trolley_power = 0.3, s.limits.hoist_power = 0.4, s.limits.grid_power = 0.5;
   return s;
 }
 
@@ -157,6 +170,16 @@ TEST(Scaling, TheSolverSeesThePaperInMillimetresAndGramsAsInMetresAndKilograms) 
 
 TEST(Scaling, TheSolverSeesThePaperInMinutesAsInSeconds) {
   ExpectSameScaledProblem(Small(PaperScenario()), Small(Restated(PaperScenario(), 1, 1, 60)));
+}
+
+TEST(Scaling, DriveLimitsAreTheSameToTheSolverInEveryUnit) {
+  const Scenario limited = Small(DriveLimited(PaperScenario()));
+  // The limits must be there: each adds rows (and the hoist's bounds).
+  EXPECT_GT(transcription::CollocationProblem(limited).num_constraints(),
+            transcription::CollocationProblem(Small(PaperScenario())).num_constraints());
+  ExpectSameScaledProblem(limited, Restated(limited, 1e-3, 1e-3, 1));
+  ExpectSameScaledProblem(limited, Restated(limited, 1, 1, 60));
+  ExpectSameScaledProblem(limited, Restated(limited, 0.02, 1e3, 7));
 }
 
 }  // namespace

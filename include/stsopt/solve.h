@@ -67,6 +67,9 @@ struct TrajectoryPoint {
   double z_T = 0, z_H = 0;    // epigraph variables (upper bounds of the consumed power) [W]
   double stack_height = 0;    // s(x_p) [m]
   double clearance = 0;       // h - s(x_p) - y_p [m]
+  double trolley_speed = 0;   // dx_T/dt = dx_p - sin(theta) dl - l cos(theta) dtheta [m/s]
+  // What both drives draw from the grid: max(P_T, gamma_T P_T) + max(P_H, gamma_H P_H) [W]
+  double P_grid = 0;
   bool is_interval_end = false;
   int interval = 0;           // interval index (the last node belongs to the last interval)
 };

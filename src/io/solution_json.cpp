@@ -48,6 +48,8 @@ constexpr Column kColumns[] = {
     {"z_H", &TrajectoryPoint::z_H},
     {"stack_height", &TrajectoryPoint::stack_height},
     {"clearance", &TrajectoryPoint::clearance},
+    {"trolley_speed", &TrajectoryPoint::trolley_speed},
+    {"P_grid", &TrajectoryPoint::P_grid},
 };
 constexpr int kNumColumns = sizeof(kColumns) / sizeof(kColumns[0]);
 

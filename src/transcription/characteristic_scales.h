@@ -23,6 +23,7 @@ struct CharacteristicScales {
   double State(int component) const;
   double Input(int input) const { return force[input]; }
   double Power(int drive) const { return force[drive] * speed(); }  // [W]
+  double GridPower() const { return Power(model::kTrolleyDrive) + Power(model::kHoistDrive); }
   // The collocation row of `component`, h (dx_p ds/dx_p - f): a length times a rate.
   double CollocationRow(int component) const { return length * State(component) / time; }
 

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 #include <map>
+#include <optional>
 
 #include "transcription/gauss_legendre.h"
 #include "transcription/grid.h"
@@ -91,6 +92,7 @@ CollocationProblem::CollocationProblem(const Scenario& scenario)
   left_side_ = MakePointFunction(LeftSideFunction{});
   right_side_ = MakePointFunction(RightSideFunction{scenario.crane});
   powers_ = MakePointFunction(PowersFunction{});
+  trolley_speed_ = MakePointFunction(TrolleySpeedFunction{});
   grid_conflict_ = RestPointConflict();
   ComputeVariableBounds();  // before the rows: AddInterpolatedBoundRows checks against them
 
@@ -211,7 +213,44 @@ void CollocationProblem::AddEpigraphRows(int interval, double tau) {
       if (gammas[d] != 0.0) powers.rows[d].emplace_back(regenerated, -gammas[d]);
     }
   }
+  // limits.trolley_power, hoist_power: -P_max <= P <= P_max on the same outputs.
+  const Limits& limits = scenario_.limits;
+  const std::optional<double> power_limits[kNumDrives] = {limits.trolley_power,
+                                                          limits.hoist_power};
+  for (int d = 0; d < kNumDrives; ++d) {
+    if (!power_limits[d]) continue;
+    powers.rows[d].emplace_back(AddRow(-*power_limits[d], *power_limits[d], units_.Power(d)), 1.0);
+  }
   terms_.push_back(std::move(powers));
+  AddGridPowerRow(interval, tau);
+  AddTrolleySpeedRow(interval, tau);
+}
+
+void CollocationProblem::AddGridPowerRow(int interval, double tau) {
+  // z_T + z_H <= limits.grid_power, linear in z. A z of degree q <= 1 is largest at an end of
+  // the interval, so the rows there hold it at every point in between (and a row at a
+  // collocation point would repeat them, a linearly dependent active set); higher degrees get
+  // a row at each epigraph point.
+  if (!scenario_.limits.grid_power) return;
+  const int aux_degree = scenario_.discretization.aux_degree;
+  if (aux_degree == 0 && tau != 0.0) return;
+  if (aux_degree == 1 && tau != 0.0 && tau != 1.0) return;
+  const int row = AddRow(-kInf, *scenario_.limits.grid_power, units_.GridPower());
+  for (int d = 0; d < kNumDrives; ++d) AddLinear(row, AuxCombination(interval, tau, d), 1.0);
+}
+
+void CollocationProblem::AddTrolleySpeedRow(int interval, double tau) {
+  // -v_max <= dx_T/dt <= v_max. The speed depends on the state alone, so an interval's end is
+  // the next one's start (one row, not two), and the rest points, where every state entering
+  // it is fixed at rest, need none.
+  if (!scenario_.limits.trolley_speed || tau == 1.0 || (interval == 0 && tau == 0.0)) return;
+  const double limit = *scenario_.limits.trolley_speed;
+  Term speed;
+  speed.function = trolley_speed_.get();
+  for (int component : TrolleySpeedFunction::kStates)
+    speed.inputs.push_back(StateCombination(interval, tau, component));
+  speed.rows = {{{AddRow(-limit, limit, units_.speed()), 1.0}}};
+  terms_.push_back(std::move(speed));
 }
 
 void CollocationProblem::StateBounds(double max_depth, int component, double* lower,
@@ -235,6 +274,12 @@ void CollocationProblem::StateBounds(double max_depth, int component, double* lo
     case model::kSpatialSway:
       *lower = -limits.sway_angle;
       *upper = limits.sway_angle;
+      break;
+    case model::kSpatialRopeRate:
+      if (limits.hoist_speed) {
+        *lower = -*limits.hoist_speed;
+        *upper = *limits.hoist_speed;
+      }
       break;
     default:
       break;
@@ -594,6 +639,9 @@ std::vector<TrajectoryPoint> CollocationProblem::Trajectory(const double* x) con
     p.z_H = z[model::kHoistDrive];
     p.stack_height = scenario_.StackHeightAt(p.x_p);
     p.clearance = scenario_.MaxDepthAt(p.x_p) - p.y_p;
+    p.trolley_speed = model::SpatialTrolleySpeed(s);
+    p.P_grid = model::SuppliedPower(p.P_T, scenario_.regeneration.trolley) +
+               model::SuppliedPower(p.P_H, scenario_.regeneration.hoist);
     p.is_interval_end = is_end;
     p.interval = k;
     points.push_back(p);

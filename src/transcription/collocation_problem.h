@@ -94,6 +94,8 @@ class CollocationProblem final : public nlp::Problem {
   void AddCollocationRows(int interval);
   void AddEpigraphRows(int interval, double tau);
   void AddInterpolatedBoundRows(int interval, double tau);
+  void AddGridPowerRow(int interval, double tau);
+  void AddTrolleySpeedRow(int interval, double tau);
   int AddRow(double lower, double upper, double scale);
   void AddLinear(int row, const LinearCombination& combination, double scale);
   LinearCombination StateCombination(int interval, double tau, int component) const;
@@ -118,7 +120,7 @@ class CollocationProblem final : public nlp::Problem {
   LagrangeBasis state_basis_;
   LagrangeBasis aux_basis_;
 
-  std::unique_ptr<PointFunction> left_side_, right_side_, powers_;
+  std::unique_ptr<PointFunction> left_side_, right_side_, powers_, trolley_speed_;
   std::vector<Term> terms_;
   struct LinearEntry {
     int row, variable;

@@ -2,76 +2,45 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace stsopt::transcription {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr int kTableSize = 4001;
-}  // namespace
+// The guess keeps each speed and power limit to this share of it, as the force estimate keeps
+// its acceleration to 80 % of what the trolley drive gives.
+constexpr double kLimitShare = 0.8;
 
-double EstimatedTransferTime(const Scenario& scenario) {
-  const double length = scenario.end.x - scenario.start.x;
-  const CraneParameters& crane = scenario.crane;
-  const Range& force = scenario.limits.trolley_force;
-  const double usable_force = std::max(std::min(std::fabs(force.min), std::fabs(force.max)),
-                                       0.1 * std::max(std::fabs(force.min), std::fabs(force.max)));
-  const double peak_acceleration = 0.8 * usable_force / (crane.trolley_mass + crane.payload_mass);
-  return kPi * std::sqrt(std::fabs(length) / (2.0 * peak_acceleration));
-}
-
-InitialGuess::InitialGuess(const Scenario& scenario)
-    : scenario_(scenario), transfer_time_(EstimatedTransferTime(scenario)) {
-  const double length = scenario.end.x - scenario.start.x;
-
-  // Energies: integrate max(P, gamma P) in time along the guess.
-  table_x_.resize(kTableSize);
-  table_trolley_energy_.assign(kTableSize, 0.0);
-  table_hoist_energy_.assign(kTableSize, 0.0);
-  GuessPoint previous = Pointwise(scenario.start.x);
-  table_x_[0] = scenario.start.x;
-  for (int i = 1; i < kTableSize; ++i) {
-    table_x_[i] = scenario.start.x + length * i / (kTableSize - 1);
-    const GuessPoint current = Pointwise(table_x_[i]);
-    const double dt = current.state[model::kTime] - previous.state[model::kTime];
-    table_trolley_energy_[i] = table_trolley_energy_[i - 1] +
-        0.5 * dt * (current.aux[model::kTrolleyDrive] + previous.aux[model::kTrolleyDrive]);
-    table_hoist_energy_[i] = table_hoist_energy_[i - 1] +
-        0.5 * dt * (current.aux[model::kHoistDrive] + previous.aux[model::kHoistDrive]);
-    previous = current;
-  }
-}
-
-double InitialGuess::Depth(double x) const {
-  const Scenario& s = scenario_;
+double GuessDepth(const Scenario& s, double lift_slope, double x) {
   const double length = s.end.x - s.start.x;
   const double u = (x - s.start.x) / length;
   double depth = s.start.depth + u * (s.end.depth - s.start.depth);
   // Each stack asks for the middle of the free band above it (below its safety margin, if
-  // any), and nearby the depth may fall off from that with a steep but finite slope, so the
+  // any), and nearby the depth may fall off from that with a finite slope dy/dx, so the
   // payload is lifted before the stack.
-  const double slope = 4.0 * (s.rail_height - s.limits.min_depth) / length;
   for (const Stack& stack : s.stacks) {
     const double band_middle = 0.5 * (s.limits.min_depth + s.SafeDepthOver(stack.height));
     const double distance = std::max({stack.from - x, x - stack.to, 0.0});
-    depth = std::min(depth, band_middle + slope * distance);
+    depth = std::min(depth, band_middle + lift_slope * distance);
   }
   return std::max(depth, s.limits.min_depth);
 }
 
-GuessPoint InitialGuess::Pointwise(double x) const {
-  const Scenario& s = scenario_;
+// The guess at x for a transfer taking T, everything but the integrated energies.
+GuessPoint GuessPointAt(const Scenario& s, double T, double lift_slope, double x) {
   const CraneParameters& crane = s.crane;
   const double length = s.end.x - s.start.x;
   const double u = std::clamp((x - s.start.x) / length, 0.0, 1.0);
-  const double T = transfer_time_;
   // x_p(t) = x_start + L (1 - cos(pi t / T)) / 2, written in x_p.
   const double time = T / kPi * std::acos(1.0 - 2.0 * u);
   const double speed = length * kPi / T * std::sqrt(u * (1.0 - u));
   const double acceleration = length * kPi * kPi / (2.0 * T * T) * (1.0 - 2.0 * u);
 
   const double h = 1e-6 * length;
-  const double depth = Depth(x);
-  const double depth_slope = (Depth(std::min(x + h, s.end.x)) - Depth(std::max(x - h, s.start.x))) /
+  const double depth = GuessDepth(s, lift_slope, x);
+  const double depth_slope = (GuessDepth(s, lift_slope, std::min(x + h, s.end.x)) -
+                              GuessDepth(s, lift_slope, std::max(x - h, s.start.x))) /
                              (std::min(x + h, s.end.x) - std::max(x - h, s.start.x));
   const double depth_rate = depth_slope * speed;
 
@@ -102,6 +71,88 @@ GuessPoint InitialGuess::Pointwise(double x) const {
   g.aux[model::kTrolleyDrive] = model::SuppliedPower(power[model::kTrolleyDrive], s.regeneration.trolley);
   g.aux[model::kHoistDrive] = model::SuppliedPower(power[model::kHoistDrive], s.regeneration.hoist);
   return g;
+}
+
+// How far the guess goes past kLimitShare of the speed limits: the larger ratio of a peak to
+// its share of the limit (<= 1 when it keeps both, 0 without them).
+double SpeedLimitExcess(const Scenario& s, const GuessTiming& timing) {
+  const Limits& limits = s.limits;
+  if (!limits.trolley_speed && !limits.hoist_speed) return 0.0;
+  constexpr int kSamples = 1001;
+  double excess = 0.0;
+  auto check = [&](const std::optional<double>& limit, double value) {
+    if (limit) excess = std::max(excess, value / (kLimitShare * *limit));
+  };
+  for (int i = 0; i < kSamples; ++i) {
+    const double x = s.start.x + (s.end.x - s.start.x) * i / (kSamples - 1);
+    const GuessPoint g = GuessPointAt(s, timing.transfer_time, timing.lift_slope, x);
+    check(limits.trolley_speed, std::fabs(model::SpatialTrolleySpeed(g.state)));
+    check(limits.hoist_speed, std::fabs(g.state[model::kSpatialRopeRate]));
+  }
+  return excess;
+}
+
+}  // namespace
+
+GuessTiming GuessTimingOf(const Scenario& scenario) {
+  const double length = std::fabs(scenario.end.x - scenario.start.x);
+  const CraneParameters& crane = scenario.crane;
+  const Range& force = scenario.limits.trolley_force;
+  const double usable_force = std::max(std::min(std::fabs(force.min), std::fabs(force.max)),
+                                       0.1 * std::max(std::fabs(force.min), std::fabs(force.max)));
+  const double peak_acceleration = 0.8 * usable_force / (crane.trolley_mass + crane.payload_mass);
+  GuessTiming timing;
+  timing.transfer_time = kPi * std::sqrt(length / (2.0 * peak_acceleration));
+  // Steep, so that the payload is lifted just before each stack.
+  const double steep = 4.0 * (scenario.rail_height - scenario.limits.min_depth) / length;
+  timing.lift_slope = steep;
+  // Within the speed limits: the payload lifts more gently (|dl| = |dy/dx| dx_p at most, the
+  // peak payload speed being pi L / (2 T)), and the whole move stretches where that is not
+  // enough. A stretch by the excess nearly always suffices at once, since every speed of the
+  // guess shrinks at least like 1 / T; the loop covers terms that partly cancel. Ratios only,
+  // so the time stays in the scenario's own units. The power limits do not slow the guess:
+  // its steep lift and quasi-static sway overstate them, and a guess many times slower than
+  // the optimum would set the NLP's time scale (characteristic_scales.h) as far off.
+  for (int round = 0; round < 50; ++round) {
+    if (scenario.limits.hoist_speed) {
+      const double peak_speed = kPi * length / (2.0 * timing.transfer_time);
+      timing.lift_slope = std::min(steep, kLimitShare * *scenario.limits.hoist_speed / peak_speed);
+    }
+    const double excess = SpeedLimitExcess(scenario, timing);
+    if (excess <= 1.0) break;
+    timing.transfer_time *= std::max(excess, 1.01);
+  }
+  return timing;
+}
+
+double EstimatedTransferTime(const Scenario& scenario) {
+  return GuessTimingOf(scenario).transfer_time;
+}
+
+InitialGuess::InitialGuess(const Scenario& scenario)
+    : scenario_(scenario), timing_(GuessTimingOf(scenario)) {
+  const double length = scenario.end.x - scenario.start.x;
+
+  // Energies: integrate max(P, gamma P) in time along the guess.
+  table_x_.resize(kTableSize);
+  table_trolley_energy_.assign(kTableSize, 0.0);
+  table_hoist_energy_.assign(kTableSize, 0.0);
+  GuessPoint previous = Pointwise(scenario.start.x);
+  table_x_[0] = scenario.start.x;
+  for (int i = 1; i < kTableSize; ++i) {
+    table_x_[i] = scenario.start.x + length * i / (kTableSize - 1);
+    const GuessPoint current = Pointwise(table_x_[i]);
+    const double dt = current.state[model::kTime] - previous.state[model::kTime];
+    table_trolley_energy_[i] = table_trolley_energy_[i - 1] +
+        0.5 * dt * (current.aux[model::kTrolleyDrive] + previous.aux[model::kTrolleyDrive]);
+    table_hoist_energy_[i] = table_hoist_energy_[i - 1] +
+        0.5 * dt * (current.aux[model::kHoistDrive] + previous.aux[model::kHoistDrive]);
+    previous = current;
+  }
+}
+
+GuessPoint InitialGuess::Pointwise(double x) const {
+  return GuessPointAt(scenario_, timing_.transfer_time, timing_.lift_slope, x);
 }
 
 GuessPoint InitialGuess::At(double x) const {

@@ -16,22 +16,32 @@ struct GuessPoint {
   double aux[model::kNumDrives];  // epigraph variables z_T, z_H
 };
 
-// [s] How long the guess takes: a half-cosine speed profile whose peak acceleration is 80 % of
-// what the weaker direction of the trolley drive gives trolley and payload together.
+// How the guess moves: in what time, and how steeply it lifts the payload before a stack.
+struct GuessTiming {
+  // [s] A half-cosine speed profile whose peak acceleration is 80 % of what the weaker
+  // direction of the trolley drive gives trolley and payload together, or longer where that
+  // keeps the speeds within 80 % of limits.trolley_speed and hoist_speed.
+  double transfer_time = 0.0;
+  // [m/m] |dy_p/dx_p| next to a stack: 4 (h - min_depth) / L, or gentler where that keeps the
+  // hoist speed within 80 % of limits.hoist_speed.
+  double lift_slope = 0.0;
+};
+GuessTiming GuessTimingOf(const Scenario& scenario);
+
+// [s] GuessTimingOf(scenario).transfer_time, also the NLP's time scale.
 double EstimatedTransferTime(const Scenario& scenario);
 
 class InitialGuess {
  public:
   explicit InitialGuess(const Scenario& scenario);
   GuessPoint At(double x) const;
-  double transfer_time() const { return transfer_time_; }
+  double transfer_time() const { return timing_.transfer_time; }
 
  private:
   GuessPoint Pointwise(double x) const;  // everything but the integrated energies
-  double Depth(double x) const;
 
   const Scenario& scenario_;
-  double transfer_time_ = 0.0;
+  GuessTiming timing_;
   std::vector<double> table_x_, table_trolley_energy_, table_hoist_energy_;
 };
 
