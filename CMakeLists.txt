@@ -21,6 +21,7 @@ find_package(OpenSSL REQUIRED)  # libcrypto: the SHA-256 tying trajectory.csv to
 
 add_library(stsopt
   src/scenario.cpp
+  src/footprint.cpp
   src/solve.cpp
   src/solve_summary.cpp
   src/solve_options.cpp

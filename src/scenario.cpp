@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -58,6 +59,58 @@ bool CheckRestPoint(const Scenario& scenario, const RestPoint& point, const std:
   return true;
 }
 
+// With a container the whole bottom face must clear the stacks at a rest point, where it is
+// set down or picked up: no stack higher than rail_height - depth may meet
+// [x - w/2, x + w/2] (closed, as everywhere: touching counts). CheckRestPoint has already
+// ruled out such a stack under x itself, so each one lies wholly to one side.
+bool CheckFootprintAtRest(const Scenario& scenario, const RestPoint& point,
+                          const std::string& path, std::string* error) {
+  if (!scenario.container.has_value()) return true;
+  const double width = scenario.container->width, half_width = 0.5 * width;
+  const double top = scenario.rail_height - point.depth;  // the highest stack it may stand over
+  constexpr double kNone = std::numeric_limits<double>::infinity();
+  double left = -kNone, right = kNone, highest = 0.0;
+  int left_index = -1, right_index = -1, overlapped = -1;
+  for (size_t i = 0; i < scenario.stacks.size(); ++i) {
+    const Stack& stack = scenario.stacks[i];
+    if (stack.height <= top) continue;
+    if (stack.to < point.x && stack.to > left) left = stack.to, left_index = static_cast<int>(i);
+    if (stack.from > point.x && stack.from < right)
+      right = stack.from, right_index = static_cast<int>(i);
+    // The same sums as FootprintStacks, so that both agree on a tie.
+    if (point.x <= stack.to + half_width && point.x >= stack.from - half_width) {
+      if (overlapped < 0 || stack.height > highest) highest = stack.height;
+      if (overlapped < 0) overlapped = static_cast<int>(i);
+    }
+  }
+  if (overlapped < 0) return true;
+  if (right - left <= width) {
+    return Fail(error, "container.width: " + FormatNumber(width) + " m does not fit the gap " +
+                           "it must land in at " + path + ".x = " + FormatNumber(point.x) + ": " +
+                           StackPath(left_index) + " and " + StackPath(right_index) +
+                           ", higher than " + path + ".depth allows (rail_height - depth = " +
+                           FormatNumber(top) + "), leave [" + FormatNumber(left) + ", " +
+                           FormatNumber(right) + "], " + FormatNumber(right - left) + " m");
+  }
+  std::string move = "";
+  if (left_index >= 0 && right_index >= 0) {
+    move = ", or put " + path + ".x strictly between " + FormatNumber(left + half_width) +
+           " and " + FormatNumber(right - half_width);
+  } else if (left_index >= 0) {
+    move = ", or put " + path + ".x above " + FormatNumber(left + half_width);
+  } else {
+    move = ", or put " + path + ".x below " + FormatNumber(right - half_width);
+  }
+  return Fail(error, path + ".depth: at " + path + ".x = " + FormatNumber(point.x) +
+                         " the container's footprint [" + FormatNumber(point.x - half_width) +
+                         ", " + FormatNumber(point.x + half_width) + "] overlaps " +
+                         StackPath(overlapped) + " (height " +
+                         FormatNumber(scenario.stacks[overlapped].height) + "), higher than depth " +
+                         FormatNumber(point.depth) + " allows (rail_height - depth = " +
+                         FormatNumber(top) + "); rest at depth <= " +
+                         FormatNumber(scenario.rail_height - highest) + " there" + move);
+}
+
 }  // namespace
 
 bool Scenario::IsValid(std::string* error) const {
@@ -87,6 +140,10 @@ bool Scenario::IsValid(std::string* error) const {
       {"objective.time_scale", objective.time_scale},
       {"objective.energy_scale", objective.energy_scale},
   };
+  if (container.has_value()) {
+    numbers.emplace_back("container.width", container->width);
+    numbers.emplace_back("container.height", container->height);
+  }
   for (size_t i = 0; i < stacks.size(); ++i) {
     numbers.emplace_back(StackPath(i) + ".from", stacks[i].from);
     numbers.emplace_back(StackPath(i) + ".to", stacks[i].to);
@@ -145,10 +202,26 @@ bool Scenario::IsValid(std::string* error) const {
   }
 
   if (!(rail_height > 0)) return Fail(error, "rail_height: must be > 0" + Got(rail_height));
-  if (!(start.x < end.x)) {
-    return Fail(error, "end.x: must be > start.x, the transfer runs in +x (got start.x = " +
-                           FormatNumber(start.x) + ", end.x = " + FormatNumber(end.x) + ")");
+  if (container.has_value()) {
+    if (!(container->width > 0)) {
+      return Fail(error, "container.width: must be > 0 [m]" + Got(container->width));
+    }
+    if (!(container->height > 0)) {
+      return Fail(error, "container.height: must be > 0 [m]" + Got(container->height));
+    }
   }
+  // Either way: end.x < start.x is a loading move (quay to ship).
+  if (start.x == end.x) {
+    return Fail(error, "end.x: must differ from start.x, the payload has to travel (got both " +
+                           FormatNumber(start.x) + ")");
+  }
+  // Stacks beyond the travel matter only under the container's footprint at a rest point.
+  const double reach = container.has_value() ? 0.5 * container->width : 0.0;
+  const double travel_from = std::min(start.x, end.x) - reach;
+  const double travel_to = std::max(start.x, end.x) + reach;
+  const std::string travel =
+      reach > 0 ? "the travel between start.x and end.x widened by half the container's width"
+                : "the travel between start.x and end.x";
 
   for (size_t i = 0; i < stacks.size(); ++i) {
     const Stack& stack = stacks[i];
@@ -158,10 +231,10 @@ bool Scenario::IsValid(std::string* error) const {
                              ", to = " + FormatNumber(stack.to) + ")");
     }
     if (stack.height < 0) return Fail(error, path + ".height: must be >= 0" + Got(stack.height));
-    if (stack.from < start.x || stack.to > end.x) {
+    if (stack.from < travel_from || stack.to > travel_to) {
       return Fail(error, path + ": [" + FormatNumber(stack.from) + ", " + FormatNumber(stack.to) +
-                             "] is outside [start.x, end.x] = [" + FormatNumber(start.x) + ", " +
-                             FormatNumber(end.x) + "]");
+                             "] is outside " + travel + ", [" +
+                             FormatNumber(travel_from) + ", " + FormatNumber(travel_to) + "]");
     }
     if (i > 0) {
       const Stack& previous = stacks[i - 1];
@@ -208,8 +281,21 @@ bool Scenario::IsValid(std::string* error) const {
     }
   }
 
+  if (container.has_value()) {
+    // The payload point is the bottom face: at limits.min_depth the top is `height` higher.
+    if (container->height > limits.min_depth) {
+      return Fail(error, "container.height: " + FormatNumber(container->height) +
+                             " m is more than limits.min_depth = " +
+                             FormatNumber(limits.min_depth) +
+                             ", the top of the container would rise above the trolley rail "
+                             "(depths are those of its bottom face)");
+    }
+  }
+
   if (!CheckRestPoint(*this, start, "start", error)) return false;
   if (!CheckRestPoint(*this, end, "end", error)) return false;
+  if (!CheckFootprintAtRest(*this, start, "start", error)) return false;
+  if (!CheckFootprintAtRest(*this, end, "end", error)) return false;
 
   // A stack reaching up to within min_depth of the rail leaves no depth the payload may pass at;
   // the safety margin above it must leave some too.

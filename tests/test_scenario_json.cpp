@@ -53,6 +53,11 @@ void ExpectScenariosEqual(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(a.limits.hoist_force.min, b.limits.hoist_force.min);
   EXPECT_EQ(a.limits.hoist_force.max, b.limits.hoist_force.max);
   EXPECT_EQ(a.limits.clearance, b.limits.clearance);
+  ASSERT_EQ(a.container.has_value(), b.container.has_value());
+  if (a.container.has_value()) {
+    EXPECT_EQ(a.container->width, b.container->width);
+    EXPECT_EQ(a.container->height, b.container->height);
+  }
   EXPECT_EQ(a.discretization.intervals, b.discretization.intervals);
   EXPECT_EQ(a.discretization.degree, b.discretization.degree);
   EXPECT_EQ(a.discretization.aux_degree, b.discretization.aux_degree);
@@ -148,6 +153,20 @@ TEST(ScenarioJson, RoundTripsThroughScenarioToJson) {
   }
 }
 
+TEST(ScenarioJson, ALoadingMoveWithAContainerRoundTrips) {
+  Scenario original = PaperScenario();
+  original.start = {1.0, 0.3};
+  original.end = {0.0, 0.3};
+  original.container = Container{0.1 / 3.0, 0.1 + 0.02};
+  std::string error;
+  ASSERT_TRUE(original.IsValid(&error)) << error;
+  Scenario parsed;
+  ASSERT_TRUE(ParseScenario(ScenarioToJson(original), &parsed, &error)) << error;
+  ExpectScenariosEqual(parsed, original);
+  const Json json = Json::parse(ScenarioToJson(original));
+  EXPECT_EQ(json.at("container").at("width"), 0.1 / 3.0);
+}
+
 TEST(ScenarioJson, WritesTheSchemaFieldsInOrder) {
   const Json json = Json::parse(ScenarioToJson(PaperScenario()));
   EXPECT_EQ(json.at("limits").at("rope_length"), Json::array({0.05, 0.75}));
@@ -163,6 +182,20 @@ TEST(ScenarioJson, WritesTheSchemaFieldsInOrder) {
 }
 
 Json PaperJson() { return Json::parse(ScenarioToJson(PaperScenario())); }
+
+TEST(ScenarioJson, TheContainerIsOptionalAndAPointPayloadWithoutIt) {
+  EXPECT_FALSE(PaperJson().contains("container"));
+  Scenario scenario;
+  std::string error;
+  ASSERT_TRUE(ParseScenario(PaperJson().dump(), &scenario, &error)) << error;
+  EXPECT_FALSE(scenario.container.has_value());
+  Json json = PaperJson();
+  json["container"] = {{"width", 0.1}, {"height", 0.12}};
+  ASSERT_TRUE(ParseScenario(json.dump(), &scenario, &error)) << error;
+  ASSERT_TRUE(scenario.container.has_value());
+  EXPECT_EQ(scenario.container->width, 0.1);
+  EXPECT_EQ(scenario.container->height, 0.12);
+}
 
 TEST(ScenarioJson, DiscretizationAndAlphaAreOptional) {
   Json json = PaperJson();
@@ -309,6 +342,19 @@ const std::vector<BadInput> kBadInputs = {
      "discretization.grid: expected a string, got number"},
     {"GradingString", Edited([](Json& j) { j["discretization"]["grading"] = "0.5"; }),
      "discretization.grading: expected a number, got string"},
+    {"ContainerWithoutHeight", Edited([](Json& j) { j["container"] = {{"width", 0.1}}; }),
+     "container.height: missing"},
+    {"ContainerUnknownField",
+     Edited([](Json& j) { j["container"] = {{"width", 0.1}, {"height", 0.1}, {"depth", 1}}; }),
+     "container.depth: unknown field"},
+    {"ContainerWidthString",
+     Edited([](Json& j) { j["container"] = {{"width", "2.438"}, {"height", 0.1}}; }),
+     "container.width: expected a number, got string"},
+    {"ContainerFootprintOverlapsAHigherStack",
+     Edited([](Json& j) { j["container"] = {{"width", 0.25}, {"height", 0.1}}; }),
+     "end.depth: at end.x = 1 the container's footprint [0.875, 1.125] overlaps stacks[4]"},
+    {"StartEqualsEnd", Edited([](Json& j) { j["end"]["x"] = 0.0; j["stacks"] = Json::array(); }),
+     "end.x: must differ from start.x"},
     {"ClearanceNull", Edited([](Json& j) { j["limits"]["clearance"] = nullptr; }),
      "limits.clearance: expected a number, got null"},
     {"DuplicateField", "{\"name\": \"a\", \"name\": \"b\"}", "name: duplicate field"},

@@ -1,4 +1,5 @@
 // Scenario::IsValid and SolveOptions::IsValid: every rejected input names its field and why.
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -138,19 +139,66 @@ const std::vector<InvalidCase> kInvalidCases = {
     {"ClearanceLeavesNoCorridor", [](Scenario& s) { s.limits.clearance = 0.06; },
      "limits.clearance", "no depth to pass over stacks[4]"},
     {"RailHeightZero", [](Scenario& s) { s.rail_height = 0; }, "rail_height", "must be > 0"},
-    {"ReversedStartEnd",
-     [](Scenario& s) {
-       s.start.x = 1.0;
-       s.end.x = 0.0;
-       s.stacks.clear();
-     },
-     "end.x", "must be > start.x"},
     {"EmptyTransfer",
      [](Scenario& s) {
        s.end.x = s.start.x;
        s.stacks.clear();
      },
-     "end.x", "must be > start.x"},
+     "end.x", "must differ from start.x"},
+    {"LoadingMoveStackOutsideTheTravel",
+     [](Scenario& s) {
+       s.start.x = 1.0;
+       s.end.x = 0.2;
+     },
+     "stacks[0]", "outside the travel between start.x and end.x, [0.2, 1]"},
+    {"LoadingMoveStacksStillSortedByFrom",
+     [](Scenario& s) {
+       s.start.x = 1.0;
+       s.end.x = 0.0;
+       std::reverse(s.stacks.begin(), s.stacks.end());
+     },
+     "stacks[1].from", "sorted"},
+    {"ContainerWidthZero", [](Scenario& s) { s.container = Container{0.0, 0.1}; },
+     "container.width", "must be > 0"},
+    {"ContainerWidthNaN", [](Scenario& s) { s.container = Container{kNaN, 0.1}; },
+     "container.width", "finite"},
+    {"ContainerHeightNegative", [](Scenario& s) { s.container = Container{0.1, -0.1}; },
+     "container.height", "must be > 0"},
+    {"ContainerTallerThanMinDepth", [](Scenario& s) { s.container = Container{0.1, 0.2}; },
+     "container.height", "more than limits.min_depth = 0.15, the top of the container"},
+    // The 0.55 stack extended to 0.96: at end.x = 1 the 0.1 box reaches back to 0.95, over it.
+    {"EndFootprintOverlapsAHigherStack",
+     [](Scenario& s) {
+       s.container = Container{0.1, 0.1};
+       s.stacks[4].to = s.stacks[5].from = 0.96;
+       s.end.depth = 0.45;  // on the 0.30 stack under the payload point
+     },
+     "end.depth", "overlaps stacks[4] (height 0.55), higher than depth 0.45 allows"},
+    {"StartFootprintOverlapsAHigherStack",
+     [](Scenario& s) {
+       s.container = Container{0.25, 0.1};
+       s.start.depth = 0.45;  // on the 0.30 stack [0, 0.1]; the box reaches 0.125, over 0.35
+     },
+     "start.depth", "overlaps stacks[1] (height 0.35)"},
+    // Set down at x = 0 on the ground between two stacks 0.08 apart, one of them beyond the
+    // travel (but within half the width of it, where it matters): a 0.1 box cannot land there.
+    {"ContainerWiderThanItsGap",
+     [](Scenario& s) {
+       s.stacks = {{-0.05, -0.04, 0.375}, {0.04, 1.0, 0.375}};
+       s.start.depth = 0.5;
+       s.end.depth = 0.25;
+       s.container = Container{0.1, 0.1};
+     },
+     "container.width", "does not fit the gap it must land in at start.x = 0: stacks[0] and "
+     "stacks[1], higher than start.depth allows (rail_height - depth = 0.25), leave [-0.04, "
+     "0.04], 0.08 m"},
+    {"StackBeyondHalfTheContainerWidth",
+     [](Scenario& s) {
+       s.stacks.insert(s.stacks.begin(), Stack{-0.1, -0.06, 0.1});
+       s.container = Container{0.1, 0.1};
+     },
+     "stacks[0]", "outside the travel between start.x and end.x widened by half the container's "
+     "width, [-0.05, 1.05]"},
     {"StackFromAfterTo", [](Scenario& s) { s.stacks[1] = {0.3, 0.1, 0.35}; }, "stacks[1].to",
      "must be > from"},
     {"StackEmpty", [](Scenario& s) { s.stacks[1].to = s.stacks[1].from; }, "stacks[1].to",
@@ -162,9 +210,9 @@ const std::vector<InvalidCase> kInvalidCases = {
     {"StacksOverlap", [](Scenario& s) { s.stacks[2].from = 0.25; }, "stacks[2]",
      "overlaps stacks[1]"},
     {"StackBeforeStart", [](Scenario& s) { s.stacks[0].from = -0.1; }, "stacks[0]",
-     "outside [start.x, end.x]"},
+     "outside the travel"},
     {"StackAfterEnd", [](Scenario& s) { s.stacks[5].to = 1.2; }, "stacks[5]",
-     "outside [start.x, end.x]"},
+     "outside the travel"},
     {"StackTooTallToPass",
      [](Scenario& s) { s.stacks[3].height = s.rail_height - s.limits.min_depth / 2; },
      "stacks[3].height", "cannot pass"},
@@ -208,6 +256,36 @@ INSTANTIATE_TEST_SUITE_P(EachBadField, InvalidScenario, testing::ValuesIn(kInval
                          [](const testing::TestParamInfo<InvalidCase>& info) {
                            return std::string(info.param.name);
                          });
+
+TEST(ScenarioValidation, ALoadingMoveIsValid) {
+  Scenario scenario = PaperScenario();
+  scenario.start = {1.0, 0.3};
+  scenario.end = {0.0, 0.3};
+  std::string error;
+  EXPECT_TRUE(scenario.IsValid(&error)) << error;
+  EXPECT_TRUE(scenario.IsLoadingMove());
+  EXPECT_FALSE(PaperScenario().IsLoadingMove());
+}
+
+TEST(ScenarioValidation, AContainerThatFitsItsRestPointsIsValid) {
+  Scenario scenario = PaperScenario();
+  // Over [-0.0625, 0.0625] at the start and [0.9375, 1.0625] at the end only the 0.30 stacks;
+  // the height may reach min_depth exactly.
+  scenario.container = Container{0.125, 0.15};
+  std::string error;
+  EXPECT_TRUE(scenario.IsValid(&error)) << error;
+  // A footprint that overlaps a higher stack in a gap wide enough says how it would fit.
+  scenario.stacks = {{-0.0625, -0.03125, 0.375}, {0.125, 1.0, 0.375}};
+  scenario.start.depth = 0.5;
+  scenario.end.depth = 0.25;
+  ASSERT_FALSE(scenario.IsValid(&error));
+  EXPECT_EQ(error.rfind("start.depth: at start.x = 0 the container's footprint [-0.0625, "
+                        "0.0625] overlaps stacks[0] (height 0.375)", 0), 0u) << error;
+  EXPECT_NE(error.find("rest at depth <= 0.375 there, or put start.x strictly between 0.03125 "
+                       "and 0.0625"), std::string::npos) << error;
+  scenario.start.depth = 0.375;  // on top of the stacks beside it
+  EXPECT_TRUE(scenario.IsValid(&error)) << error;
+}
 
 TEST(ScenarioValidation, TouchingStacksAreValid) {
   Scenario scenario = PaperScenario();

@@ -1,6 +1,7 @@
 // A crane transfer problem: the crane, the site, the limits and how to discretize it.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,15 @@ struct Stack {
   double from = 0.0;
   double to = 0.0;
   double height = 0.0;
+};
+
+// The box under the spreader. The payload point (what x_p, y_p and the rope refer to) is the
+// middle of its bottom face, so the whole bottom, [x_p - width / 2, x_p + width / 2], has to
+// clear the stacks. `height` only checks that the box fits under the rail at limits.min_depth;
+// the rope length still ends at the payload point (README, "Scenario files").
+struct Container {
+  double width = 0.0;   // [m] along x, across the rows (2.438 for ISO boxes)
+  double height = 0.0;  // [m] bottom face to top face (2.591 for ISO boxes)
 };
 
 struct Range {
@@ -81,8 +91,12 @@ struct Scenario {
   double rail_height = 0.75;  // h: height of the trolley rail above the ground
   RestPoint start{0.0, 0.3};
   RestPoint end{1.0, 0.3};
-  std::vector<Stack> stacks;  // sorted, non-overlapping, inside [start.x, end.x]
+  // Sorted by from (increasing x, whichever way the move goes), non-overlapping, inside the
+  // travel between start.x and end.x.
+  std::vector<Stack> stacks;
   Limits limits;
+  // None: the payload is a point, as in the paper.
+  std::optional<Container> container;
   Discretization discretization;
   ObjectiveScales objective;
   double alpha = 0.5;  // cost weight: alpha * time + (1 - alpha) * energy
@@ -96,6 +110,19 @@ struct Scenario {
 
   // h - s(x): the deepest the payload may hang at x without touching a stack.
   double MaxDepthAt(double x) const { return rail_height - StackHeightAt(x); }
+
+  // end.x < start.x: from the quay to the ship. The transcription solves its mirror image.
+  bool IsLoadingMove() const { return end.x < start.x; }
+
+  // The stack profile the payload point sees when the container's bottom must clear the
+  // stacks: max s over [x - w/2, x + w/2], i.e. every stack widened by w/2 on both sides and
+  // the overlaps max-combined. Sorted, non-overlapping (touching where the height steps),
+  // clipped to the travel. Without a container: the stacks as they are.
+  std::vector<Stack> FootprintStacks() const;
+
+  // The same move for a point payload: stacks = FootprintStacks(), no container. Every
+  // clearance (bounds, guess, verification) is taken against this.
+  Scenario PointPayload() const;
 
   // The deepest the moving payload may hang over an obstacle of height s: h - s, less
   // limits.clearance where s > 0 (over a stack).

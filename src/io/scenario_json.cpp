@@ -64,7 +64,7 @@ bool ReadStacks(const Json& root, std::vector<Stack>* stacks, std::string* error
 bool ReadScenario(const Json& root, Scenario* scenario, std::string* error) {
   if (!CheckObject(root, "",
                    {"name", "crane", "regeneration", "rail_height", "start", "end", "stacks",
-                    "limits", "discretization", "objective", "alpha"},
+                    "limits", "container", "discretization", "objective", "alpha"},
                    error)) {
     return false;
   }
@@ -109,6 +109,18 @@ bool ReadScenario(const Json& root, Scenario* scenario, std::string* error) {
       // Optional: files from before it existed keep working, with no margin.
       !ReadNumber(*limits, "limits", "clearance", &bounds.clearance, error, /*required=*/false)) {
     return false;
+  }
+
+  // Optional (a point payload without it); when given, both keys are required.
+  const Json* container = nullptr;
+  if (!ReadObject(root, "container", {"width", "height"}, false, &container, error)) return false;
+  if (container != nullptr) {
+    Container box;
+    if (!ReadNumber(*container, "container", "width", &box.width, error) ||
+        !ReadNumber(*container, "container", "height", &box.height, error)) {
+      return false;
+    }
+    scenario->container = box;
   }
 
   // Optional; each of its keys is optional too and keeps the struct's default.
@@ -198,6 +210,10 @@ std::string ScenarioToJson(const Scenario& scenario, int indent) {
                     {"trolley_force", range(limits.trolley_force)},
                     {"hoist_force", range(limits.hoist_force)},
                     {"clearance", limits.clearance}};
+  if (scenario.container.has_value()) {
+    json["container"] = {{"width", scenario.container->width},
+                         {"height", scenario.container->height}};
+  }
   json["discretization"] = {{"intervals", scenario.discretization.intervals},
                             {"degree", scenario.discretization.degree},
                             {"aux_degree", scenario.discretization.aux_degree},
