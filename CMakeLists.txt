@@ -33,6 +33,7 @@ add_library(stsopt
   src/transcription/collocation_problem.cpp
   src/transcription/initial_guess.cpp
   src/transcription/characteristic_scales.cpp
+  src/transcription/solver_frame.cpp
   src/nlp/scaled_problem.cpp
   src/solver/ipopt_solver.cpp
   src/io/scenario_json.cpp

@@ -5,18 +5,21 @@
 #include "nlp/scaled_problem.h"
 #include "solver/ipopt_solver.h"
 #include "transcription/collocation_problem.h"
+#include "transcription/solver_frame.h"
 
 namespace stsopt {
 namespace {
 
-void FillFromIterate(const transcription::CollocationProblem& problem, NlpIterate iterate,
+// The iterate stays in the solver's frame; the trajectory is turned into the scenario's.
+void FillFromIterate(const transcription::SolverFrame& frame,
+                     const transcription::CollocationProblem& problem, NlpIterate iterate,
                      Solution* solution) {
   if (iterate.x.size() != static_cast<size_t>(problem.num_variables())) return;
   const double* x = iterate.x.data();
   solution->final_time = problem.FinalTime(x);
   solution->energy_trolley = problem.FinalEnergy(x, model::kTrolleyDrive);
   solution->energy_hoist = problem.FinalEnergy(x, model::kHoistDrive);
-  solution->trajectory = problem.Trajectory(x);
+  solution->trajectory = frame.Trajectory(problem, x);
   solution->iterate = std::move(iterate);
 }
 
@@ -29,8 +32,9 @@ Solution SolutionFromIterate(const Scenario& scenario, const SolveSummary& summa
   solution.summary = summary;
   std::string error;
   if (!scenario.IsValid(&error)) return solution;
-  const transcription::CollocationProblem problem(scenario);
-  FillFromIterate(problem, std::move(iterate), &solution);
+  const transcription::SolverFrame frame(scenario);
+  const transcription::CollocationProblem problem(frame.scenario());
+  FillFromIterate(frame, problem, std::move(iterate), &solution);
   return solution;
 }
 
@@ -48,11 +52,15 @@ Solution Solve(const Scenario& scenario, const SolveOptions& options,
     return solution;
   }
 
-  const transcription::CollocationProblem problem(scenario);
+  // A point payload moving in +x (solver_frame.h); warm starts are in that frame too.
+  const transcription::SolverFrame frame(scenario);
+  const transcription::CollocationProblem problem(frame.scenario());
   if (!problem.grid_conflict().empty()) {
     summary.status = SolveStatus::kInvalidInput;
     summary.solver_status = "Invalid_Input";
     summary.message = problem.grid_conflict();
+    if (frame.mirrored())
+      summary.message += " (positions of the loading move's mirror image, x -> -x)";
     return solution;
   }
   summary.num_variables = problem.num_variables();
@@ -84,7 +92,7 @@ Solution Solve(const Scenario& scenario, const SolveOptions& options,
                           : result.objective * problem.scaling().objective;
   summary.evaluation_time = result.evaluation_time;
   summary.solver_time = result.total_time - result.evaluation_time;
-  FillFromIterate(problem, std::move(result.solution), &solution);
+  FillFromIterate(frame, problem, std::move(result.solution), &solution);
   summary.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return solution;
 }

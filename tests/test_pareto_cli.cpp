@@ -164,6 +164,50 @@ TEST_F(ParetoCli, TwoJobsWriteTheSameFrontAsOne) {
             ReadFile(work_ / "two" / "alpha-0.50" / "trajectory.csv"));
 }
 
+TEST_F(ParetoCli, ALoadingMoveSweepsLikeItsMirrorImageInItsOwnCoordinates) {
+  // The paper reflected about x = 0.5 (ship at 1, quay at 0), through the worker processes.
+  Json loading = Json::parse(ReadFile(fs::path(STSOPT_SOURCE_DIR) / "scenarios" / "paper.json"));
+  loading["name"] = "loading";
+  loading["start"]["x"] = 1.0;
+  loading["end"]["x"] = 0.0;
+  Json stacks = Json::array();
+  for (auto it = loading["stacks"].rbegin(); it != loading["stacks"].rend(); ++it)
+    stacks.push_back({{"from", 1.0 - (*it)["to"].get<double>()},
+                      {"to", 1.0 - (*it)["from"].get<double>()}, {"height", (*it)["height"]}});
+  loading["stacks"] = stacks;
+  WriteFile(root_ / "loading.json", loading.dump(2));
+  auto sweep = [&](const std::string& scenario, const std::string& out) {
+    return Run({"pareto", scenario, "--alphas", "0.3,0.6,0.9", "--highlight", "0.3,0.9",
+                "--intervals", "30", "--jobs", "2", "--chain-length", "2", "--no-verify",
+                "--format", "svg", "--out", out});
+  };
+  const Result mirrored = sweep((root_ / "loading.json").string(), Out());
+  ASSERT_EQ(mirrored.exit_code, 0) << mirrored.err;
+  const Result original = sweep("paper", (work_ / "paper").string());
+  ASSERT_EQ(original.exit_code, 0) << original.err;
+  const auto a = ReadCsv(work_ / "paper" / "pareto.csv"), b = ReadCsv(fs::path(Out()) / "pareto.csv");
+  ASSERT_EQ(b.size(), 3u);
+  ASSERT_EQ(a.size(), 3u);
+  for (size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(b[i].at("status"), "converged");
+    for (const char* field : {"final_time", "energy_total", "objective"})
+      EXPECT_NEAR(std::stod(b[i].at(field)), std::stod(a[i].at(field)), 1e-6) << field << " " << i;
+  }
+  // The highlighted trajectories run from x_p = 1 down to 0 with a negative speed.
+  const std::vector<std::string> lines = SplitLines(ReadFile(fs::path(Out()) / "alpha-0.30" /
+                                                             "trajectory.csv"));
+  ASSERT_GT(lines.size(), 3u);
+  EXPECT_EQ(SplitFields(lines[1])[0], "1");
+  EXPECT_EQ(SplitFields(lines.back())[0], "0");
+  for (size_t i = 1; i < lines.size(); ++i) EXPECT_LE(std::stod(SplitFields(lines[i])[2]), 0.0);
+  // The figure keeps x growing to the right.
+  EXPECT_NE(ReadFile(fs::path(Out()) / "gnuplot" / "trajectories.gp").find("set xrange [0:1]"),
+            std::string::npos);
+  const Result verify = Run({"verify", (fs::path(Out()) / "alpha-0.30").string()});
+  EXPECT_TRUE(verify.exit_code == 0 || verify.exit_code == 4) << verify.err;
+  EXPECT_NE(verify.out.find("time-domain replay"), std::string::npos) << verify.out;
+}
+
 TEST_F(ParetoCli, PlainProgressLinesWhenNotATerminal) {
   const Result result = Run({"pareto", "paper", "--alphas", "0.4,0.5", "--highlight", "0.5",
                              "--intervals", "20", "--jobs", "1", "--no-figures", "--no-verify",

@@ -11,6 +11,7 @@
 #include "stsopt/scenario.h"
 #include "stsopt/solve.h"
 #include "transcription/collocation_problem.h"
+#include "transcription/solver_frame.h"
 
 namespace stsopt {
 namespace {
@@ -31,6 +32,7 @@ Scenario Restated(Scenario s, double L, double M, double T) {
   limits.rope_length.min /= L, limits.rope_length.max /= L;
   limits.trolley_force.min /= force, limits.trolley_force.max /= force;
   limits.hoist_force.min /= force, limits.hoist_force.max /= force;
+  if (s.container.has_value()) s.container->width /= L, s.container->height /= L;
   s.objective.time_scale /= T;
   s.objective.energy_scale /= energy;
   return s;
@@ -153,6 +155,20 @@ TEST(ScaledProblem, IteratesMapBackAndForthExactly) {
 
 TEST(Scaling, TheSolverSeesThePaperInMillimetresAndGramsAsInMetresAndKilograms) {
   ExpectSameScaledProblem(Small(PaperScenario()), Small(Restated(PaperScenario(), 1e-3, 1e-3, 1)));
+}
+
+TEST(Scaling, ALoadingMoveWithAContainerInMillimetresIsTheSameProblem) {
+  // Through the solver's frame: the footprint and the mirror image, both made from lengths.
+  Scenario s = PaperScenario();
+  s.container = Container{0.1, 0.1};
+  s.start.x = 1.0, s.end.x = 0.0;
+  for (Stack& stack : s.stacks) stack = {1.0 - stack.to, 1.0 - stack.from, stack.height};
+  std::reverse(s.stacks.begin(), s.stacks.end());
+  const transcription::SolverFrame metres(Small(s)), millimetres(Small(Restated(s, 1e-3, 1, 1)));
+  // The 0.30 stack at the start, [0.9, 1], seen by the box's bottom from 0.95 on, mirrored.
+  ASSERT_TRUE(metres.mirrored());
+  ASSERT_NEAR(metres.scenario().stacks.front().to, -0.95, 1e-12);
+  ExpectSameScaledProblem(metres.scenario(), millimetres.scenario());
 }
 
 TEST(Scaling, TheSolverSeesThePaperInMinutesAsInSeconds) {

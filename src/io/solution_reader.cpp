@@ -10,6 +10,7 @@
 #include "io/solution_json.h"
 #include "stsopt/io.h"
 #include "transcription/collocation_problem.h"
+#include "transcription/solver_frame.h"
 #include "util/format.h"
 #include "util/sha256.h"
 
@@ -183,7 +184,9 @@ bool CheckMultipliersAllOrNone(const NlpIterate& iterate, std::string* error) {
 bool CheckAgainstTranscription(const std::vector<std::vector<double>>& rows, Solution* read,
                                std::string* error) {
   const Solution& solution = *read;
-  const transcription::CollocationProblem problem(solution.scenario);
+  // nlp_solution is in the solver's frame, the trajectory in the scenario's (solver_frame.h).
+  const transcription::SolverFrame frame(solution.scenario);
+  const transcription::CollocationProblem problem(frame.scenario());
   const size_t n = problem.num_variables(), m = problem.num_constraints();
   const NlpIterate& iterate = solution.iterate;
   const SolveSummary& summary = solution.summary;
@@ -218,7 +221,7 @@ bool CheckAgainstTranscription(const std::vector<std::vector<double>>& rows, Sol
   if (!Agrees(solution.energy_hoist, hoist))
     return differs("energy.hoist", solution.energy_hoist, hoist);
 
-  std::vector<TrajectoryPoint> trajectory = problem.Trajectory(x);
+  std::vector<TrajectoryPoint> trajectory = frame.Trajectory(problem, x);
   if (rows.size() != trajectory.size()) {
     return Fail(error, Format("trajectory.rows: %zu rows, but nlp_solution.x gives %zu",
                               rows.size(), trajectory.size()));

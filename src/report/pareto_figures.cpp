@@ -1,5 +1,6 @@
 // gnuplot scripts for the sweep's figures. Every script carries its data inline (datablocks),
 // so that it redraws from DIR with `gnuplot -e "fmt='svg'" gnuplot/<name>.gp`.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <functional>
@@ -129,11 +130,12 @@ std::string TrajectoryScript(const ParetoFront& front, const std::vector<const S
                              const std::vector<size_t>& colours) {
   const Scenario& sc = front.scenario;
   const double h = sc.rail_height;
+  // x grows to the right whichever way the move goes (a loading move runs right to left).
+  const double x_from = std::min(sc.start.x, sc.end.x), x_to = std::max(sc.start.x, sc.end.x);
   std::string text = StackObjects(sc);
   text += Format("set arrow 100 from %.10g,0 to %.10g,0 nohead lw 3 lc rgb \"#6b4f2a\" front\n",
-                 sc.start.x, sc.end.x);
-  text += Format("set xrange [%.10g:%.10g]\nset yrange [-0.02:%.10g]\n", sc.start.x, sc.end.x,
-                 h);
+                 x_from, x_to);
+  text += Format("set xrange [%.10g:%.10g]\nset yrange [-0.02:%.10g]\n", x_from, x_to, h);
   text += "set xlabel \"payload position x_p [m]\"\n"
           "set ylabel \"payload height above ground h - y_p [m]\"\n"
           "set key outside right top vertical\n";

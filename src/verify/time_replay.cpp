@@ -8,6 +8,7 @@
 #include "model/crane_model.h"
 #include "stsopt/verify.h"
 #include "transcription/collocation_problem.h"
+#include "transcription/solver_frame.h"
 #include "util/format.h"
 #include "verify/replay_sampling.h"
 
@@ -265,7 +266,10 @@ Verification Verify(const Solution& solution, const VerifyOptions& options) {
     v.reason = "verify options: need polynomial_samples >= 1 and quadrature_steps >= 1";
     return v;
   }
-  const transcription::CollocationProblem problem(scenario);
+  // The NLP point is the solver's (a point payload moving in +x, solver_frame.h); the replay
+  // runs the scenario's own move with its F_T, and clears the stacks with the footprint.
+  const transcription::SolverFrame frame(scenario);
+  const transcription::CollocationProblem problem(frame.scenario());
   if (static_cast<int>(solution.iterate.x.size()) != problem.num_variables()) {
     v.reason = Format("the solution holds %zu NLP variables, its scenario's transcription has %d",
                       solution.iterate.x.size(), problem.num_variables());
@@ -279,9 +283,9 @@ Verification Verify(const Solution& solution, const VerifyOptions& options) {
 
   // --- Along the collocation polynomials -------------------------------------------------
   const Clearance polynomial =
-      PolynomialClearance(scenario, problem, x, options.polynomial_samples);
+      PolynomialClearance(frame.scenario(), problem, x, options.polynomial_samples);
   v.polynomial_clearance = polynomial.value;
-  v.polynomial_clearance_x = polynomial.x;
+  v.polynomial_clearance_x = frame.ToScenario(polynomial.x);
 
   // In the unit coordinate dt/dtau = h dt/dx is a polynomial, finite at the rest points where
   // dt/dx_p = 1/dx_p is not, so the quadrature never divides by the speed.
@@ -321,7 +325,7 @@ Verification Verify(const Solution& solution, const VerifyOptions& options) {
   std::vector<double> switch_times(intervals + 1);
   std::vector<std::array<double, 2>> inputs(intervals);
   for (int k = 0; k <= intervals; ++k) switch_times[k] = x[layout.state(layout.node(k, 0), kTime)];
-  for (int k = 0; k < intervals; ++k) problem.InputsOf(x, k, inputs[k].data());
+  for (int k = 0; k < intervals; ++k) frame.InputsOf(problem, x, k, inputs[k].data());
   const Replay replay = ReplayInputs(scenario, switch_times, inputs, options.replay);
   v.replay_steps = replay.steps;
   if (!replay.completed) {
@@ -341,7 +345,7 @@ Verification Verify(const Solution& solution, const VerifyOptions& options) {
   v.end_sway_error = end[kSway];
   v.end_sway_rate_error = end[kSwayRate];
 
-  const Clearance replayed = ReplayClearance(scenario, replay.samples);
+  const Clearance replayed = ReplayClearance(scenario.PointPayload(), replay.samples);
   v.replay_clearance = replayed.value;
   v.replay_clearance_x = replayed.x;
   v.replay_clearance_t = replayed.t;
