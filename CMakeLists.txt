@@ -35,6 +35,7 @@ configure_file(src/io/builtin_scenarios.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/built
 add_library(stsopt
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenarios.cpp
   src/scenario.cpp
+  src/footprint.cpp
   src/solve.cpp
   src/solve_summary.cpp
   src/solve_options.cpp
@@ -49,6 +50,7 @@ add_library(stsopt
   src/transcription/collocation_problem.cpp
   src/transcription/initial_guess.cpp
   src/transcription/characteristic_scales.cpp
+  src/transcription/solver_frame.cpp
   src/nlp/scaled_problem.cpp
   src/solver/ipopt_solver.cpp
   src/io/scenario_json.cpp

@@ -78,7 +78,7 @@ bool ReadStacks(const Json& root, std::vector<Stack>* stacks, std::string* error
 bool ReadScenario(const Json& root, Scenario* scenario, std::string* error) {
   if (!CheckObject(root, "",
                    {"name", "crane", "regeneration", "rail_height", "start", "end", "stacks",
-                    "limits", "discretization", "objective", "alpha"},
+                    "limits", "container", "discretization", "objective", "alpha"},
                    error)) {
     return false;
   }
@@ -130,6 +130,18 @@ bool ReadScenario(const Json& root, Scenario* scenario, std::string* error) {
       !ReadOptionalNumber(*limits, "limits", "hoist_power", &bounds.hoist_power, error) ||
       !ReadOptionalNumber(*limits, "limits", "grid_power", &bounds.grid_power, error)) {
     return false;
+  }
+
+  // Optional (a point payload without it); when given, both keys are required.
+  const Json* container = nullptr;
+  if (!ReadObject(root, "container", {"width", "height"}, false, &container, error)) return false;
+  if (container != nullptr) {
+    Container box;
+    if (!ReadNumber(*container, "container", "width", &box.width, error) ||
+        !ReadNumber(*container, "container", "height", &box.height, error)) {
+      return false;
+    }
+    scenario->container = box;
   }
 
   // Optional; each of its keys is optional too and keeps the struct's default.
@@ -238,6 +250,10 @@ std::string ScenarioToJson(const Scenario& scenario, int indent) {
       {"grid_power", limits.grid_power}};
   for (const auto& [key, limit] : drive_limits) {
     if (limit.has_value()) json["limits"][key] = *limit;  // absent: no limit
+  }
+  if (scenario.container.has_value()) {
+    json["container"] = {{"width", scenario.container->width},
+                         {"height", scenario.container->height}};
   }
   json["discretization"] = {{"intervals", scenario.discretization.intervals},
                             {"degree", scenario.discretization.degree},
