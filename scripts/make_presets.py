@@ -52,8 +52,8 @@ def move(name, trolley, payload, rail, start, end, stacks):
         "crane": {"trolley_mass": trolley, "payload_mass": payload, "gravity": 9.81},
         "regeneration": {"trolley": 0.8, "hoist": 0.8},
         "rail_height": rail,
-        "start": {"x": start[0], "depth": round(start[1], 4)},
-        "end": {"x": end[0], "depth": round(end[1], 4)},
+        "start": {"x": start[0], "depth": start[1]},
+        "end": {"x": end[0], "depth": end[1]},
         "stacks": clipped(stacks, start[0], end[0]),
         "limits": {"min_depth": HEADROOM + TIER, "rope_length": [1.0, rail], "sway_angle": 0.1,
                    "trolley_force": [-round((trolley + payload) * TROLLEY_ACCELERATION, -3),
@@ -74,7 +74,7 @@ def post_panamax_discharge():
     rail = 38.0 + HEADROOM           # 38 m lift under spreader
     lanes = [(-10.0, False), (-14.0, True), (-6.0, True)]
     start_x = row_x(first_row, pick_row)
-    box_bottom = hatch + rows[pick_row] * TIER   # it sits on the 7 tiers left behind
+    box_bottom = round(hatch + rows[pick_row] * TIER, 4)  # on the 7 tiers left behind, as stored
     return move("post-panamax-discharge", 35000.0, 65000.0, rail,
                 (start_x, rail - box_bottom), (-10.0, rail - CHASSIS_DECK),
                 stacks_for(rows, hatch, first_row, 5.0, lanes))
@@ -89,7 +89,7 @@ def megamax_load():
     lanes = [(-10.0, False), (-14.0, True), (-6.0, True)]
     end_x = row_x(first_row, place_row)
     return move("megamax-load", 40000.0, 37000.0, rail,
-                (-10.0, rail - CHASSIS_DECK), (end_x, rail - (hatch + rows[place_row] * TIER)),
+                (-10.0, rail - CHASSIS_DECK), (end_x, rail - round(hatch + rows[place_row] * TIER, 4)),
                 stacks_for(rows, hatch, first_row, 7.0, lanes))
 
 
