@@ -81,6 +81,23 @@ Solution Solve(const Scenario& scenario, const SolveOptions& options,
   if (warm_start != nullptr) scaled_warm_start = scaled.ToScaled(*warm_start);
   solver::IpoptResult result =
       solver::SolveWithIpopt(scaled, settings, warm_start != nullptr ? &scaled_warm_start : nullptr);
+  if (warm_start == nullptr && result.status == SolveStatus::kFailed &&
+      settings.options.count("bound_mult_init_method") == 0) {
+    // A cold start that IPOPT gave up on (diverging, restoration failed) gets one more try
+    // with bound multipliers started at 1 instead of mu / slack: neither start converges on
+    // every case we measured (a 2 cm clearance on the paper needs mu-based, a graded grid
+    // around one tall stack the constant), and the first fails fast. Both attempts count.
+    solver::IpoptSettings retry = settings;
+    retry.options["bound_mult_init_method"] = "constant";
+    const int first_iterations = result.iterations;
+    const double first_time = result.total_time, first_evaluation = result.evaluation_time;
+    result = solver::SolveWithIpopt(scaled, retry, nullptr);
+    result.iterations += first_iterations;
+    result.total_time += first_time;
+    result.evaluation_time += first_evaluation;
+    if (!result.message.empty()) result.message += "; ";
+    result.message += "retried cold with bound_mult_init_method=constant after the first start failed";
+  }
   result.solution = scaled.FromScaled(result.solution);
 
   summary.status = result.status;
