@@ -21,6 +21,9 @@ struct ReplaySample {
   double state[kReplayStates] = {};
   int interval = 0;              // the input interval this sample belongs to
   bool on_uniform_grid = false;  // one of the interval's uniform time samples (hit exactly)
+  double force[2] = {};          // F_T, F_H acting at this sample [N]
+  // Drive replay only: the speed loop asked for more than the force limit, which then acted.
+  bool clipped[2] = {};
 };
 
 struct ReplayOptions {

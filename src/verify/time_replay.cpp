@@ -3,18 +3,15 @@
 #include <cstdio>
 #include <limits>
 
-#include <boost/numeric/odeint.hpp>
-
 #include "model/crane_model.h"
 #include "stsopt/verify.h"
 #include "transcription/collocation_problem.h"
 #include "util/format.h"
-#include "verify/replay_sampling.h"
+#include "verify/interval_integration.h"
 
 namespace stsopt {
 namespace {
 
-namespace odeint = boost::numeric::odeint;
 using ReplayState = std::array<double, model::kNumTimeStates>;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 static_assert(kReplayStates == model::kNumTimeStates, "replay state is the time model's state");
@@ -22,17 +19,16 @@ static_assert(std::tuple_size<decltype(Verification::collocation_defect)>::value
                   model::kNumSpatialStates,
               "one defect per spatial state");
 
-// Generous: the paper replay takes a few thousand steps; this only stops a runaway.
-constexpr int kMaxSteps = 5000000;
-
 using util::Format;
 
-// The time model with the inputs of the interval being integrated; the replay swaps them.
+// The time model with the inputs of the interval being integrated.
 struct CraneSystem {
   const CraneParameters* crane;
-  const double* inputs;
+  const std::vector<std::array<double, 2>>* inputs;
+  int interval;
+  void SetInterval(int k) { interval = k; }
   void operator()(const ReplayState& x, ReplayState& dxdt, double /*t*/) const {
-    model::TimeDynamics(*crane, x.data(), inputs, dxdt.data());
+    model::TimeDynamics(*crane, x.data(), (*inputs)[interval].data(), dxdt.data());
   }
 };
 
@@ -169,85 +165,21 @@ Replay ReplayInputsFrom(const CraneParameters& crane,
                         const std::vector<double>& switch_times,
                         const std::vector<std::array<double, 2>>& inputs,
                         const ReplayOptions& options) {
-  using namespace model;
   Replay replay;
-  if (inputs.empty() || switch_times.size() != inputs.size() + 1) {
-    replay.failure = Format("need one switch time more than inputs (got %zu switch times, %zu "
-                            "inputs)", switch_times.size(), inputs.size());
-    return replay;
-  }
-  for (size_t k = 0; k < switch_times.size(); ++k) {
-    if (!std::isfinite(switch_times[k]) || (k > 0 && switch_times[k] < switch_times[k - 1])) {
-      replay.failure = Format("switch time %zu (%g) is not finite or decreases", k,
-                              switch_times[k]);
-      return replay;
-    }
-  }
-  if (options.samples_per_interval < 1 || !(options.absolute_tolerance > 0.0) ||
-      !(options.relative_tolerance > 0.0)) {
-    replay.failure = "replay options: need samples_per_interval >= 1 and tolerances > 0";
-    return replay;
-  }
-
+  if (!CheckReplaySetup(switch_times, inputs.size(), options, &replay)) return replay;
   ReplayState state = start;
-  double u[kNumInputs] = {0.0, 0.0};
-  const CraneSystem system{&crane, u};
-  auto stepper = odeint::make_controlled<odeint::runge_kutta_dopri5<ReplayState>>(
-      options.absolute_tolerance, options.relative_tolerance);
-
-  const int per_interval = options.samples_per_interval;
-  const double total = switch_times.back() - switch_times.front();
-  double free_step = total > 0.0 ? 1e-3 * total : 1e-3;  // the controller corrects it at once
-  double t = switch_times.front();
-  auto record = [&](int interval, bool on_grid) {
+  CraneSystem system{&crane, &inputs, 0};
+  auto record = [&](double t, int interval, bool on_grid) {
     ReplaySample sample;
     sample.t = t;
     std::copy(state.begin(), state.end(), sample.state);
     sample.interval = interval;
     sample.on_uniform_grid = on_grid;
+    sample.force[0] = inputs[interval][0];
+    sample.force[1] = inputs[interval][1];
     replay.samples.push_back(sample);
   };
-
-  for (size_t k = 0; k < inputs.size(); ++k) {
-    const int interval = static_cast<int>(k);
-    const double begin = switch_times[k], end = switch_times[k + 1];
-    u[kTrolleyForce] = inputs[k][kTrolleyForce];
-    u[kHoistForce] = inputs[k][kHoistForce];
-    // dopri5 reuses its last derivative as the next step's first stage (FSAL); that derivative
-    // belongs to the old inputs, so it must be recomputed.
-    stepper.reset();
-    t = begin;
-    record(interval, true);
-    if (end == begin) {
-      record(interval, true);
-      continue;
-    }
-    auto try_step = [&](double& at, double& step) {
-      return stepper.try_step(system, state, at, step) == odeint::success;
-    };
-    std::string failure;
-    auto visit = [&](bool on_grid) {
-      if (++replay.steps > kMaxSteps) {
-        failure = Format("more than %d steps by t = %.6g s", kMaxSteps, t);
-      } else if (!std::all_of(state.begin(), state.end(),
-                              [](double v) { return std::isfinite(v); })) {
-        failure = Format("the state became non-finite at t = %.6g s", t);
-      } else {
-        record(interval, on_grid);
-        return true;
-      }
-      return false;
-    };
-    const SampleWalk walk =
-        WalkSampleTimes(begin, end, per_interval, &t, &free_step, try_step, visit);
-    if (walk == SampleWalk::kStepUnderflow)
-      failure = Format("step size underflow at t = %.6g s", t);
-    if (walk != SampleWalk::kDone) {
-      replay.failure = failure;
-      return replay;
-    }
-  }
-  replay.completed = true;
+  IntegrateIntervals(system, &state, switch_times, options, &replay, record);
   return replay;
 }
 
