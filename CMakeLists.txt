@@ -43,6 +43,8 @@ add_library(stsopt
   src/io/verification_json.cpp
   src/util/format.cpp
   src/util/sha256.cpp
+  src/verify/drive_replay.cpp
+  src/verify/planned_trajectory.cpp
   src/verify/time_replay.cpp
   src/pareto/continuation_chains.cpp
   src/pareto/chain_runner.cpp

@@ -86,6 +86,7 @@ bool Scenario::IsValid(std::string* error) const {
       {"alpha", alpha},
       {"objective.time_scale", objective.time_scale},
       {"objective.energy_scale", objective.energy_scale},
+      {"drives.speed_loop_bandwidth", drives.speed_loop_bandwidth},
   };
   for (size_t i = 0; i < stacks.size(); ++i) {
     numbers.emplace_back(StackPath(i) + ".from", stacks[i].from);
@@ -120,6 +121,10 @@ bool Scenario::IsValid(std::string* error) const {
   }
   if (!(objective.energy_scale > 0)) {
     return Fail(error, "objective.energy_scale: must be > 0 [J]" + Got(objective.energy_scale));
+  }
+  if (drives.speed_loop_bandwidth < 0) {
+    return Fail(error, "drives.speed_loop_bandwidth: must be >= 0 [rad/s] (0: no speed loops)" +
+                           Got(drives.speed_loop_bandwidth));
   }
 
   if (discretization.intervals < 2) {

@@ -74,6 +74,14 @@ struct ObjectiveScales {
   double energy_scale = 1.0;  // [J]
 };
 
+// The drives as the verification models them: speed controlled, each with a PI speed loop
+// around the planned force (README, "Verification"). Only the drive replay uses this.
+struct Drives {
+  // Crossover frequency [rad/s] of each drive's speed loop: Kp = m_eff * bandwidth,
+  // Ki = m_eff * bandwidth^2 / 4. 0 turns the loops off (the drive replay is then open loop).
+  double speed_loop_bandwidth = 5.0;
+};
+
 struct Scenario {
   std::string name = "paper";
   CraneParameters crane;
@@ -85,6 +93,7 @@ struct Scenario {
   Limits limits;
   Discretization discretization;
   ObjectiveScales objective;
+  Drives drives;
   double alpha = 0.5;  // cost weight: alpha * time + (1 - alpha) * energy
 
   // Checks every field; on failure names the field and the reason in *error.

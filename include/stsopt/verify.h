@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -57,13 +58,97 @@ Replay ReplayInputs(const Scenario& scenario, const std::vector<double>& switch_
                     const std::vector<std::array<double, 2>>& inputs,
                     const ReplayOptions& options = {});
 
+// --- The drive-level replay ---------------------------------------------------------------
+// Real crane drives are speed controlled. Each drive applies the planned force as feedforward
+// plus a PI controller on its speed error, clipped at its force limit; sway is not fed back.
+
+// The planned speeds the speed loops follow, at time t of input interval `interval`.
+struct SpeedReference {
+  double trolley_speed = 0.0;  // dx_T/dt = dx_p - sin(theta) dl - l cos(theta) dtheta [m/s]
+  double rope_speed = 0.0;     // dl/dt [m/s]
+};
+using SpeedReferenceAt = std::function<SpeedReference(int interval, double t)>;
+
+// The two speed loops, trolley then hoist. Each drive's speed error e is taken in the direction
+// its force pulls: trolley e = dx_T,ref - dx_T, hoist e = dl - dl_ref (hoisting is -dl). It
+// applies F = clip(F_plan + Kp e + Ki q) with dq/dt = e + (F - F_unclipped) / Kp: the integrator
+// is wound back while the force is clipped (back-calculation anti-windup, tracking time
+// Kp / Ki), so it does not keep growing against a limit.
+struct SpeedLoops {
+  double bandwidth = 0.0;                  // [rad/s]
+  std::array<double, 2> effective_mass{};  // the mass each loop is tuned on [kg]
+  std::array<double, 2> proportional{};    // Kp [N s/m]
+  std::array<double, 2> integral{};        // Ki [N/m]
+  std::array<Range, 2> force_limits{};     // [N]
+};
+
+// Kp = m_eff w, Ki = m_eff w^2 / 4 with w = drives.speed_loop_bandwidth: on a mass m_eff the
+// loop crosses over at about w, with a double closed-loop pole at -w/2 (critically damped) and
+// the integral corner a factor 4 below w. m_eff is trolley + payload for the trolley drive (what
+// it moves below the sway frequency; above it only the trolley, and the loop is faster) and the
+// payload for the hoist. The force limits are limits.trolley_force and limits.hoist_force.
+SpeedLoops SpeedLoopsFor(const Scenario& scenario);
+
+// Integrates the time model with the two speed loops from `start` (their integrators at 0),
+// planned_forces[k] held as feedforward on [switch_times[k], switch_times[k + 1]]. Each sample's
+// force is the force applied, and clipped says whether the loop asked for more than the limit.
+Replay ReplayDrivesFrom(const CraneParameters& crane,
+                        const std::array<double, kReplayStates>& start,
+                        const std::vector<double>& switch_times,
+                        const std::vector<std::array<double, 2>>& planned_forces,
+                        const SpeedReferenceAt& reference, const SpeedLoops& loops,
+                        const ReplayOptions& options = {});
+
 struct VerifyOptions {
   ReplayOptions replay;
   int polynomial_samples = 200;  // per interval, for the clearance of the collocation states
   int quadrature_steps = 200;    // per interval, for the energy along the collocation states
 };
 
+// How far a replay strays from the plan, the plan read as a function of time (the collocation
+// polynomials at the x_p where the planned t(x_p) is t). The speeds: largest over the replay's
+// samples (the speed loops' errors). The positions: largest over the switch times, against the
+// plan's node values (between them the plan's polynomials are only interpolants).
+struct PlanDeviation {
+  double trolley_speed = 0.0;     // |dx_T/dt - planned| [m/s]
+  double rope_speed = 0.0;        // |dl/dt - planned| [m/s]
+  double trolley_position = 0.0;  // |x_T - planned| [m], x_T = x_p - l sin(theta)
+  double rope = 0.0;              // |l - planned| [m]
+  double payload_position = 0.0;  // |x_p - planned| [m]
+  double payload_depth = 0.0;     // |y_p - planned| [m]
+};
+
+// A replay measured against the target, the stacks and the bounds. SI.
+struct ReplayMeasures {
+  bool replayed = false;  // ran to the solution's final time
+  int steps = 0;
+  double final_time = 0.0;
+  // End minus target (as the fields of Verification below).
+  double end_position_error = 0.0, end_speed_error = 0.0, end_depth_error = 0.0,
+         end_depth_rate_error = 0.0, end_rope_error = 0.0, end_rope_rate_error = 0.0,
+         end_sway_error = 0.0, end_sway_rate_error = 0.0;
+  double clearance = 0.0, clearance_x = 0.0, clearance_t = 0.0;  // min of h - s(x_p) - y_p
+  double rope_violation = 0.0, sway_violation = 0.0, min_depth_violation = 0.0;
+  double energy = 0.0;
+  std::array<double, 2> energy_by_drive{};
+  PlanDeviation deviation;
+  bool hits_stack = false;  // clearance < 0
+};
+
+// The drive-level replay: what decides `verified`.
+struct DriveReplayCheck {
+  SpeedLoops loops;
+  ReplayMeasures measures;
+  std::array<double, 2> force_beyond_plan{};  // max |F - F_plan| over the samples [N]
+  std::array<bool, 2> clipped{};              // a loop asked for more than its force limit
+  // Every bound (rope, sway, minimum depth) holds along the replay, to kLimitTolerance of its
+  // size; the forces keep theirs by construction (clipped).
+  bool keeps_limits = false;
+  std::string failure;  // why the replay did not run, when it did not
+};
+
 // What the crane really does with a solution's inputs. Lengths in m, angles in rad, SI.
+// The flat replay fields are the open-loop replay's; `drive` is the drive-level replay.
 struct Verification {
   bool replayed = false;  // the replay ran to the solution's final time
   int replay_steps = 0;
@@ -106,10 +191,17 @@ struct Verification {
   std::array<double, 10> collocation_defect{};
   double max_collocation_defect = 0.0;
 
-  bool hits_stack = false;  // replay_clearance < 0
-  std::string reason;       // why the solution is not verified; empty when it is
+  bool hits_stack = false;  // replay_clearance < 0 (open loop)
+  PlanDeviation open_loop_deviation;
 
-  bool verified() const { return replayed && !hits_stack; }
+  DriveReplayCheck drive;
+
+  std::string reason;  // why the solution is not verified; empty when it is
+
+  // The drive-level replay ran, cleared every stack and kept the limits.
+  bool verified() const {
+    return drive.measures.replayed && !drive.measures.hits_stack && drive.keeps_limits;
+  }
 };
 
 // Needs solution.scenario and solution.iterate.x (of the size the scenario's transcription

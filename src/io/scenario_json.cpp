@@ -64,7 +64,7 @@ bool ReadStacks(const Json& root, std::vector<Stack>* stacks, std::string* error
 bool ReadScenario(const Json& root, Scenario* scenario, std::string* error) {
   if (!CheckObject(root, "",
                    {"name", "crane", "regeneration", "rail_height", "start", "end", "stacks",
-                    "limits", "discretization", "objective", "alpha"},
+                    "limits", "discretization", "objective", "drives", "alpha"},
                    error)) {
     return false;
   }
@@ -144,6 +144,15 @@ bool ReadScenario(const Json& root, Scenario* scenario, std::string* error) {
     return false;
   }
 
+  // Optional (the default bandwidth), and so is its key.
+  const Json* drives = nullptr;
+  if (!ReadObject(root, "drives", {"speed_loop_bandwidth"}, false, &drives, error)) return false;
+  if (drives != nullptr &&
+      !ReadNumber(*drives, "drives", "speed_loop_bandwidth",
+                  &scenario->drives.speed_loop_bandwidth, error, /*required=*/false)) {
+    return false;
+  }
+
   return ReadNumber(root, "", "alpha", &scenario->alpha, error, /*required=*/false);
 }
 
@@ -205,6 +214,7 @@ std::string ScenarioToJson(const Scenario& scenario, int indent) {
                             {"grading", scenario.discretization.grading}};
   json["objective"] = {{"time_scale", scenario.objective.time_scale},
                        {"energy_scale", scenario.objective.energy_scale}};
+  json["drives"] = {{"speed_loop_bandwidth", scenario.drives.speed_loop_bandwidth}};
   json["alpha"] = scenario.alpha;
   // A name from the command line need not be valid UTF-8; never throw over it.
   return json.dump(indent, ' ', false, Ordered::error_handler_t::replace);

@@ -18,6 +18,81 @@ Ordered ByDrive(const std::array<double, 2>& energy) {
   return {{"trolley", energy[0]}, {"hoist", energy[1]}, {"total", energy[0] + energy[1]}};
 }
 
+Ordered Pair(const std::array<double, 2>& value) {
+  return {{"trolley", value[0]}, {"hoist", value[1]}};
+}
+
+Ordered DeviationJson(const PlanDeviation& d) {
+  return {{"trolley_speed", d.trolley_speed}, {"rope_speed", d.rope_speed},
+          {"trolley_position", d.trolley_position}, {"rope", d.rope},
+          {"payload_position", d.payload_position}, {"payload_depth", d.payload_depth}};
+}
+
+// One replay, in the same fields for both; null when it did not run.
+Ordered MeasuresJson(const ReplayMeasures& m) {
+  if (!m.replayed) return nullptr;
+  Ordered json;
+  json["steps"] = m.steps;
+  json["hits_stack"] = m.hits_stack;
+  json["final_time"] = m.final_time;
+  json["end_error"] = {{"position", m.end_position_error}, {"speed", m.end_speed_error},
+                       {"depth", m.end_depth_error}, {"depth_rate", m.end_depth_rate_error},
+                       {"rope", m.end_rope_error}, {"rope_rate", m.end_rope_rate_error},
+                       {"sway", m.end_sway_error}, {"sway_rate", m.end_sway_rate_error}};
+  json["clearance"] = {{"min", m.clearance}, {"x", m.clearance_x}, {"t", m.clearance_t}};
+  json["bound_violation"] = {{"rope", m.rope_violation}, {"sway", m.sway_violation},
+                             {"min_depth", m.min_depth_violation}};
+  json["deviation"] = DeviationJson(m.deviation);
+  json["energy"] = ByDrive(m.energy_by_drive);
+  return json;
+}
+
+// The open-loop replay from the flat fields of Verification.
+ReplayMeasures OpenLoopMeasures(const Verification& v) {
+  ReplayMeasures m;
+  m.replayed = v.replayed;
+  m.steps = v.replay_steps;
+  m.final_time = v.final_time;
+  m.end_position_error = v.end_position_error;
+  m.end_speed_error = v.end_speed_error;
+  m.end_depth_error = v.end_depth_error;
+  m.end_depth_rate_error = v.end_depth_rate_error;
+  m.end_rope_error = v.end_rope_error;
+  m.end_rope_rate_error = v.end_rope_rate_error;
+  m.end_sway_error = v.end_sway_error;
+  m.end_sway_rate_error = v.end_sway_rate_error;
+  m.clearance = v.replay_clearance;
+  m.clearance_x = v.replay_clearance_x;
+  m.clearance_t = v.replay_clearance_t;
+  m.rope_violation = v.rope_violation;
+  m.sway_violation = v.sway_violation;
+  m.min_depth_violation = v.min_depth_violation;
+  m.energy_by_drive = v.replay_energy_by_drive;
+  m.deviation = v.open_loop_deviation;
+  m.hits_stack = v.hits_stack;
+  return m;
+}
+
+Ordered DriveReplayJson(const DriveReplayCheck& drive) {
+  const SpeedLoops& loops = drive.loops;
+  Ordered json;
+  json["replayed"] = drive.measures.replayed;
+  json["failure"] = drive.failure;
+  json["speed_loop_bandwidth"] = loops.bandwidth;
+  json["effective_mass"] = Pair(loops.effective_mass);
+  json["proportional_gain"] = Pair(loops.proportional);
+  json["integral_gain"] = Pair(loops.integral);
+  json["keeps_limits"] = drive.keeps_limits;
+  const bool ran = drive.measures.replayed;
+  json["force_beyond_plan"] = ran ? Pair(drive.force_beyond_plan) : Ordered(nullptr);
+  json["clipped"] = ran ? Ordered({{"trolley", drive.clipped[0]}, {"hoist", drive.clipped[1]}})
+                        : Ordered(nullptr);
+  const Ordered measures = MeasuresJson(drive.measures);
+  if (measures.is_object())
+    for (const auto& item : measures.items()) json[item.key()] = item.value();
+  return json;
+}
+
 }  // namespace
 
 Ordered VerificationJson(const Verification& v) {
@@ -29,6 +104,10 @@ Ordered VerificationJson(const Verification& v) {
   Ordered json;
   json["verified"] = v.verified();
   json["reason"] = v.reason;
+  json["decided_by"] = "drive_replay";
+  json["drive_replay"] = DriveReplayJson(v.drive);
+  json["open_loop"] = MeasuresJson(OpenLoopMeasures(v));
+  // The open-loop replay again, as files before the drive replay had it at the top level.
   json["replayed"] = v.replayed;
   json["replay_steps"] = v.replay_steps;
   json["hits_stack"] = v.hits_stack;

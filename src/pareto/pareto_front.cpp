@@ -165,8 +165,9 @@ std::string ParetoFront::Report() const {
     const std::string verdict =
         v == nullptr ? "not verified (skipped)"
         : v->verified()
-            ? util::Format("verified: replay clearance %+.1f mm, end speed %+.1f mm/s",
-                           1e3 * v->replay_clearance, 1e3 * v->end_speed_error)
+            ? util::Format("verified: drive replay clearance %+.1f mm, end speed %+.1f mm/s",
+                           1e3 * v->drive.measures.clearance,
+                           1e3 * v->drive.measures.end_speed_error)
             : "NOT verified: " + v->reason;
     out += util::Format("  alpha %-5s  final time %.4f s, energy %.4f J; %s\n",
                         AlphaLabel(s.scenario.alpha).c_str(), s.final_time, s.energy_total(),

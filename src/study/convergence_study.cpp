@@ -63,7 +63,10 @@ pareto::Json CaseToJson(const ConvergenceCase& c) {
             {"polynomial_clearance", {v.polynomial_clearance, v.polynomial_clearance_x}},
             {"violations", {v.rope_violation, v.sway_violation, v.min_depth_violation}},
             {"energies", {v.epigraph_energy, v.polynomial_energy, v.replay_energy}},
-            {"max_collocation_defect", v.max_collocation_defect}}}};
+            {"max_collocation_defect", v.max_collocation_defect},
+            // What verified() reads of the drive replay, so that it survives the pipe.
+            {"drive", {v.drive.measures.replayed, v.drive.measures.hits_stack,
+                       v.drive.keeps_limits}}}}};
 }
 
 ConvergenceCase CaseFromJson(const pareto::Json& json, const Discretization& discretization) {
@@ -99,6 +102,9 @@ ConvergenceCase CaseFromJson(const pareto::Json& json, const Discretization& dis
   v.epigraph_energy = energies.at(0), v.polynomial_energy = energies.at(1);
   v.replay_energy = energies.at(2);
   v.max_collocation_defect = j.at("max_collocation_defect").get<double>();
+  const auto drive = j.at("drive").get<std::vector<bool>>();
+  v.drive.measures.replayed = drive.at(0), v.drive.measures.hits_stack = drive.at(1);
+  v.drive.keeps_limits = drive.at(2);
   return c;
 }
 

@@ -8,6 +8,7 @@
 #include "transcription/collocation_problem.h"
 #include "util/format.h"
 #include "verify/interval_integration.h"
+#include "verify/planned_trajectory.h"
 
 namespace stsopt {
 namespace {
@@ -20,6 +21,11 @@ static_assert(std::tuple_size<decltype(Verification::collocation_defect)>::value
               "one defect per spatial state");
 
 using util::Format;
+
+// A bound counts as kept along the drive replay up to this share of its own size (1e-3 of a
+// 0.1 rad sway limit is 0.1 mrad): the plan rides its bounds, and a tracking error of either
+// sign is then a violation of the order of the tracking error.
+constexpr double kLimitTolerance = 1e-3;
 
 // The time model with the inputs of the interval being integrated.
 struct CraneSystem {
@@ -149,15 +155,102 @@ Clearance PolynomialClearance(const Scenario& scenario,
   return worst;
 }
 
+
+std::array<double, kReplayStates> StartAtRest(const Scenario& scenario) {
+  std::array<double, kReplayStates> start{};
+  start[model::kPosition] = scenario.start.x;
+  start[model::kDepth] = start[model::kRope] = scenario.start.depth;
+  return start;
+}
+
+// End errors, clearance, bound violations, energy and the deviation from the plan of a
+// completed replay.
+ReplayMeasures MeasureReplay(const Scenario& scenario, const PlannedTrajectory& plan,
+                             const Replay& replay) {
+  using namespace model;
+  ReplayMeasures m;
+  m.replayed = true;
+  m.steps = replay.steps;
+  m.final_time = replay.samples.back().t;
+  const double* end = replay.samples.back().state;
+  m.end_position_error = end[kPosition] - scenario.end.x;
+  m.end_speed_error = end[kSpeed];
+  m.end_depth_error = end[kDepth] - scenario.end.depth;
+  m.end_depth_rate_error = end[kDepthRate];
+  m.end_rope_error = end[kRope] - scenario.end.depth;
+  m.end_rope_rate_error = end[kRopeRate];
+  m.end_sway_error = end[kSway];
+  m.end_sway_rate_error = end[kSwayRate];
+
+  const Clearance worst = ReplayClearance(scenario, replay.samples);
+  m.clearance = worst.value;
+  m.clearance_x = worst.x;
+  m.clearance_t = worst.t;
+  m.hits_stack = m.clearance < 0.0;
+
+  const Limits& limits = scenario.limits;
+  PlanDeviation& deviation = m.deviation;
+  for (const ReplaySample& sample : replay.samples) {
+    const double* q = sample.state;
+    m.rope_violation = std::max({m.rope_violation, limits.rope_length.min - q[kRope],
+                                 q[kRope] - limits.rope_length.max});
+    m.sway_violation = std::max(m.sway_violation, std::fabs(q[kSway]) - limits.sway_angle);
+    m.min_depth_violation = std::max(m.min_depth_violation, limits.min_depth - q[kDepth]);
+    const std::array<double, kReplayStates> p = plan.StateAt(sample.interval, sample.t);
+    const auto worse = [](double* largest, double difference) {
+      *largest = std::max(*largest, std::fabs(difference));
+    };
+    // The speeds against the speed loops' references, everywhere.
+    worse(&deviation.trolley_speed, TrolleySpeedOf(q) - TrolleySpeedOf(p.data()));
+    worse(&deviation.rope_speed, q[kRopeRate] - p[kRopeRate]);
+    // The positions at the switch times only, against the plan's node values: in between, the
+    // plan's own polynomials disagree with the integral of its speeds by up to a quarter of an
+    // interval's change for degree 1 (0.9 m of rope in a 3.7 m first-interval hoist at 50 m).
+    const double node_time = plan.switch_times()[sample.interval];
+    if (sample.t != node_time && sample.t != plan.switch_times()[sample.interval + 1]) continue;
+    worse(&deviation.trolley_position, TrolleyPositionOf(q) - TrolleyPositionOf(p.data()));
+    worse(&deviation.rope, q[kRope] - p[kRope]);
+    worse(&deviation.payload_position, q[kPosition] - p[kPosition]);
+    worse(&deviation.payload_depth, q[kDepth] - p[kDepth]);
+  }
+
+  // The replay energy is a quadrature over the uniform samples, not two more ODE states:
+  // max(P, gamma P) has a kink wherever P changes sign, which would make the error controller
+  // chase the kinks and let the energy states steer the step size of the dynamics. The samples
+  // are hit exactly, so Simpson's rule is fourth order on the smooth parts and second order
+  // across a kink, far below the tolerance that matters here (and each interval is integrated
+  // on its own, so the power's jumps at the switch times fall on panel ends).
+  const std::vector<double>& switch_times = plan.switch_times();
+  std::vector<double> values[kNumDrives];
+  auto close_interval = [&](int k) {
+    if (values[0].size() < 2) return;
+    const double spacing = (switch_times[k + 1] - switch_times[k]) / (values[0].size() - 1);
+    for (int d = 0; d < kNumDrives; ++d) {
+      m.energy_by_drive[d] += Simpson(values[d], spacing);
+      values[d].clear();
+    }
+  };
+  int current = 0;
+  for (const ReplaySample& sample : replay.samples) {
+    if (!sample.on_uniform_grid) continue;
+    if (sample.interval != current) {
+      close_interval(current);
+      current = sample.interval;
+    }
+    for (int d = 0; d < kNumDrives; ++d)
+      values[d].push_back(SuppliedPowerOf(scenario, sample.state, sample.force, d));
+  }
+  close_interval(current);
+  m.energy = m.energy_by_drive[0] + m.energy_by_drive[1];
+  return m;
+}
+
 }  // namespace
 
 Replay ReplayInputs(const Scenario& scenario, const std::vector<double>& switch_times,
                     const std::vector<std::array<double, 2>>& inputs,
                     const ReplayOptions& options) {
-  std::array<double, kReplayStates> start{};
-  start[model::kPosition] = scenario.start.x;
-  start[model::kDepth] = start[model::kRope] = scenario.start.depth;
-  return ReplayInputsFrom(scenario.crane, start, switch_times, inputs, options);
+  return ReplayInputsFrom(scenario.crane, StartAtRest(scenario), switch_times, inputs, options);
 }
 
 Replay ReplayInputsFrom(const CraneParameters& crane,
@@ -249,104 +342,164 @@ Verification Verify(const Solution& solution, const VerifyOptions& options) {
   v.max_collocation_defect =
       *std::max_element(v.collocation_defect.begin(), v.collocation_defect.end());
 
-  // --- The replay ------------------------------------------------------------------------
-  std::vector<double> switch_times(intervals + 1);
-  std::vector<std::array<double, 2>> inputs(intervals);
-  for (int k = 0; k <= intervals; ++k) switch_times[k] = x[layout.state(layout.node(k, 0), kTime)];
-  for (int k = 0; k < intervals; ++k) problem.InputsOf(x, k, inputs[k].data());
-  const Replay replay = ReplayInputs(scenario, switch_times, inputs, options.replay);
-  v.replay_steps = replay.steps;
-  if (!replay.completed) {
-    v.reason = "the replay failed: " + replay.failure;
+  // --- The replays ----------------------------------------------------------------------
+  const PlannedTrajectory plan(problem, x);
+  const Replay open_loop = ReplayInputs(scenario, plan.switch_times(), plan.forces(),
+                                        options.replay);
+  v.replay_steps = open_loop.steps;
+  if (open_loop.completed) {
+    const ReplayMeasures m = MeasureReplay(scenario, plan, open_loop);
+    v.replayed = true;
+    v.final_time = m.final_time;
+    v.end_position_error = m.end_position_error;
+    v.end_speed_error = m.end_speed_error;
+    v.end_depth_error = m.end_depth_error;
+    v.end_depth_rate_error = m.end_depth_rate_error;
+    v.end_rope_error = m.end_rope_error;
+    v.end_rope_rate_error = m.end_rope_rate_error;
+    v.end_sway_error = m.end_sway_error;
+    v.end_sway_rate_error = m.end_sway_rate_error;
+    v.replay_clearance = m.clearance;
+    v.replay_clearance_x = m.clearance_x;
+    v.replay_clearance_t = m.clearance_t;
+    v.rope_violation = m.rope_violation;
+    v.sway_violation = m.sway_violation;
+    v.min_depth_violation = m.min_depth_violation;
+    v.replay_energy = m.energy;
+    v.replay_energy_by_drive = m.energy_by_drive;
+    v.open_loop_deviation = m.deviation;
+    v.hits_stack = m.hits_stack;
+  }
+
+  DriveReplayCheck& drive = v.drive;
+  drive.loops = SpeedLoopsFor(scenario);
+  const SpeedReferenceAt reference = [&plan](int k, double t) { return plan.SpeedsAt(k, t); };
+  const Replay driven = ReplayDrivesFrom(scenario.crane, StartAtRest(scenario),
+                                         plan.switch_times(), plan.forces(), reference,
+                                         drive.loops, options.replay);
+  if (!driven.completed) {
+    drive.failure = driven.failure;
+    v.reason = "the drive replay failed: " + driven.failure;
     return v;
   }
-  v.replayed = true;
-  v.final_time = replay.samples.back().t;
-
-  const double* end = replay.samples.back().state;
-  v.end_position_error = end[kPosition] - scenario.end.x;
-  v.end_speed_error = end[kSpeed];
-  v.end_depth_error = end[kDepth] - scenario.end.depth;
-  v.end_depth_rate_error = end[kDepthRate];
-  v.end_rope_error = end[kRope] - scenario.end.depth;
-  v.end_rope_rate_error = end[kRopeRate];
-  v.end_sway_error = end[kSway];
-  v.end_sway_rate_error = end[kSwayRate];
-
-  const Clearance replayed = ReplayClearance(scenario, replay.samples);
-  v.replay_clearance = replayed.value;
-  v.replay_clearance_x = replayed.x;
-  v.replay_clearance_t = replayed.t;
-
-  const Limits& limits = scenario.limits;
-  for (const ReplaySample& sample : replay.samples) {
-    const double* q = sample.state;
-    v.rope_violation = std::max({v.rope_violation, limits.rope_length.min - q[kRope],
-                                 q[kRope] - limits.rope_length.max});
-    v.sway_violation = std::max(v.sway_violation, std::fabs(q[kSway]) - limits.sway_angle);
-    v.min_depth_violation = std::max(v.min_depth_violation, limits.min_depth - q[kDepth]);
-  }
-
-  // The replay energy is a quadrature over the uniform samples, not two more ODE states:
-  // max(P, gamma P) has a kink wherever P changes sign, which would make the error controller
-  // chase the kinks and let the energy states steer the step size of the dynamics. The samples
-  // are hit exactly, so Simpson's rule is fourth order on the smooth parts and second order
-  // across a kink, far below the tolerance that matters here (and each interval is integrated
-  // with its own inputs, so the power's jumps at the switch times fall on panel ends).
-  std::vector<double> values[kNumDrives];
-  auto close_interval = [&](int k) {
-    if (values[0].size() < 2) return;
-    const double spacing = (switch_times[k + 1] - switch_times[k]) / (values[0].size() - 1);
+  drive.measures = MeasureReplay(scenario, plan, driven);
+  for (const ReplaySample& sample : driven.samples) {
     for (int d = 0; d < kNumDrives; ++d) {
-      v.replay_energy_by_drive[d] += Simpson(values[d], spacing);
-      values[d].clear();
+      const double beyond = std::fabs(sample.force[d] - plan.forces()[sample.interval][d]);
+      drive.force_beyond_plan[d] = std::max(drive.force_beyond_plan[d], beyond);
+      drive.clipped[d] = drive.clipped[d] || sample.clipped[d];
     }
-  };
-  int current = 0;
-  for (const ReplaySample& sample : replay.samples) {
-    if (!sample.on_uniform_grid) continue;
-    if (sample.interval != current) {
-      close_interval(current);
-      current = sample.interval;
-    }
-    for (int d = 0; d < kNumDrives; ++d)
-      values[d].push_back(SuppliedPowerOf(scenario, sample.state, inputs[current].data(), d));
   }
-  close_interval(current);
-  v.replay_energy = v.replay_energy_by_drive[0] + v.replay_energy_by_drive[1];
-
-  v.hits_stack = v.replay_clearance < 0.0;
-  if (v.hits_stack) {
-    v.reason = Format("the replay hits a stack: %.1f mm inside at x_p = %.4f m (t = %.3f s)",
-                      -1e3 * v.replay_clearance, v.replay_clearance_x, v.replay_clearance_t);
+  const ReplayMeasures& m = drive.measures;
+  const Limits& limits = scenario.limits;
+  const double rope_tolerance = kLimitTolerance * limits.rope_length.max;
+  const double sway_tolerance = kLimitTolerance * limits.sway_angle;
+  const double depth_tolerance = kLimitTolerance * limits.min_depth;
+  drive.keeps_limits = m.rope_violation <= rope_tolerance && m.sway_violation <= sway_tolerance &&
+                       m.min_depth_violation <= depth_tolerance;
+  if (m.hits_stack) {
+    v.reason = Format("the drive replay hits a stack: %.1f mm inside at x_p = %.4f m "
+                      "(t = %.3f s)", -1e3 * m.clearance, m.clearance_x, m.clearance_t);
+  } else if (!drive.keeps_limits) {
+    std::vector<std::string> broken;
+    if (m.rope_violation > rope_tolerance)
+      broken.push_back(Format("limits.rope_length by %.1f mm", 1e3 * m.rope_violation));
+    if (m.sway_violation > sway_tolerance)
+      broken.push_back(Format("limits.sway_angle by %.1f mrad", 1e3 * m.sway_violation));
+    if (m.min_depth_violation > depth_tolerance)
+      broken.push_back(Format("limits.min_depth by %.1f mm", 1e3 * m.min_depth_violation));
+    std::string list;
+    for (const std::string& item : broken) list += (list.empty() ? "" : ", ") + item;
+    v.reason = "the drive replay breaks " + list;
   }
   return v;
 }
 
+namespace {
+
+std::string EndErrorLines(const ReplayMeasures& m) {
+  return Format("    end error       x_p %+.2f mm, speed %+.2f mm/s, depth %+.2f mm, rope %+.2f "
+                "mm\n"
+                "                    sway %+.2f mrad, sway rate %+.2f mrad/s, depth rate %+.2f "
+                "mm/s, rope rate %+.2f mm/s\n",
+                1e3 * m.end_position_error, 1e3 * m.end_speed_error, 1e3 * m.end_depth_error,
+                1e3 * m.end_rope_error, 1e3 * m.end_sway_error, 1e3 * m.end_sway_rate_error,
+                1e3 * m.end_depth_rate_error, 1e3 * m.end_rope_rate_error);
+}
+
+std::string ReplayLines(const ReplayMeasures& m) {
+  const PlanDeviation& d = m.deviation;
+  return EndErrorLines(m) +
+         Format("    clearance       %+.2f mm at x_p = %.4f m (t = %.3f s)\n", 1e3 * m.clearance,
+                m.clearance_x, m.clearance_t) +
+         Format("    off the plan    trolley speed %.2f mm/s, rope speed %.2f mm/s, trolley "
+                "%.2f mm, rope %.2f mm, payload x_p %.2f mm, depth %.2f mm\n",
+                1e3 * d.trolley_speed, 1e3 * d.rope_speed, 1e3 * d.trolley_position,
+                1e3 * d.rope, 1e3 * d.payload_position, 1e3 * d.payload_depth) +
+         Format("    bound violation rope %.2f mm, sway %.2f mrad, min depth %.2f mm\n",
+                1e3 * m.rope_violation, 1e3 * m.sway_violation, 1e3 * m.min_depth_violation);
+}
+
+// The same measures from the flat open-loop fields of a Verification.
+ReplayMeasures OpenLoopMeasures(const Verification& v) {
+  ReplayMeasures m;
+  m.end_position_error = v.end_position_error;
+  m.end_speed_error = v.end_speed_error;
+  m.end_depth_error = v.end_depth_error;
+  m.end_depth_rate_error = v.end_depth_rate_error;
+  m.end_rope_error = v.end_rope_error;
+  m.end_rope_rate_error = v.end_rope_rate_error;
+  m.end_sway_error = v.end_sway_error;
+  m.end_sway_rate_error = v.end_sway_rate_error;
+  m.clearance = v.replay_clearance;
+  m.clearance_x = v.replay_clearance_x;
+  m.clearance_t = v.replay_clearance_t;
+  m.rope_violation = v.rope_violation;
+  m.sway_violation = v.sway_violation;
+  m.min_depth_violation = v.min_depth_violation;
+  m.deviation = v.open_loop_deviation;
+  return m;
+}
+
+}  // namespace
+
 std::string VerificationReport(const Verification& v) {
   std::string r;
-  if (!v.replayed) return "Verification        not replayed: " + v.reason + "\n";
-  r += Format("Verification        %s (time-domain replay to t = %.4f s, %d steps)\n",
-              v.verified() ? "verified" : "NOT verified", v.final_time, v.replay_steps);
-  r += Format("  end error         x_p %+.2f mm, speed %+.2f mm/s, depth %+.2f mm, rope %+.2f mm\n",
-              1e3 * v.end_position_error, 1e3 * v.end_speed_error, 1e3 * v.end_depth_error,
-              1e3 * v.end_rope_error);
-  r += Format("                    sway %+.2f mrad, sway rate %+.2f mrad/s, depth rate %+.2f "
-              "mm/s, rope rate %+.2f mm/s\n",
-              1e3 * v.end_sway_error, 1e3 * v.end_sway_rate_error, 1e3 * v.end_depth_rate_error,
-              1e3 * v.end_rope_rate_error);
-  r += Format("  clearance         replay %+.2f mm at x_p = %.4f m, collocation polynomial "
-              "%+.2f mm at x_p = %.4f m\n",
-              1e3 * v.replay_clearance, v.replay_clearance_x, 1e3 * v.polynomial_clearance,
-              v.polynomial_clearance_x);
-  r += Format("  bound violations  rope %.2f mm, sway %.2f mrad, min depth %.2f mm\n",
-              1e3 * v.rope_violation, 1e3 * v.sway_violation, 1e3 * v.min_depth_violation);
+  const DriveReplayCheck& drive = v.drive;
+  const ReplayMeasures& m = drive.measures;
+  r += Format("Verification        %s (decided by the drive replay)\n",
+              v.verified() ? "verified" : "NOT verified");
+  if (m.replayed) {
+    r += Format("  drive replay      speed loops %.3g rad/s, to t = %.4f s, %d steps, clearance "
+                "%+.2f mm\n",
+                drive.loops.bandwidth, m.final_time, m.steps, 1e3 * m.clearance);
+    r += ReplayLines(m);
+    r += Format("    force           beyond the plan: trolley %.4g N%s, hoist %.4g N%s\n",
+                drive.force_beyond_plan[0], drive.clipped[0] ? " (clipped at its limit)" : "",
+                drive.force_beyond_plan[1], drive.clipped[1] ? " (clipped at its limit)" : "");
+    r += Format("    energy          %.5f J\n", m.energy);
+  } else {
+    r += "  drive replay      not run: " + (drive.failure.empty() ? v.reason : drive.failure) +
+         "\n";
+  }
+  if (v.replayed) {
+    r += Format("  open-loop replay  planned forces alone, to t = %.4f s, %d steps, clearance "
+                "%+.2f mm%s\n",
+                v.final_time, v.replay_steps, 1e3 * v.replay_clearance,
+                v.hits_stack ? " (hits a stack)" : "");
+    r += ReplayLines(OpenLoopMeasures(v));
+    r += Format("    energy          %.5f J\n", v.replay_energy);
+  } else {
+    r += "  open-loop replay  did not run\n";
+  }
   const double overestimate =
       v.polynomial_energy != 0.0 ? 100.0 * (v.epigraph_energy / v.polynomial_energy - 1.0) : 0.0;
+  r += Format("  collocation       polynomial clearance %+.2f mm at x_p = %.4f m, largest "
+              "defect %.2e\n",
+              1e3 * v.polynomial_clearance, v.polynomial_clearance_x, v.max_collocation_defect);
   r += Format("  energy            epigraph %.5f J, along the collocation states %.5f J "
-              "(epigraph %+.3f %%), replay %.5f J\n",
-              v.epigraph_energy, v.polynomial_energy, overestimate, v.replay_energy);
-  r += Format("  collocation       largest defect %.2e\n", v.max_collocation_defect);
+              "(epigraph %+.3f %%)\n",
+              v.epigraph_energy, v.polynomial_energy, overestimate);
   if (!v.reason.empty()) r += "  reason            " + v.reason + "\n";
   return r;
 }

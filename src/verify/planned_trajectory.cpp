@@ -1,0 +1,81 @@
+#include "verify/planned_trajectory.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "model/crane_model.h"
+
+namespace stsopt {
+
+static_assert(int{model::kSpeed} == int{model::kSpatialSpeed} &&
+                  int{model::kSwayRate} == int{model::kSpatialSwayRate},
+              "past x_p and t, the time and the spatial states share their order");
+
+double TrolleySpeedOf(const double* q) {
+  using namespace model;
+  return q[kSpeed] - std::sin(q[kSway]) * q[kRopeRate] -
+         q[kRope] * std::cos(q[kSway]) * q[kSwayRate];
+}
+
+double TrolleyPositionOf(const double* q) {
+  using namespace model;
+  return q[kPosition] - q[kRope] * std::sin(q[kSway]);
+}
+
+PlannedTrajectory::PlannedTrajectory(const transcription::CollocationProblem& problem,
+                                     const double* x)
+    : problem_(problem), x_(x) {
+  const transcription::VariableLayout& layout = problem.layout();
+  const int intervals = layout.intervals();
+  switch_times_.resize(intervals + 1);
+  forces_.resize(intervals);
+  for (int k = 0; k <= intervals; ++k)
+    switch_times_[k] = x[layout.state(layout.node(k, 0), model::kTime)];
+  for (int k = 0; k < intervals; ++k) problem.InputsOf(x, k, forces_[k].data());
+}
+
+double PlannedTrajectory::TauAt(int interval, double t) const {
+  const double begin = switch_times_[interval], end = switch_times_[interval + 1];
+  if (!(end > begin) || t <= begin) return 0.0;
+  if (t >= end) return 1.0;
+  const double h = problem_.grid()[interval + 1] - problem_.grid()[interval];
+  double s[model::kNumSpatialStates], slope[model::kNumSpatialStates];
+  // Newton on t(tau) = t, kept inside a bisection bracket: t(tau) rises from begin to end, and
+  // is a straight line for degree 1, where the first guess is already the answer.
+  double lo = 0.0, hi = 1.0, tau = (t - begin) / (end - begin);
+  for (int iteration = 0; iteration < 60; ++iteration) {
+    problem_.StateAt(x_, interval, tau, s);
+    const double residual = s[model::kTime] - t;
+    if (std::fabs(residual) <= 1e-15 * std::max(1.0, std::fabs(t))) break;
+    (residual < 0.0 ? lo : hi) = tau;
+    problem_.StateSlopeAt(x_, interval, tau, slope);
+    const double rate = h * slope[model::kTime];  // dt/dtau
+    double next = rate > 0.0 ? tau - residual / rate : 0.5 * (lo + hi);
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    if (next == tau) break;
+    tau = next;
+  }
+  return tau;
+}
+
+std::array<double, kReplayStates> PlannedTrajectory::StateAt(int interval, double t) const {
+  const double tau = TauAt(interval, t);
+  double s[model::kNumSpatialStates];
+  problem_.StateAt(x_, interval, tau, s);
+  const std::vector<double>& grid = problem_.grid();
+  std::array<double, kReplayStates> q{};
+  // The spatial state is the time state with x_p replaced by t (and the energies appended).
+  q[model::kPosition] = grid[interval] + (grid[interval + 1] - grid[interval]) * tau;
+  for (int i = 1; i < kReplayStates; ++i) q[i] = s[i];
+  return q;
+}
+
+SpeedReference PlannedTrajectory::SpeedsAt(int interval, double t) const {
+  // The speeds of the planned states, not the time derivative of the planned path: for degree
+  // 1 the path is a straight line in t on each interval, so its derivative steps at every switch
+  // time, while the state polynomials are continuous. The two agree at the collocation points.
+  const std::array<double, kReplayStates> q = StateAt(interval, t);
+  return {TrolleySpeedOf(q.data()), q[model::kRopeRate]};
+}
+
+}  // namespace stsopt

@@ -1,0 +1,43 @@
+// The collocation solution read as functions of time, for the drive replay's speed references
+// and for measuring how far a replay strays from the plan. t(x_p) is a state of the plan, so
+// the plan at time t is its polynomials at the x_p where t(x_p) = t.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "stsopt/verify.h"
+#include "transcription/collocation_problem.h"
+
+namespace stsopt {
+
+// dx_T/dt = dx_p - sin(theta) dl - l cos(theta) dtheta of a time-domain state.
+double TrolleySpeedOf(const double* time_state);
+// x_T = x_p - l sin(theta).
+double TrolleyPositionOf(const double* time_state);
+
+class PlannedTrajectory {
+ public:
+  // Keeps references to both: they must outlive it.
+  PlannedTrajectory(const transcription::CollocationProblem& problem, const double* x);
+
+  // The plan's switch times t_k = t(x_k) and its piecewise-constant forces {F_T, F_H}.
+  const std::vector<double>& switch_times() const { return switch_times_; }
+  const std::vector<std::array<double, 2>>& forces() const { return forces_; }
+
+  // The planned time-domain state (x_p, dx_p, y_p, dy_p, l, dl, theta, dtheta) at time t of
+  // `interval`, t clamped into the interval's time span.
+  std::array<double, kReplayStates> StateAt(int interval, double t) const;
+  SpeedReference SpeedsAt(int interval, double t) const;
+
+ private:
+  // The unit coordinate where the interval's time polynomial reaches t.
+  double TauAt(int interval, double t) const;
+
+  const transcription::CollocationProblem& problem_;
+  const double* x_;
+  std::vector<double> switch_times_;
+  std::vector<std::array<double, 2>> forces_;
+};
+
+}  // namespace stsopt
