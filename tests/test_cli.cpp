@@ -188,10 +188,19 @@ TEST_F(CliTest, SolvePrintsSummaryWithObjectiveAndFinalTime) {
   // The verification report, in mm, is that of the file, in m.
   const Json& verification = solution.at("verification");
   EXPECT_NE(result.out.find("NOT verified"), std::string::npos) << result.out;
-  EXPECT_NEAR(NumberAfter(result.out, "clearance\\s+replay"),
-              1e3 * verification.at("replay_clearance").at("min").get<double>(), 0.01)
+  // The drive replay first (it decides), then the open-loop one.
+  const Json& drive = verification.at("drive_replay");
+  EXPECT_NEAR(NumberAfter(result.out, "drive replay.*steps, clearance"),
+              1e3 * drive.at("clearance").at("min").get<double>(), 0.01)
       << result.out;
   EXPECT_NEAR(NumberAfter(result.out, "end error\\s+x_p"),
+              1e3 * drive.at("end_error").at("position").get<double>(), 0.01)
+      << result.out;
+  EXPECT_NEAR(NumberAfter(result.out, "open-loop replay.*steps, clearance"),
+              1e3 * verification.at("replay_clearance").at("min").get<double>(), 0.01)
+      << result.out;
+  EXPECT_NEAR(NumberAfter(result.out.substr(result.out.find("open-loop replay")),
+                          "end error\\s+x_p"),
               1e3 * verification.at("end_error").at("position").get<double>(), 0.01)
       << result.out;
 }
@@ -479,8 +488,8 @@ TEST_F(CliTest, VerifyWriteAddsTheVerificationToANoVerifySolve) {
   EXPECT_NE(result.out.find("verified"), std::string::npos) << result.out;
   const Json v = Json::parse(ReadFile(json_path)).at("verification");
   EXPECT_EQ(v.at("verified"), true);
-  EXPECT_NEAR(NumberAfter(result.out, "clearance\\s+replay"),
-              1e3 * v.at("replay_clearance").at("min").get<double>(), 0.01)
+  EXPECT_NEAR(NumberAfter(result.out, "drive replay.*steps, clearance"),
+              1e3 * v.at("drive_replay").at("clearance").at("min").get<double>(), 0.01)
       << result.out;
   EXPECT_EQ(FilesWritten(), (std::vector<std::string>{"out/solution.json", "out/trajectory.csv"}));
 }

@@ -33,6 +33,7 @@ Scenario Restated(Scenario s, double L, double M, double T) {
   limits.hoist_force.min /= force, limits.hoist_force.max /= force;
   s.objective.time_scale /= T;
   s.objective.energy_scale /= energy;
+  s.drives.speed_loop_bandwidth *= T;  // rad/s, in the new time unit
   return s;
 }
 

@@ -58,6 +58,7 @@ void ExpectScenariosEqual(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(a.discretization.aux_degree, b.discretization.aux_degree);
   EXPECT_EQ(a.discretization.grid, b.discretization.grid);
   EXPECT_EQ(a.discretization.grading, b.discretization.grading);
+  EXPECT_EQ(a.drives.speed_loop_bandwidth, b.drives.speed_loop_bandwidth);
   EXPECT_EQ(a.alpha, b.alpha);
 }
 
@@ -138,6 +139,7 @@ TEST(ScenarioJson, RoundTripsThroughScenarioToJson) {
   original.limits.hoist_force = {-2.0, 12.0};
   original.limits.clearance = 0.1 / 3.0;
   original.discretization = {37, 4, 3, kGradedGrid, 0.1 + 0.6};
+  original.drives.speed_loop_bandwidth = 2.0 / 3.0;
   original.alpha = 1e-3;
   std::string error;
   ASSERT_TRUE(original.IsValid(&error)) << error;
@@ -190,6 +192,28 @@ TEST(ScenarioJson, ClearanceIsOptionalAndNoneByDefault) {
   json["limits"]["clearance"] = 0.02;
   ASSERT_TRUE(ParseScenario(json.dump(), &scenario, &error)) << error;
   EXPECT_EQ(scenario.limits.clearance, 0.02);
+}
+
+TEST(ScenarioJson, DrivesAreOptionalWithTheDefaultBandwidth) {
+  Json json = PaperJson();
+  EXPECT_EQ(json.at("drives").at("speed_loop_bandwidth"), Drives().speed_loop_bandwidth);
+  json.erase("drives");
+  Scenario scenario;
+  std::string error;
+  ASSERT_TRUE(ParseScenario(json.dump(), &scenario, &error)) << error;
+  EXPECT_EQ(scenario.drives.speed_loop_bandwidth, 5.0);
+  json["drives"] = Json::object();  // its key is optional too
+  ASSERT_TRUE(ParseScenario(json.dump(), &scenario, &error)) << error;
+  EXPECT_EQ(scenario.drives.speed_loop_bandwidth, 5.0);
+  json["drives"]["speed_loop_bandwidth"] = 2.5;
+  ASSERT_TRUE(ParseScenario(json.dump(), &scenario, &error)) << error;
+  EXPECT_EQ(scenario.drives.speed_loop_bandwidth, 2.5);
+  json["drives"]["bandwidth"] = 2.5;  // read strictly: an unknown key names the known one
+  EXPECT_FALSE(ParseScenario(json.dump(), &scenario, &error));
+  EXPECT_NE(error.find("speed_loop_bandwidth"), std::string::npos) << error;
+  json["drives"] = 3.0;
+  EXPECT_FALSE(ParseScenario(json.dump(), &scenario, &error));
+  EXPECT_EQ(error.rfind("drives", 0), 0u) << error;
 }
 
 TEST(ScenarioJson, ReadsTheGradedGrid) {

@@ -49,6 +49,8 @@ TEST(ScenarioValidation, BoundaryValuesAreValid) {
   }
   scenario.limits.clearance = 0.0;
   EXPECT_TRUE(scenario.IsValid(&error)) << error;
+  scenario.drives.speed_loop_bandwidth = 0.0;  // no speed loops: the drive replay is open loop
+  EXPECT_TRUE(scenario.IsValid(&error)) << error;
   // Zero-height stacks and a depth exactly at the stack top or at the rope bounds are allowed.
   // (Binary-exact numbers, so that "exactly at" holds without rounding.)
   scenario.stacks = {{0.0, 0.5, 0.0}, {0.5, 1.0, 0.5}};
@@ -96,6 +98,10 @@ const std::vector<InvalidCase> kInvalidCases = {
     {"RopeMaxInfinite", [](Scenario& s) { s.limits.rope_length.max = kInf; },
      "limits.rope_length[1]", "finite"},
     {"AlphaNaN", [](Scenario& s) { s.alpha = kNaN; }, "alpha", "finite"},
+    {"BandwidthInfinite", [](Scenario& s) { s.drives.speed_loop_bandwidth = kInf; },
+     "drives.speed_loop_bandwidth", "finite"},
+    {"BandwidthNegative", [](Scenario& s) { s.drives.speed_loop_bandwidth = -1.0; },
+     "drives.speed_loop_bandwidth", ">= 0"},
     {"StartXNegativeInfinite", [](Scenario& s) { s.start.x = -kInf; }, "start.x", "finite"},
     {"TrolleyGammaNegative", [](Scenario& s) { s.regeneration.trolley = -0.1; },
      "regeneration.trolley", "[0, 1]"},

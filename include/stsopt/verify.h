@@ -141,8 +141,9 @@ struct DriveReplayCheck {
   ReplayMeasures measures;
   std::array<double, 2> force_beyond_plan{};  // max |F - F_plan| over the samples [N]
   std::array<bool, 2> clipped{};              // a loop asked for more than its force limit
-  // Every bound (rope, sway, minimum depth) holds along the replay, to kLimitTolerance of its
-  // size; the forces keep theirs by construction (clipped).
+  // The rope and minimum-depth bounds hold along the replay, to 1e-3 of their size; the forces
+  // keep theirs by construction (clipped). The sway bound is reported only: sway is not fed
+  // back, so its excess is the plan's discretization error, not something a drive keeps.
   bool keeps_limits = false;
   std::string failure;  // why the replay did not run, when it did not
 };
@@ -193,6 +194,7 @@ struct Verification {
 
   bool hits_stack = false;  // replay_clearance < 0 (open loop)
   PlanDeviation open_loop_deviation;
+  std::string open_loop_failure;  // why the open-loop replay did not run, when it did not
 
   DriveReplayCheck drive;
 
