@@ -9,8 +9,9 @@ namespace stsopt::cli {
 const char* const kExitCodesHelp =
     "Exit codes: 0 solved (and verified, unless --no-verify), 2 bad input (nothing written),\n"
     "3 the solver did not converge (nothing written), 4 converged but NOT verified: the\n"
-    "time-domain replay of the inputs hits a stack or could not be run (the files are written,\n"
-    "with \"verified\": false and the reason), 5 results or figures could not be written (the\n"
+    "drive-level replay (speed-controlled drives following the plan) hits a stack, breaks the\n"
+    "rope or depth limits, or could not be run (the files are written, with \"verified\":\n"
+    "false and the reason), 5 results or figures could not be written (the\n"
     "output folder is checked before solving; the message names the path and the reason).\n"
     "pareto: 3 when some alpha did not converge (the others are written).";
 
