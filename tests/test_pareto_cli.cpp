@@ -123,7 +123,8 @@ TEST_F(ParetoCli, ShortSweepWritesFrontTradeoffsSolutionsAndFigures) {
     ASSERT_TRUE(solution["verification"].is_object()) << dir;
     EXPECT_EQ(h["verified"].get<bool>(), solution["verification"]["verified"].get<bool>());
     EXPECT_EQ(h["verified"].get<bool>(),
-              solution["verification"]["replay_clearance"]["min"].get<double>() >= 0) << dir;
+              solution["verification"]["drive_replay"]["clearance"]["min"].get<double>() >= 0)
+        << dir;
     char row[64];
     std::snprintf(row, sizeof(row), "| %s | %.4f | %.4f |", dir.substr(6).c_str(),
                   h["final_time"].get<double>(), h["energy_end"].get<double>());
