@@ -127,6 +127,17 @@ TEST(MirroredMove, TheReplayRunsTheLoadingMoveAndVerifiesItTheSameWay) {
   EXPECT_LT(b.max_collocation_defect, 1e-5);
   // The replay starts at the user's start and ends near the user's end: it ran toward -x.
   EXPECT_LT(std::fabs(b.end_position_error), 0.01);
+  // The drive replay tracks the mirrored references: the trolley speed and sway flip too.
+  const ReplayMeasures &da = a.drive.measures, &db = b.drive.measures;
+  ASSERT_TRUE(da.replayed && db.replayed) << b.reason;
+  EXPECT_EQ(b.verified(), a.verified());
+  EXPECT_NEAR(db.clearance, da.clearance, 1e-5);
+  EXPECT_NEAR(db.clearance_x, 1.0 - da.clearance_x, 1e-5);
+  EXPECT_NEAR(db.end_position_error, -da.end_position_error, 1e-5);
+  EXPECT_NEAR(db.end_sway_error, -da.end_sway_error, 1e-5);
+  EXPECT_NEAR(db.deviation.trolley_speed, da.deviation.trolley_speed, 1e-5);
+  EXPECT_NEAR(db.energy, da.energy, 1e-5);
+  EXPECT_LT(db.deviation.trolley_speed, a.open_loop_deviation.trolley_speed);
 }
 
 TEST(MirroredMove, AWrittenLoadingMoveReadsBackAndWarmStarts) {

@@ -123,7 +123,8 @@ TEST_F(ParetoCli, ShortSweepWritesFrontTradeoffsSolutionsAndFigures) {
     ASSERT_TRUE(solution["verification"].is_object()) << dir;
     EXPECT_EQ(h["verified"].get<bool>(), solution["verification"]["verified"].get<bool>());
     EXPECT_EQ(h["verified"].get<bool>(),
-              solution["verification"]["replay_clearance"]["min"].get<double>() >= 0) << dir;
+              solution["verification"]["drive_replay"]["clearance"]["min"].get<double>() >= 0)
+        << dir;
     char row[64];
     std::snprintf(row, sizeof(row), "| %s | %.4f | %.4f |", dir.substr(6).c_str(),
                   h["final_time"].get<double>(), h["energy_end"].get<double>());
@@ -205,7 +206,9 @@ TEST_F(ParetoCli, ALoadingMoveSweepsLikeItsMirrorImageInItsOwnCoordinates) {
             std::string::npos);
   const Result verify = Run({"verify", (fs::path(Out()) / "alpha-0.30").string()});
   EXPECT_TRUE(verify.exit_code == 0 || verify.exit_code == 4) << verify.err;
-  EXPECT_NE(verify.out.find("time-domain replay"), std::string::npos) << verify.out;
+  // Both replays run the loading move in its own coordinates.
+  EXPECT_NE(verify.out.find("drive replay"), std::string::npos) << verify.out;
+  EXPECT_NE(verify.out.find("open-loop replay"), std::string::npos) << verify.out;
 }
 
 TEST_F(ParetoCli, PlainProgressLinesWhenNotATerminal) {

@@ -41,6 +41,7 @@ Scenario Restated(Scenario s, double L, double M, double T) {
   if (s.container.has_value()) s.container->width /= L, s.container->height /= L;
   s.objective.time_scale /= T;
   s.objective.energy_scale /= energy;
+  s.drives.speed_loop_bandwidth *= T;  // rad/s, in the new time unit
   return s;
 }
 
