@@ -302,6 +302,23 @@ bool Scenario::IsValid(std::string* error) const {
                              FormatNumber(range.min) + ", " + FormatNumber(range.max) + "])");
     }
   }
+  // Limits that no move can keep. The payload hangs still at both rest points, which takes
+  // F_H = m2 g; it must also accelerate sideways, and F_H cos(theta) = m2 g - m2 ddy_p then
+  // needs F_H > m2 g whenever it swings without falling. Trolley and payload start and end at
+  // rest, so the horizontal momentum that only F_T changes must rise and fall again: F_T must
+  // take both signs.
+  const double weight = crane.payload_mass * crane.gravity;
+  if (!(limits.hoist_force.min <= weight && weight < limits.hoist_force.max)) {
+    return Fail(error, "limits.hoist_force: [" + FormatNumber(limits.hoist_force.min) + ", " +
+                           FormatNumber(limits.hoist_force.max) +
+                           "] N cannot hold and lift the payload, whose weight m2 g is " +
+                           FormatNumber(weight) + " N: need min <= m2 g < max");
+  }
+  if (!(limits.trolley_force.min < 0.0 && limits.trolley_force.max > 0.0)) {
+    return Fail(error, "limits.trolley_force: [" + FormatNumber(limits.trolley_force.min) +
+                           ", " + FormatNumber(limits.trolley_force.max) +
+                           "] N cannot start and stop the trolley: need min < 0 < max");
+  }
 
   // Each drive limit leaves a move possible, however slow, as long as it is > 0: the rest
   // points need no speed and no power (holding the payload still takes none), and every speed
