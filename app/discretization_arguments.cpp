@@ -2,19 +2,26 @@
 
 namespace stsopt::cli {
 
+// Each option overrides the scenario's own `discretization` field, which in turn defaults to
+// the paper's setting: the help says so, since "default 100" would be wrong for a scenario
+// that sets its own N.
 void DiscretizationArguments::AddTo(CLI::App* command) {
   command->add_option("--intervals", intervals,
-                      "Number N of grid intervals in x_p (>= 2; default 100)");
+                      "Number N of grid intervals in x_p, >= 2 (default: the scenario's "
+                      "discretization.intervals, 100 where it has none)");
   command->add_option("--degree", degree,
-                      "Legendre collocation points per interval, 1..5 (default 1)");
+                      "Legendre collocation points per interval, 1..5 (default: the scenario's, "
+                      "else 1)");
   command->add_option("--aux-degree", aux_degree,
                       "Degree of the epigraph polynomials z_T, z_H per interval, 0..3 "
-                      "(default 1, the paper's linear z; 0 is piecewise constant)");
+                      "(default: the scenario's, else 1, the paper's linear z; 0 is piecewise "
+                      "constant)");
   command->add_option("--grid", grid,
-                      "Grid in x_p: uniform (default, the paper's) or graded (intervals shrink "
-                      "toward both rest points)");
+                      "Grid in x_p: uniform (the paper's) or graded (intervals shrink toward "
+                      "both rest points); default: the scenario's, else uniform");
   command->add_option("--grading", grading,
-                      "For --grid graded: 0 uniform .. 1 full cosine (default 0.5)");
+                      "For --grid graded: 0 uniform .. 1 full cosine (default: the scenario's, "
+                      "else 0.5)");
 }
 
 bool DiscretizationArguments::ApplyTo(Scenario* scenario, std::string* error) const {

@@ -2,11 +2,13 @@
 // command lives in its own <command>_command.cpp.
 #include <CLI/CLI.hpp>
 
+#include <cstdio>
 #include <string>
 
 #include "alpha_command.h"
 #include "cli_common.h"
 #include "convergence_command.h"
+#include "option_suggestion.h"
 #include "pareto_command.h"
 #include "solve_command.h"
 #include "verify_command.h"
@@ -40,6 +42,9 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
+    // A mistyped option gets its likely spelling, before CLI11's own message.
+    const std::string unknown = e.get_exit_code() == 0 ? "" : UnknownOptionMessage(app, argc, argv);
+    if (!unknown.empty()) std::fprintf(stderr, "stsopt %s\n", unknown.c_str());
     const int code = app.exit(e);  // prints the help, or the error with a usage hint
     return code == 0 ? 0 : kExitBadInput;
   }

@@ -42,7 +42,9 @@ CLI::App* AddSolveCommand(CLI::App* app, SolveArguments* args) {
   command->add_option("--out", args->out, "Output folder (default results/<scenario name>)");
   command->add_option("--ipopt-option", args->ipopt_options,
                       "Expert IPOPT option as key=value; may be repeated, e.g. "
-                      "--ipopt-option max_iter=500 --ipopt-option tol=1e-10");
+                      "--ipopt-option max_iter=500 --ipopt-option tol=1e-10")
+      // One key=value per occurrence: a greedy list would swallow the scenario after it.
+      ->allow_extra_args(false);
   command->add_option("--print-level", args->print_level,
                       "IPOPT print level 0..12 (default 0: silent)");
   command->add_flag("--quiet", args->quiet, "Print nothing on success");

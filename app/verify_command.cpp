@@ -1,6 +1,10 @@
 #include "verify_command.h"
 
+#include <algorithm>
 #include <cstdio>
+#include <filesystem>
+#include <system_error>
+#include <vector>
 
 #include "cli_common.h"
 #include "stsopt/io.h"
@@ -8,33 +12,42 @@
 #include "stsopt/verify.h"
 
 namespace stsopt::cli {
+namespace {
 
-CLI::App* AddVerifyCommand(CLI::App* app, VerifyArguments* args) {
-  CLI::App* command = app->add_subcommand(
-      "verify", "Replay the solution in DIR/solution.json (written by solve) in the time domain "
-                "and print the verification report. Exits 0 when verified, 4 when not, 2 when "
-                "the file cannot be read, 5 when --write cannot write it.");
-  command->add_option("directory", args->directory, "Folder holding solution.json")->required();
-  command->add_flag("--write", args->write,
-                    "Store the verification in DIR/solution.json (replaced whole, atomically)");
-  command->add_flag("--quiet", args->quiet,
-                    "Print nothing on standard output (a solution that is not verified is still "
-                    "reported on standard error)");
-  return command;
+namespace fs = std::filesystem;
+
+// What `verify PATH` checks: PATH's solution, the folder of PATH when it names a solution.json,
+// or, in a pareto folder (no solution.json of its own), each alpha-*/ folder holding one.
+std::vector<std::string> SolutionFolders(const std::string& path) {
+  std::error_code ignored;
+  const fs::path given(path);
+  if (given.filename() == "solution.json" && fs::is_regular_file(given, ignored))
+    return {given.has_parent_path() ? given.parent_path().string() : "."};
+  if (fs::exists(SolutionJsonPath(path), ignored) || !fs::is_directory(given, ignored))
+    return {path};
+  std::vector<std::string> folders;
+  for (const fs::directory_entry& entry : fs::directory_iterator(given, ignored)) {
+    const std::string name = entry.path().filename().string();
+    if (entry.is_directory(ignored) && name.rfind("alpha-", 0) == 0 &&
+        fs::exists(SolutionJsonPath(entry.path().string()), ignored))
+      folders.push_back(entry.path().string());
+  }
+  std::sort(folders.begin(), folders.end());
+  return folders.empty() ? std::vector<std::string>{path} : folders;
 }
 
-int RunVerify(const VerifyArguments& args) {
+int VerifyFolder(const std::string& directory, const VerifyArguments& args) {
   Solution solution;
   std::string error;
-  if (!ReadSolution(args.directory, &solution, &error)) return Fail(kExitBadInput, error);
-  const std::string path = SolutionJsonPath(args.directory);
+  if (!ReadSolution(directory, &solution, &error)) return Fail(kExitBadInput, error);
+  const std::string path = SolutionJsonPath(directory);
   // Before the replay: --write into a folder that cannot take it fails at once.
-  if (args.write && !CheckOutputDirectory(args.directory, &error))
+  if (args.write && !CheckOutputDirectory(directory, &error))
     return Fail(kExitOutputFailed, error);
 
   const Verification verification = Verify(solution);
   // The folder's trajectory.csv holds the same trajectory, so solution.json alone is replaced.
-  if (args.write && !WriteSolutionJson(args.directory, solution, &verification, &error))
+  if (args.write && !WriteSolutionJson(directory, solution, &verification, &error))
     return Fail(kExitOutputFailed, error);
   if (!args.quiet) {
     const Scenario& s = solution.scenario;
@@ -47,6 +60,42 @@ int RunVerify(const VerifyArguments& args) {
   }
   if (!verification.verified()) return NotVerified(path, verification, "");
   return kExitSolved;
+}
+
+}  // namespace
+
+CLI::App* AddVerifyCommand(CLI::App* app, VerifyArguments* args) {
+  CLI::App* command = app->add_subcommand(
+      "verify", "Replay the solution in DIR/solution.json (written by solve) in the time domain "
+                "and print the verification report; DIR may also be the solution.json itself, "
+                "or a pareto folder, whose alpha-*/ solutions are verified one by one. Exits 0 "
+                "when verified, 4 when not, 2 when a file cannot be read, 5 when --write "
+                "cannot write it (the worst of these over a pareto folder).");
+  command->add_option("directory", args->directory,
+                      "Folder holding solution.json, the solution.json, or a pareto folder")
+      ->required();
+  command->add_flag("--write", args->write,
+                    "Store the verification in DIR/solution.json (replaced whole, atomically)");
+  command->add_flag("--quiet", args->quiet,
+                    "Print nothing on standard output (a solution that is not verified is still "
+                    "reported on standard error)");
+  return command;
+}
+
+int RunVerify(const VerifyArguments& args) {
+  // Over several folders the exit code is the worst outcome: unreadable input (2) and an
+  // unwritable folder (5) outrank a solution that is not verified (4).
+  auto rank = [](int code) {
+    return code == kExitBadInput ? 3 : code == kExitOutputFailed ? 2 : code == kExitSolved ? 0 : 1;
+  };
+  int worst = kExitSolved;
+  const std::vector<std::string> folders = SolutionFolders(args.directory);
+  for (size_t i = 0; i < folders.size(); ++i) {
+    if (i > 0 && !args.quiet) std::printf("\n");
+    const int code = VerifyFolder(folders[i], args);
+    if (rank(code) > rank(worst)) worst = code;
+  }
+  return worst;
 }
 
 }  // namespace stsopt::cli

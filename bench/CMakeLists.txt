@@ -1,3 +1,4 @@
 find_package(benchmark REQUIRED)
 add_executable(stsopt_bench solve_benchmark.cpp pareto_benchmark.cpp real_scale_benchmark.cpp)
 target_link_libraries(stsopt_bench PRIVATE stsopt benchmark::benchmark)
+target_compile_definitions(stsopt_bench PRIVATE STSOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,5 +1,8 @@
-// Cold solves of the real-scale presets (issue 8's target: at most 300 IPOPT iterations each,
-// from the built-in guess): iterations and the time split per alpha. Run:
+// Cold solves of the real-scale presets and of the real-scale issue's own case (issue 8's
+// target: at most 300 IPOPT iterations each, from the built-in guess): iterations and the time
+// split per alpha. The issue's case (tests/data/real40t.json: 30 t trolley, 40 t payload, 45 m
+// rail, 50 m travel) runs with its objective scales (60 s, 1 kWh) and, as a new user would
+// first write it, without them (time in s against energy in J). Run:
 //   make bench BENCH_FILTER=RealScale
 #include <benchmark/benchmark.h>
 
@@ -11,7 +14,10 @@
 
 namespace {
 
-void RealScaleSolve(benchmark::State& state, const std::string& name, double alpha) {
+constexpr const char* kIssueCase = STSOPT_SOURCE_DIR "/tests/data/real40t.json";
+
+void RealScaleSolve(benchmark::State& state, const std::string& name, double alpha,
+                    bool unit_objective_scales) {
   stsopt::Scenario scenario;
   std::string error;
   if (!stsopt::LoadScenario(name, &scenario, &error)) {
@@ -19,6 +25,7 @@ void RealScaleSolve(benchmark::State& state, const std::string& name, double alp
     return;
   }
   scenario.alpha = alpha;
+  if (unit_objective_scales) scenario.objective = stsopt::ObjectiveScales{};
   stsopt::SolveSummary last;
   for (auto _ : state) {
     const stsopt::Solution solution = stsopt::Solve(scenario, stsopt::SolveOptions{});
@@ -35,11 +42,21 @@ void RealScaleSolve(benchmark::State& state, const std::string& name, double alp
 }
 
 void RegisterRealScale() {
-  for (const char* name : {"post-panamax-discharge", "megamax-load"})
+  struct Case {
+    std::string label, scenario;
+    bool unit_objective_scales;
+  };
+  const Case cases[] = {{"post-panamax-discharge", "post-panamax-discharge", false},
+                        {"megamax-load", "megamax-load", false},
+                        {"issue-40t", kIssueCase, false},
+                        {"issue-40t-unit-scales", kIssueCase, true}};
+  for (const Case& c : cases)
     for (double alpha : {0.1, 0.5, 0.9, 0.99})
       benchmark::RegisterBenchmark(
-          ("RealScale/" + std::string(name) + "/alpha:" + std::to_string(alpha).substr(0, 4)).c_str(),
-          [name, alpha](benchmark::State& state) { RealScaleSolve(state, name, alpha); })
+          ("RealScale/" + c.label + "/alpha:" + std::to_string(alpha).substr(0, 4)).c_str(),
+          [c, alpha](benchmark::State& state) {
+            RealScaleSolve(state, c.scenario, alpha, c.unit_objective_scales);
+          })
           ->Unit(benchmark::kSecond)
           ->Iterations(1);
 }

@@ -10,20 +10,15 @@
 #include <utility>
 #include <vector>
 
+#include "util/format.h"
+
 namespace stsopt {
 
 namespace {
 
 // Shortest spelling that reads back as the same double, so that a message never shows two
 // different numbers as equal (0.30000000000000004 vs 0.3).
-std::string FormatNumber(double value) {
-  char buffer[32];
-  for (int precision = 1; precision <= 17; ++precision) {
-    std::snprintf(buffer, sizeof(buffer), "%.*g", precision, value);
-    if (!std::isfinite(value) || std::strtod(buffer, nullptr) == value) break;
-  }
-  return buffer;
-}
+std::string FormatNumber(double value) { return util::ExactNumber(value); }
 
 bool Fail(std::string* error, const std::string& message) {
   if (error != nullptr) *error = message;

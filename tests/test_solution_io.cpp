@@ -18,6 +18,7 @@
 #include "stsopt/scenario.h"
 #include "stsopt/solve.h"
 #include "stsopt/verify.h"
+#include "util/format.h"
 #include "util/sha256.h"
 
 namespace stsopt {
@@ -324,6 +325,26 @@ INSTANTIATE_TEST_SUITE_P(SolutionJson, ParseBadSolution, testing::ValuesIn(kBadS
                          [](const testing::TestParamInfo<BadSolution>& info) {
                            return std::string(info.param.label);
                          });
+
+// The files' numbers: exact, and no longer than they need to be (0.07, not
+// 0.070000000000000007, the %.17g spelling).
+TEST(ExactNumber, IsTheShortestSpellingThatReadsBackExactly) {
+  EXPECT_EQ(util::ExactNumber(0.07), "0.07");
+  EXPECT_EQ(util::ExactNumber(0.1 + 0.2), "0.30000000000000004");
+  EXPECT_EQ(util::ExactNumber(-2.5e-12), "-2.5e-12");
+  EXPECT_EQ(util::ExactNumber(3e5), "3e+05");  // shorter than 300000
+  EXPECT_EQ(util::ExactNumber(123456.0), "123456");
+  std::mt19937_64 random(7);
+  std::uniform_real_distribution<double> exponent(-30.0, 30.0), mantissa(-1.0, 1.0);
+  for (int i = 0; i < 10000; ++i) {
+    const double value = mantissa(random) * std::pow(10.0, exponent(random));
+    const std::string text = util::ExactNumber(value);
+    EXPECT_EQ(std::strtod(text.c_str(), nullptr), value) << text;
+    char longest[32];
+    std::snprintf(longest, sizeof(longest), "%.17g", value);
+    EXPECT_LE(text.size(), std::string(longest).size()) << text << " vs " << longest;
+  }
+}
 
 TEST(ParseSolution, MalformedJsonNamesLineAndColumn) {
   Solution read;

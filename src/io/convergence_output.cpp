@@ -12,7 +12,7 @@ namespace {
 
 using util::Format;
 
-std::string Exact(double value) { return Format("%.17g", value); }
+std::string Exact(double value) { return util::ExactNumber(value); }
 
 std::string GridName(const Discretization& d) {
   return d.grid == kGradedGrid ? Format("graded %.3g", d.grading) : d.grid;

@@ -9,7 +9,7 @@
 namespace stsopt {
 namespace {
 
-std::string Exact(double value) { return util::Format("%.17g", value); }
+std::string Exact(double value) { return util::ExactNumber(value); }
 
 }  // namespace
 

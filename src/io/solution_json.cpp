@@ -14,6 +14,7 @@
 #include "io/solution_json.h"
 #include "io/verification_json.h"
 #include "stsopt/io.h"
+#include "util/format.h"
 #include "util/sha256.h"
 
 namespace stsopt {
@@ -53,12 +54,8 @@ constexpr Column kColumns[] = {
 };
 constexpr int kNumColumns = sizeof(kColumns) / sizeof(kColumns[0]);
 
-// %.17g: enough digits for every double to read back exactly.
-void AppendNumber(double value, std::string* out) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof(buffer), "%.17g", value);
-  *out += buffer;
-}
+// Every double reads back exactly, in as few digits as that takes.
+void AppendNumber(double value, std::string* out) { *out += util::ExactNumber(value); }
 
 }  // namespace
 

@@ -1,5 +1,6 @@
 #include "util/format.h"
 
+#include <charconv>
 #include <cstdarg>
 #include <cstdio>
 
@@ -16,6 +17,12 @@ std::string Format(const char* format, ...) {
   if (size > 0) std::vsnprintf(text.data(), text.size() + 1, format, args);
   va_end(args);
   return text;
+}
+
+std::string ExactNumber(double value) {
+  char buffer[32];
+  const std::to_chars_result result = std::to_chars(buffer, buffer + sizeof(buffer), value);
+  return std::string(buffer, result.ptr);
 }
 
 }  // namespace stsopt::util
