@@ -98,6 +98,7 @@ add_executable(stsopt_cli
   app/verify_command.cpp
   app/alpha_command.cpp
   app/option_suggestion.cpp
+  app/sweep_eta.cpp
 )
 set_target_properties(stsopt_cli PROPERTIES OUTPUT_NAME stsopt)
 target_link_libraries(stsopt_cli PRIVATE stsopt CLI11::CLI11)

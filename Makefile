@@ -3,20 +3,27 @@ BUILD_DIR ?= build
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 STSOPT := $(BUILD_DIR)/stsopt
 
-.PHONY: deps build demo demo-real test bench figures clean
+.PHONY: deps configure build cli demo demo-real test bench figures clean
 
 deps:
 	@bash scripts/install-deps.sh
 
-build: deps
+configure: deps
 	@cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release >/dev/null
+
+# Everything: the library, the command line, the tests and the benchmarks.
+build: configure
 	@cmake --build $(BUILD_DIR) -j $(JOBS)
+
+# The command line alone, for the demos: they need neither the tests nor the benchmarks.
+cli: configure
+	@cmake --build $(BUILD_DIR) -j $(JOBS) --target stsopt_cli
 
 # The paper's whole study: the alpha sweep, the trade-offs and the figures.
 # Exit 4 is the honest outcome on the paper's own grid (N = 100, uniform): the highlighted
 # solutions converge but their time-domain replay dips into a stack (README, Verification).
 # The demo notes it and succeeds; any other failure still fails the make.
-demo: build
+demo: cli
 	@echo "$(STSOPT) pareto paper --out results/paper"
 	@$(STSOPT) pareto paper --out results/paper; code=$$?; \
 	if [ $$code -eq 4 ]; then \
@@ -25,7 +32,7 @@ demo: build
 	@echo "figures: results/paper/*.png (and .svg); trade-offs: results/paper/tradeoff.md"
 
 # A real crane's front: the mega-max load move (README, Real cranes), nine alphas.
-demo-real: build
+demo-real: cli
 	@echo "$(STSOPT) pareto megamax-load --alphas 0.1:0.1:0.9 --out results/megamax-load"
 	@$(STSOPT) pareto megamax-load --alphas 0.1:0.1:0.9 --out results/megamax-load; code=$$?; \
 	if [ $$code -eq 4 ]; then \
@@ -33,7 +40,7 @@ demo-real: build
 	elif [ $$code -ne 0 ]; then exit $$code; fi
 
 # The figures the README shows, regenerated from a fresh sweep.
-figures: build
+figures: cli
 	$(STSOPT) pareto paper --out results/readme --format png --quiet --no-verify
 	mkdir -p docs/figures
 	cp results/readme/*.png docs/figures/

@@ -6,6 +6,7 @@
 #include "list_arguments.h"
 #include "cli_common.h"
 #include "progress_bar.h"
+#include "sweep_eta.h"
 #include "stsopt/figures.h"
 #include "stsopt/io.h"
 #include "stsopt/pareto.h"
@@ -78,8 +79,12 @@ int RunPareto(const ParetoArguments& args) {
   if (!CheckOutputDirectory(out, &error)) return Fail(kExitOutputFailed, error);
 
   ProgressBar progress("stsopt pareto", args.quiet);
+  const int alphas = static_cast<int>(options.alphas.size());
+  SweepEta eta(alphas, options.continuation ? ChainCount(alphas, options.chain_length) : alphas,
+               options.jobs);
   options.progress = [&](const ParetoPoint& point, int done, int total) {
-    progress.Update(done, total, Describe(point));
+    eta.Add(point);
+    progress.Update(done, total, Describe(point), eta.SecondsLeft());
   };
   const ParetoFront front = SweepParetoFront(scenario, options, &error);
   progress.Finish();

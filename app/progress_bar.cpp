@@ -10,11 +10,13 @@ ProgressBar::ProgressBar(std::string label, bool quiet)
     : label_(std::move(label)), quiet_(quiet), terminal_(isatty(STDERR_FILENO) == 1),
       start_(std::chrono::steady_clock::now()) {}
 
-void ProgressBar::Update(int done, int total, const std::string& what) {
+void ProgressBar::Update(int done, int total, const std::string& what, double seconds_left) {
   if (quiet_ || total <= 0) return;
   const double elapsed =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  const double eta = done > 0 ? elapsed * (total - done) / done : 0.0;
+  const double eta = seconds_left >= 0.0 ? seconds_left
+                     : done > 0          ? elapsed * (total - done) / done
+                                         : 0.0;
   if (!terminal_) {
     std::fprintf(stderr, "%s: %d/%d %s (elapsed %.1f s, ETA %.1f s)\n", label_.c_str(), done,
                  total, what.c_str(), elapsed, eta);

@@ -11,7 +11,9 @@ class ProgressBar {
  public:
   ProgressBar(std::string label, bool quiet);
   // `done` of `total` finished; `what` says which (e.g. "alpha 0.45 converged, warm, 17 it").
-  void Update(int done, int total, const std::string& what);
+  // `seconds_left` is the caller's estimate; without one (negative), the share of the work
+  // done sets it, which suits steps of about equal cost.
+  void Update(int done, int total, const std::string& what, double seconds_left = -1.0);
   // Ends the bar's line on a terminal.
   void Finish();
 

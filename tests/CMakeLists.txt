@@ -13,7 +13,11 @@ function(stsopt_test name)
 endfunction()
 
 file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+# The command line's own pieces, tested without running the binary.
+set(test_cli_units_sources ${PROJECT_SOURCE_DIR}/app/sweep_eta.cpp
+    ${PROJECT_SOURCE_DIR}/app/option_suggestion.cpp)
 foreach(source ${test_sources})
   get_filename_component(name ${source} NAME_WE)
-  stsopt_test(${name})
+  stsopt_test(${name} ${${name}_sources})
 endforeach()
+target_include_directories(test_cli_units PRIVATE ${PROJECT_SOURCE_DIR}/app)
