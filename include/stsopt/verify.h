@@ -99,6 +99,11 @@ Replay ReplayDrivesFrom(const CraneParameters& crane,
                         const SpeedReferenceAt& reference, const SpeedLoops& loops,
                         const ReplayOptions& options = {});
 
+// The drive-level replay of a solution exactly as Verify() runs it (same plan, loops and
+// options), with its samples: the path the crane really takes, for the figures. Needs what
+// Verify() needs; otherwise completed is false and failure says why.
+Replay DriveReplayOf(const Solution& solution, const ReplayOptions& options = {});
+
 struct VerifyOptions {
   ReplayOptions replay;
   int polynomial_samples = 200;  // per interval, for the clearance of the collocation states
