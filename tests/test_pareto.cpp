@@ -120,6 +120,29 @@ TEST(Tradeoffs, NegativeEnergiesSayLessForTheLowerEnergyRelativeToItsMagnitude) 
             "alpha = 0.10 uses 0.25 J less energy than alpha = 0.90 and takes 100.0 % longer");
 }
 
+TEST(Tradeoffs, AZeroReferenceAtCraneScaleSaysTheDifferenceInKilowattHours) {
+  const std::vector<Tradeoff> zero =
+      ComputeTradeoffs({Point(0.1, 40.0, -7.2e6), Point(0.9, 20.0, 0.0)}, {0.1, 0.9});
+  ASSERT_EQ(zero.size(), 1u);
+  EXPECT_EQ(zero[0].Sentence(),
+            "alpha = 0.10 uses 2 kWh less energy than alpha = 0.90 and takes 100.0 % longer");
+}
+
+TEST(DefaultHighlights, TheEndsAndTheMiddleOfTheAlphasGiven) {
+  EXPECT_EQ(DefaultHighlights(DefaultParetoAlphas()), (std::vector<double>{0.01, 0.5, 0.99}));
+  EXPECT_EQ(DefaultHighlights({0.5, 0.3}), (std::vector<double>{0.3, 0.5}));
+  EXPECT_EQ(DefaultHighlights({0.3}), (std::vector<double>{0.3}));
+  EXPECT_EQ(DefaultHighlights({0.9, 0.1, 0.5, 0.7, 0.3}), (std::vector<double>{0.1, 0.5, 0.9}));
+  EXPECT_EQ(DefaultHighlights({0.2, 0.4, 0.6, 0.8}), (std::vector<double>{0.2, 0.4, 0.8}));
+  EXPECT_TRUE(DefaultHighlights({}).empty());
+  // Whatever the alphas, the defaults are valid highlights of them.
+  ParetoOptions options;
+  options.alphas = {0.3, 0.5};
+  options.highlight = DefaultHighlights(options.alphas);
+  std::string error;
+  EXPECT_TRUE(options.IsValid(&error)) << error;
+}
+
 TEST(Dominance, NegativeEnergiesUseTheMagnitudeForTheMargin) {
   std::vector<ParetoPoint> points = {
       Point(0.1, 3.0, -0.8),

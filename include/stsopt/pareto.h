@@ -57,9 +57,14 @@ struct Tradeoff {
   std::string Sentence() const;
 };
 
+// The alphas highlighted when none are named: the smallest, the middle and the largest of
+// `alphas` (the lower middle of an even count), ascending, each once: 0.01, 0.5, 0.99 for the
+// default sweep; both for two alphas; the one for one.
+std::vector<double> DefaultHighlights(const std::vector<double>& alphas);
+
 struct ParetoOptions {
   std::vector<double> alphas = DefaultParetoAlphas();  // each in (0, 1], no repeats
-  std::vector<double> highlight{0.01, 0.5, 0.99};      // each one of `alphas`
+  std::vector<double> highlight{0.01, 0.5, 0.99};      // each one of `alphas` (see above)
   // Worker processes solving chains side by side. Each worker is a process of its own: IPOPT
   // 3.11's MUMPS interface keeps unguarded static state (see README), so threads are unsafe.
   int jobs = 1;

@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "pareto/highlight_units.h"
 #include "pareto/point_json.h"
 #include "stsopt/io.h"
 #include "util/format.h"
@@ -81,33 +82,36 @@ std::string ParetoToJson(const ParetoFront& front, int indent) {
 }
 
 std::string TradeoffToMarkdown(const ParetoFront& front) {
+  using util::Format;
+  const util::Unit unit = pareto::HighlightedEnergyUnit(front);
+  const auto energy = [&unit](double joules) { return util::FormatNumberIn(joules, unit); };
   std::string md = "# Time against energy: " + front.scenario.name + "\n\n";
-  md += util::Format("%d alphas, %d converged; N %d, degree %d, aux_degree %d.\n\n",
-                     static_cast<int>(front.points.size()), front.converged_count(),
-                     front.scenario.discretization.intervals,
-                     front.scenario.discretization.degree,
-                     front.scenario.discretization.aux_degree);
-  md += "## Highlighted solutions\n\n| alpha | final time [s] | E(x_end) [J] | E_T [J] | E_H [J] |\n"
-        "|---|---|---|---|---|\n";
+  md += Format("%d alphas, %d converged; N %d, degree %d, aux_degree %d.\n\n",
+               static_cast<int>(front.points.size()), front.converged_count(),
+               front.scenario.discretization.intervals, front.scenario.discretization.degree,
+               front.scenario.discretization.aux_degree);
+  md += Format("## Highlighted solutions\n\n| alpha | final time [s] | E(x_end) [%s] | E_T [%s] | "
+               "E_H [%s] |\n|---|---|---|---|---|\n", unit.name, unit.name, unit.name);
   for (const Solution& s : front.highlighted) {
     if (!s.summary.converged()) {
-      md += util::Format("| %s | %s | | | |\n", AlphaLabel(s.scenario.alpha).c_str(),
-                         ToString(s.summary.status));
+      md += Format("| %s | %s | | | |\n", AlphaLabel(s.scenario.alpha).c_str(),
+                   ToString(s.summary.status));
       continue;
     }
-    md += util::Format("| %s | %.4f | %.4f | %.4f | %.4f |\n", AlphaLabel(s.scenario.alpha).c_str(),
-                       s.final_time, s.energy_total(), s.energy_trolley, s.energy_hoist);
+    md += Format("| %s | %.4f | %s | %s | %s |\n", AlphaLabel(s.scenario.alpha).c_str(),
+                 s.final_time, energy(s.energy_total()).c_str(), energy(s.energy_trolley).c_str(),
+                 energy(s.energy_hoist).c_str());
   }
   md += "\n## Trade-offs\n\n";
   if (front.tradeoffs.empty()) md += "Fewer than two highlighted solutions converged.\n";
   for (const Tradeoff& t : front.tradeoffs) md += "- " + t.Sentence() + ".\n";
   if (!front.tradeoffs.empty()) {
-    md += "\n| alpha | against alpha | energy saved [J] | energy saved [% of abs(E_ref)] | "
-          "time added [%] |\n|---|---|---|---|---|\n";
+    md += Format("\n| alpha | against alpha | energy saved [%s] | energy saved [%% of abs(E_ref)] "
+                 "| time added [%%] |\n|---|---|---|---|---|\n", unit.name);
     for (const Tradeoff& t : front.tradeoffs) {
-      md += util::Format("| %s | %s | %.4f | %.1f | %.1f |\n", AlphaLabel(t.alpha).c_str(),
-                         AlphaLabel(t.reference_alpha).c_str(), t.energy_saving,
-                         t.energy_saving_percent, t.time_increase_percent);
+      md += Format("| %s | %s | %s | %.1f | %.1f |\n", AlphaLabel(t.alpha).c_str(),
+                   AlphaLabel(t.reference_alpha).c_str(), energy(t.energy_saving).c_str(),
+                   t.energy_saving_percent, t.time_increase_percent);
     }
   }
   return md;

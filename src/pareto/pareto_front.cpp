@@ -5,6 +5,7 @@
 
 #include "stsopt/pareto.h"
 #include "util/format.h"
+#include "pareto/highlight_units.h"
 
 namespace stsopt {
 
@@ -23,6 +24,16 @@ std::vector<double> DefaultParetoAlphas() {
   return alphas;
 }
 
+std::vector<double> DefaultHighlights(const std::vector<double>& alphas) {
+  std::vector<double> sorted = alphas;
+  std::sort(sorted.begin(), sorted.end());
+  std::vector<double> highlight;
+  if (sorted.empty()) return highlight;
+  for (size_t i : {size_t{0}, (sorted.size() - 1) / 2, sorted.size() - 1})
+    if (highlight.empty() || highlight.back() != sorted[i]) highlight.push_back(sorted[i]);
+  return highlight;
+}
+
 std::string AlphaLabel(double alpha) {
   // The shortest of %.2f .. %.6f that reads back as the same double (to 1e-12).
   for (int decimals = 2; decimals < 6; ++decimals) {
@@ -35,10 +46,11 @@ std::string AlphaLabel(double alpha) {
 std::string Tradeoff::Sentence() const {
   const char* energy_word = energy_saving >= 0 ? "less" : "more";
   const char* time_word = time_increase_percent >= 0 ? "longer" : "shorter";
-  // A reference energy of 0 J has no percentages: say the difference in joules.
-  const std::string amount = std::isfinite(energy_saving_percent)
-                                 ? util::Format("%.1f %%", std::fabs(energy_saving_percent))
-                                 : util::Format("%.4g J", std::fabs(energy_saving));
+  // A reference energy of 0 J has no percentages: say the difference, in kWh or J.
+  const std::string amount =
+      std::isfinite(energy_saving_percent)
+          ? util::Format("%.1f %%", std::fabs(energy_saving_percent))
+          : util::FormatIn(std::fabs(energy_saving), util::EnergyUnitFor(energy_saving));
   return util::Format("alpha = %s uses %s %s energy than alpha = %s and takes %.1f %% %s",
                       AlphaLabel(alpha).c_str(), amount.c_str(), energy_word,
                       AlphaLabel(reference_alpha).c_str(), std::fabs(time_increase_percent),
@@ -108,6 +120,16 @@ std::vector<Tradeoff> ComputeTradeoffs(const std::vector<ParetoPoint>& points,
   return tradeoffs;
 }
 
+util::Unit pareto::HighlightedEnergyUnit(const ParetoFront& front) {
+  double largest = 0;
+  for (const Solution& s : front.highlighted) {
+    if (!s.summary.converged()) continue;
+    largest = std::max({largest, std::fabs(s.energy_total()), std::fabs(s.energy_trolley),
+                        std::fabs(s.energy_hoist)});
+  }
+  return util::EnergyUnitFor(largest);
+}
+
 int ParetoFront::converged_count() const {
   return static_cast<int>(std::count_if(points.begin(), points.end(),
                                         [](const ParetoPoint& p) { return p.converged(); }));
@@ -158,6 +180,7 @@ std::string ParetoFront::Report() const {
                           ToString(p.status), p.solver_status.c_str(), p.message.c_str());
     }
   }
+  const util::Unit energy = pareto::HighlightedEnergyUnit(*this);
   for (size_t i = 0; i < highlighted.size(); ++i) {
     const Solution& s = highlighted[i];
     if (!s.summary.converged()) continue;
@@ -169,9 +192,9 @@ std::string ParetoFront::Report() const {
                            1e3 * v->drive.measures.clearance,
                            1e3 * v->drive.measures.end_speed_error)
             : "NOT verified: " + v->reason;
-    out += util::Format("  alpha %-5s  final time %.4f s, energy %.4f J; %s\n",
-                        AlphaLabel(s.scenario.alpha).c_str(), s.final_time, s.energy_total(),
-                        verdict.c_str());
+    out += util::Format("  alpha %-5s  final time %.4f s, energy %s; %s\n",
+                        AlphaLabel(s.scenario.alpha).c_str(), s.final_time,
+                        util::FormatIn(s.energy_total(), energy).c_str(), verdict.c_str());
   }
   for (const Tradeoff& t : tradeoffs) out += "  " + t.Sentence() + "\n";
   return out;
