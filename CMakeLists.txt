@@ -65,6 +65,7 @@ add_library(stsopt
   src/verify/drive_replay.cpp
   src/verify/planned_trajectory.cpp
   src/verify/time_replay.cpp
+  src/verify/solution_replay.cpp
   src/pareto/continuation_chains.cpp
   src/pareto/chain_runner.cpp
   src/pareto/point_json.cpp
@@ -74,6 +75,7 @@ add_library(stsopt
   src/io/pareto_output.cpp
   src/report/gnuplot_figure.cpp
   src/report/pareto_figures.cpp
+  src/report/solution_figures.cpp
   src/report/convergence_figure.cpp
   src/study/convergence_study.cpp
   src/io/convergence_output.cpp
@@ -91,6 +93,7 @@ add_executable(stsopt_cli
   app/cli_common.cpp
   app/solve_command.cpp
   app/discretization_arguments.cpp
+  app/figure_arguments.cpp
   app/pareto_command.cpp
   app/convergence_command.cpp
   app/list_arguments.cpp

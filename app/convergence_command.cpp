@@ -34,8 +34,7 @@ CLI::App* AddConvergenceCommand(CLI::App* app, ConvergenceArguments* args) {
                       "IPOPT iterations per case before it counts as not converged (default 500)");
   command->add_option("--out", args->out,
                       "Output folder (default results/<scenario name>/convergence)");
-  command->add_option("--format", args->formats, "Figure formats: png, svg or png,svg (default)");
-  command->add_flag("--no-figures", args->no_figures, "Write the tables only, no gnuplot");
+  args->figures.AddTo(command, "Write the tables only");
   command->add_flag("--quiet", args->quiet, "No progress and no summary on success");
   return command;
 }
@@ -58,9 +57,7 @@ int RunConvergence(const ConvergenceArguments& args) {
   if (args.max_iterations) options.solve.max_iterations = *args.max_iterations;
   if (!options.IsValid(&error)) return Fail(kExitBadInput, "--" + error);
   FigureOptions figures;
-  if (!args.no_figures && (!ParseNameList("--format", args.formats, &figures.formats, &error) ||
-                           !figures.IsValid(&error)))
-    return Fail(kExitBadInput, error.rfind("--", 0) == 0 ? error : "--" + error);
+  if (!args.figures.ApplyTo(&figures, &error)) return Fail(kExitBadInput, error);
   const std::string out =
       args.out.empty() ? "results/" + scenario.name + "/convergence" : args.out;
   // Before the study, not after it: an unwritable folder should not cost the whole study.
@@ -76,7 +73,7 @@ int RunConvergence(const ConvergenceArguments& args) {
   std::vector<std::string> files;
   bool any_converged = false;
   for (const ConvergenceCase& c : study.cases) any_converged = any_converged || c.converged();
-  if (!args.no_figures && any_converged &&
+  if (!args.figures.no_figures && any_converged &&
       !DrawConvergenceFigure(out, study, figures, &files, &error))
     return Fail(kExitOutputFailed, error);
   if (!args.quiet) {

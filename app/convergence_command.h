@@ -6,6 +6,8 @@
 #include <optional>
 #include <string>
 
+#include "figure_arguments.h"
+
 namespace stsopt::cli {
 
 struct ConvergenceArguments {
@@ -19,8 +21,7 @@ struct ConvergenceArguments {
   std::optional<int> jobs;  // default: the number of cores
   std::optional<int> max_iterations;
   std::string out;
-  std::string formats = "png,svg";
-  bool no_figures = false;
+  FigureArguments figures;
   bool quiet = false;
 };
 

@@ -34,11 +34,10 @@ CLI::App* AddParetoCommand(CLI::App* app, ParetoArguments* args) {
                       "start:step:stop or a comma list, each in (0, 1] (default 0.01:0.01:0.99)");
   command->add_option("--highlight", args->highlight,
                       "Alphas whose solutions are written and drawn, each one of --alphas "
-                      "(default 0.01,0.5,0.99)");
+                      "(default: the smallest, the middle and the largest of --alphas)");
   command->add_option("--jobs", args->jobs,
                       "Worker processes solving side by side (default: the number of cores)");
   command->add_option("--out", args->out, "Output folder (default results/<scenario name>)");
-  command->add_option("--format", args->formats, "Figure formats: png, svg or png,svg (default)");
   args->discretization.AddTo(command);
   command->add_option("--chain-length", args->chain_length,
                       "Alphas per continuation chain, each started cold at its middle "
@@ -47,7 +46,7 @@ CLI::App* AddParetoCommand(CLI::App* app, ParetoArguments* args) {
                     "Start every alpha from the built-in guess instead of its neighbour");
   command->add_flag("--no-verify", args->no_verify,
                     "Do not replay the highlighted solutions in the time domain");
-  command->add_flag("--no-figures", args->no_figures, "Write the data only, no gnuplot");
+  args->figures.AddTo(command, "Write the data only");
   command->add_flag("--quiet", args->quiet, "No progress and no summary on success");
   return command;
 }
@@ -59,8 +58,10 @@ int RunPareto(const ParetoArguments& args) {
   if (!args.discretization.ApplyTo(&scenario, &error)) return Fail(kExitBadInput, error);
 
   ParetoOptions options;
-  if (!ParseAlphaList("--alphas", args.alphas, &options.alphas, &error) ||
-      !ParseAlphaList("--highlight", args.highlight, &options.highlight, &error))
+  if (!ParseAlphaList("--alphas", args.alphas, &options.alphas, &error))
+    return Fail(kExitBadInput, error);
+  options.highlight = DefaultHighlights(options.alphas);
+  if (args.highlight && !ParseAlphaList("--highlight", *args.highlight, &options.highlight, &error))
     return Fail(kExitBadInput, error);
   options.jobs = args.jobs ? *args.jobs : CoreCount();
   options.chain_length = args.chain_length;
@@ -69,9 +70,7 @@ int RunPareto(const ParetoArguments& args) {
   if (!options.IsValid(&error)) return Fail(kExitBadInput, "--" + error);
 
   FigureOptions figures;
-  if (!args.no_figures && (!ParseNameList("--format", args.formats, &figures.formats, &error) ||
-                           !figures.IsValid(&error)))
-    return Fail(kExitBadInput, error.rfind("--", 0) == 0 ? error : "--" + error);
+  if (!args.figures.ApplyTo(&figures, &error)) return Fail(kExitBadInput, error);
   if (!scenario.IsValid(&error)) return Fail(kExitBadInput, error);  // bad input first
   const std::string out = args.out.empty() ? "results/" + scenario.name : args.out;
   // Before the sweep, not after it: an unwritable folder should not cost the whole sweep.
@@ -87,7 +86,7 @@ int RunPareto(const ParetoArguments& args) {
 
   if (!WriteParetoResults(out, front, &error)) return Fail(kExitOutputFailed, error);
   std::vector<std::string> files;
-  if (!args.no_figures && front.converged_count() > 0 &&
+  if (!args.figures.no_figures && front.converged_count() > 0 &&
       !DrawParetoFigures(out, front, figures, &files, &error))
     return Fail(kExitOutputFailed, error);
 
@@ -97,11 +96,7 @@ int RunPareto(const ParetoArguments& args) {
     for (const Solution& s : front.highlighted)
       if (s.summary.converged()) std::printf(", %s/", AlphaDirectoryName(s.scenario.alpha).c_str());
     std::printf("\n");
-    if (!files.empty()) {
-      std::printf("figures:");
-      for (const std::string& file : files) std::printf(" %s", file.c_str());
-      std::printf("\n");
-    }
+    PrintFigureFiles(files);
   }
   const int failed = static_cast<int>(front.points.size()) - front.converged_count();
   if (failed > 0) {

@@ -8,20 +8,20 @@
 #include <vector>
 
 #include "discretization_arguments.h"
+#include "figure_arguments.h"
 
 namespace stsopt::cli {
 
 struct ParetoArguments {
   std::string scenario = "paper";
   std::string alphas = "0.01:0.01:0.99";
-  std::string highlight = "0.01,0.5,0.99";
+  std::optional<std::string> highlight;  // default: DefaultHighlights of the alphas
   std::optional<int> jobs;  // default: the number of cores
   std::string out;
-  std::string formats = "png,svg";
   DiscretizationArguments discretization;
   int chain_length = 25;
   bool cold = false;
-  bool no_figures = false;
+  FigureArguments figures;
   bool no_verify = false;
   bool quiet = false;
 };

@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "cli_common.h"
+#include "stsopt/figures.h"
 #include "stsopt/io.h"
 #include "stsopt/scenario.h"
 #include "stsopt/solve.h"
@@ -32,7 +33,7 @@ void PrintSolution(const Solution& s) {
 CLI::App* AddSolveCommand(CLI::App* app, SolveArguments* args) {
   CLI::App* command = app->add_subcommand(
       "solve", "Solve one transfer, verify it by a time-domain replay of its inputs, and write "
-               "DIR/solution.json and DIR/trajectory.csv.");
+               "DIR/solution.json, DIR/trajectory.csv and the figures.");
   command->add_option("scenario", args->scenario,
                       "Scenario JSON file, or a built-in scenario: paper, post-panamax-discharge, megamax-load")
       ->required();
@@ -49,6 +50,7 @@ CLI::App* AddSolveCommand(CLI::App* app, SolveArguments* args) {
   command->add_flag("--no-verify", args->no_verify,
                     "Skip the time-domain replay; solution.json then has \"verification\": null "
                     "and the exit code does not depend on it");
+  args->figures.AddTo(command, "Write the solution only");
   return command;
 }
 
@@ -64,6 +66,8 @@ int RunSolve(const SolveArguments& args) {
   if (!ParseIpoptOptions(args.ipopt_options, &options.ipopt_options, &error) ||
       !options.IsValid(&error))
     return Fail(kExitBadInput, error);
+  FigureOptions figures;
+  if (!args.figures.ApplyTo(&figures, &error)) return Fail(kExitBadInput, error);
   if (!scenario.IsValid(&error)) return Fail(kExitBadInput, error);  // bad input first
   const std::string out = args.out.empty() ? "results/" + scenario.name : args.out;
   // Before the solve, not after it: an unwritable folder should not cost the whole solve.
@@ -84,11 +88,20 @@ int RunSolve(const SolveArguments& args) {
   if (!args.no_verify) verification = Verify(solution);
   const Verification* written = verification ? &*verification : nullptr;
   if (!WriteSolution(out, solution, written, &error)) return Fail(kExitOutputFailed, error);
+  std::vector<std::string> files;
+  if (!args.figures.no_figures) {
+    // The path the crane takes beside the plan, unless the replays were skipped.
+    const Replay replay = written ? DriveReplayOf(solution) : Replay{};
+    const FigureSolution drawn{&solution, 0, written ? &replay : nullptr};
+    if (!DrawSolutionFigures(out, {drawn}, figures, &files, &error))
+      return Fail(kExitOutputFailed, error);
+  }
   if (!args.quiet) {
     PrintSolution(solution);
     std::printf("\n%s", written ? VerificationReport(*written).c_str()
                                : "Verification        skipped (--no-verify)\n");
     std::printf("\nwrote %s/solution.json and %s/trajectory.csv\n", out.c_str(), out.c_str());
+    PrintFigureFiles(files);
   }
   // A converged solution is written all the same: it is what the method gives, and the file
   // says "verified": false with the reason.

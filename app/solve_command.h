@@ -1,5 +1,5 @@
 // `stsopt solve`: one transfer, verified by a time-domain replay and written as
-// DIR/solution.json and DIR/trajectory.csv.
+// DIR/solution.json and DIR/trajectory.csv, with its figures.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "discretization_arguments.h"
+#include "figure_arguments.h"
 
 namespace stsopt::cli {
 
@@ -21,6 +22,7 @@ struct SolveArguments {
   int print_level = 0;
   bool quiet = false;
   bool no_verify = false;
+  FigureArguments figures;
 };
 
 // Declares the command and its options on `app`, bound to *args.

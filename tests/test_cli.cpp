@@ -37,7 +37,8 @@ const std::vector<std::string> kColumns = {
 
 const std::vector<std::string> kSolveOptions = {
     "--alpha", "--intervals",    "--degree", "--aux-degree",  "--grid",
-    "--grading", "--out",        "--ipopt-option", "--quiet", "--print-level", "--no-verify"};
+    "--grading", "--out",        "--ipopt-option", "--quiet", "--print-level", "--no-verify",
+    "--no-figures", "--format"};
 const std::vector<std::string> kVerifyOptions = {"--write", "--quiet"};
 
 constexpr int kIntervals = 20;  // small, so that every solve here takes a fraction of a second
@@ -107,7 +108,8 @@ TEST_F(CliTest, QuietSolveWritesSolutionAndTrajectory) {
   // The paper at N = 20 converges, but its replay dips into the stack before x = 0.9 (see
   // PaperSolveHitsTheStackExitsFourAndStillWrites): exit 4, with both files written whole.
   const Result result =
-      Run({"solve", "paper", "--intervals", std::to_string(kIntervals), "--out", Out(), "--quiet"});
+      Run({"solve", "--no-figures", "paper", "--intervals", std::to_string(kIntervals), "--out",
+           Out(), "--quiet"});
   ASSERT_EQ(result.exit_code, kExitNotVerified) << result.err;
   EXPECT_EQ(result.out, "") << "--quiet printed something";
 
@@ -177,7 +179,8 @@ TEST_F(CliTest, QuietSolveWritesSolutionAndTrajectory) {
 TEST_F(CliTest, SolvePrintsSummaryWithObjectiveAndFinalTime) {
   // Exit 4: the paper at N = 20 is not verified (the replay hits a stack), as tested below.
   const Result result =
-      Run({"solve", "paper", "--intervals", std::to_string(kIntervals), "--out", Out()});
+      Run({"solve", "--no-figures", "paper", "--intervals", std::to_string(kIntervals), "--out",
+           Out()});
   ASSERT_EQ(result.exit_code, kExitNotVerified) << result.err;
   const Json solution = Json::parse(ReadFile(work_ / "out" / "solution.json"));
   // The printed numbers are those of the file, to the digits shown.
@@ -214,7 +217,8 @@ TEST_F(CliTest, ScenarioFileWithItsOwnAlpha) {
   WriteFile(file, scenario.dump(2));
 
   // Only alpha matters here, so the exit code should not depend on the replay.
-  const Result result = Run({"solve", file.string(), "--out", Out(), "--quiet", "--no-verify"});
+  const Result result = Run({"solve", "--no-figures", file.string(), "--out", Out(), "--quiet",
+                             "--no-verify"});
   ASSERT_EQ(result.exit_code, 0) << result.err;
   const Json solution = Json::parse(ReadFile(work_ / "out" / "solution.json"));
   EXPECT_EQ(solution.at("status"), "converged");
@@ -229,8 +233,9 @@ TEST_F(CliTest, AlphaOptionOverridesTheScenarioFile) {
   const fs::path file = root_ / "faster.json";
   WriteFile(file, scenario.dump(2));
 
-  const Result result = Run({"solve", file.string(), "--alpha", "0.3", "--intervals",
-                             std::to_string(kIntervals), "--out", Out(), "--quiet", "--no-verify"});
+  const Result result = Run({"solve", "--no-figures", file.string(), "--alpha", "0.3",
+                             "--intervals", std::to_string(kIntervals), "--out", Out(), "--quiet",
+                             "--no-verify"});
   ASSERT_EQ(result.exit_code, 0) << result.err;
   const Json solution = Json::parse(ReadFile(work_ / "out" / "solution.json"));
   EXPECT_DOUBLE_EQ(solution.at("alpha").get<double>(), 0.3);
@@ -238,8 +243,9 @@ TEST_F(CliTest, AlphaOptionOverridesTheScenarioFile) {
 }
 
 TEST_F(CliTest, GradedGridFromTheCommandLineIsWrittenAndReadsBack) {
-  const Result result = Run({"solve", "paper", "--intervals", std::to_string(kIntervals), "--grid",
-                             "graded", "--grading", "0.75", "--out", Out()});
+  const Result result = Run({"solve", "--no-figures", "paper", "--intervals",
+                             std::to_string(kIntervals), "--grid", "graded", "--grading", "0.75",
+                             "--out", Out()});
   ASSERT_EQ(result.exit_code, 0) << result.err;
   EXPECT_NE(result.out.find("graded (grading 0.75) grid"), std::string::npos) << result.out;
   const Json solution = Json::parse(ReadFile(work_ / "out" / "solution.json"));
@@ -255,7 +261,7 @@ TEST_F(CliTest, GradedGridFromTheCommandLineIsWrittenAndReadsBack) {
   const fs::path file = root_ / "again.json";
   WriteFile(file, solution.at("scenario").dump(2));
   const std::string again = (root_ / "again").string();
-  ASSERT_EQ(Run({"solve", file.string(), "--out", again, "--quiet"}).exit_code, 0);
+  ASSERT_EQ(Run({"solve", "--no-figures", file.string(), "--out", again, "--quiet"}).exit_code, 0);
   const Json resolved = Json::parse(ReadFile(fs::path(again) / "solution.json"));
   EXPECT_NEAR(resolved.at("objective").get<double>(), solution.at("objective").get<double>(),
               1e-9);
@@ -346,8 +352,9 @@ INSTANTIATE_TEST_SUITE_P(Cli, CliBadArguments, ::testing::ValuesIn(kBadArguments
                          });
 
 TEST_F(CliTest, IterationLimitExitsThreeAndWritesNoSolution) {
-  const Result result = Run({"solve", "paper", "--intervals", std::to_string(kIntervals),
-                             "--ipopt-option", "max_iter=2", "--out", Out()});
+  const Result result = Run({"solve", "--no-figures", "paper", "--intervals",
+                             std::to_string(kIntervals), "--ipopt-option", "max_iter=2", "--out",
+                             Out()});
   EXPECT_EQ(result.exit_code, 3) << result.err;
   EXPECT_NE(result.err.find("Maximum_Iterations_Exceeded"), std::string::npos) << result.err;
   EXPECT_NE(result.err.find("diagnosis"), std::string::npos) << result.err;
@@ -397,7 +404,8 @@ TEST_F(CliTest, PaperSolveHitsTheStackExitsFourAndStillWrites) {
   // in time, carry the payload about 4 cm into the stack just before x = 0.9 (at N = 100 it
   // is 13 mm, issue 4's independent check).
   const Result result =
-      Run({"solve", "paper", "--intervals", std::to_string(kIntervals), "--out", Out()});
+      Run({"solve", "--no-figures", "paper", "--intervals", std::to_string(kIntervals), "--out",
+           Out()});
   ASSERT_EQ(result.exit_code, kExitNotVerified) << result.err;
   EXPECT_NE(result.err.find("NOT verified"), std::string::npos) << result.err;
   EXPECT_NE(result.err.find("hits a stack"), std::string::npos) << result.err;
@@ -428,7 +436,7 @@ TEST_F(CliTest, PaperSolveHitsTheStackExitsFourAndStillWrites) {
 
 TEST_F(CliTest, SolveThatClearsEveryStackIsVerifiedAndExitsZero) {
   const fs::path scenario = WriteStacklessScenario(root_);
-  const Result result = Run({"solve", scenario.string(), "--out", Out()});
+  const Result result = Run({"solve", "--no-figures", scenario.string(), "--out", Out()});
   ASSERT_EQ(result.exit_code, kExitSolved) << result.err;
   EXPECT_EQ(result.err, "");
   const Json v = Json::parse(ReadFile(work_ / "out" / "solution.json")).at("verification");
@@ -441,8 +449,8 @@ TEST_F(CliTest, SolveThatClearsEveryStackIsVerifiedAndExitsZero) {
 
 TEST_F(CliTest, NoVerifySkipsTheReplayAndWritesANullVerification) {
   // The same solve as above that exits 4; without the replay nothing can say so.
-  const Result result = Run({"solve", "paper", "--intervals", std::to_string(kIntervals),
-                             "--out", Out(), "--no-verify"});
+  const Result result = Run({"solve", "--no-figures", "paper", "--intervals",
+                             std::to_string(kIntervals), "--out", Out(), "--no-verify"});
   ASSERT_EQ(result.exit_code, kExitSolved) << result.err;
   EXPECT_EQ(result.err, "");
   EXPECT_NE(result.out.find("skipped (--no-verify)"), std::string::npos) << result.out;
@@ -452,8 +460,8 @@ TEST_F(CliTest, NoVerifySkipsTheReplayAndWritesANullVerification) {
 }
 
 TEST_F(CliTest, VerifyReproducesTheNumbersTheSolveWrote) {
-  ASSERT_EQ(Run({"solve", "paper", "--intervals", std::to_string(kIntervals), "--out", Out(),
-                 "--quiet"}).exit_code,
+  ASSERT_EQ(Run({"solve", "--no-figures", "paper", "--intervals", std::to_string(kIntervals),
+                 "--out", Out(), "--quiet"}).exit_code,
             kExitNotVerified);
   const fs::path json_path = work_ / "out" / "solution.json";
   const std::string written = ReadFile(json_path);
@@ -479,7 +487,8 @@ TEST_F(CliTest, VerifyReproducesTheNumbersTheSolveWrote) {
 
 TEST_F(CliTest, VerifyWriteAddsTheVerificationToANoVerifySolve) {
   const fs::path scenario = WriteStacklessScenario(root_);
-  ASSERT_EQ(Run({"solve", scenario.string(), "--out", Out(), "--quiet", "--no-verify"}).exit_code,
+  ASSERT_EQ(Run({"solve", "--no-figures", scenario.string(), "--out", Out(), "--quiet",
+                 "--no-verify"}).exit_code,
             kExitSolved);
   const fs::path json_path = work_ / "out" / "solution.json";
   ASSERT_TRUE(Json::parse(ReadFile(json_path)).at("verification").is_null());
@@ -496,7 +505,8 @@ TEST_F(CliTest, VerifyWriteAddsTheVerificationToANoVerifySolve) {
 }
 
 TEST_F(CliTest, VerifyRefusesABadSolutionFileNamingTheField) {
-  ASSERT_EQ(Run({"solve", "paper", "--intervals", "10", "--out", Out(), "--quiet", "--no-verify"})
+  ASSERT_EQ(Run({"solve", "--no-figures", "paper", "--intervals", "10", "--out", Out(), "--quiet",
+                 "--no-verify"})
                 .exit_code,
             kExitSolved);
   const fs::path json_path = work_ / "out" / "solution.json";
@@ -540,7 +550,8 @@ TEST_F(CliTest, VerifyOfASolutionThatCannotBeReplayedExitsFour) {
   // Made by hand: a solved folder whose second switch time is moved before the first, so the
   // inputs cannot be replayed. It reads fine (its trajectory is rebuilt to match), and must not
   // pass for verified.
-  ASSERT_EQ(Run({"solve", "paper", "--intervals", "10", "--out", Out(), "--quiet", "--no-verify"})
+  ASSERT_EQ(Run({"solve", "--no-figures", "paper", "--intervals", "10", "--out", Out(), "--quiet",
+                 "--no-verify"})
                 .exit_code,
             kExitSolved);
   stsopt::Solution solution;

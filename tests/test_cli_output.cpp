@@ -108,7 +108,8 @@ TEST_F(OutputFolderTest, AnUnwritableFolderExitsFiveBeforeSolving) {
 }
 
 TEST_F(OutputFolderTest, VerifyWriteIntoAnUnwritableFolderExitsFive) {
-  ASSERT_EQ(Run({"solve", "paper", "--intervals", "10", "--out", "out", "--quiet", "--no-verify"})
+  ASSERT_EQ(Run({"solve", "--no-figures", "paper", "--intervals", "10", "--out", "out", "--quiet",
+                 "--no-verify"})
                 .exit_code,
             0);
   const std::string before = ReadFile(work_ / "out" / "solution.json");
@@ -125,7 +126,7 @@ TEST_F(OutputFolderTest, VerifyWriteIntoAnUnwritableFolderExitsFive) {
 
 TEST_F(OutputFolderTest, VerifyRefusesAPairFromTwoRuns) {
   for (const char* alpha : {"0.5", "0.9"}) {
-    ASSERT_EQ(Run({"solve", "paper", "--intervals", "10", "--alpha", alpha, "--out",
+    ASSERT_EQ(Run({"solve", "--no-figures", "paper", "--intervals", "10", "--alpha", alpha, "--out",
                    std::string("alpha-") + alpha, "--quiet", "--no-verify"})
                   .exit_code,
               0);

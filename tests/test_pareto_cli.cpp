@@ -19,8 +19,8 @@ const std::vector<std::string> kCsvHeader = {
     "alpha",  "status",    "final_time", "energy_trolley", "energy_hoist",
     "energy_total", "objective", "iterations", "wall_s", "dominated", "start",
     "warm_start_alpha"};
-const std::vector<std::string> kFigures = {"pareto",     "trajectories", "inputs",
-                                           "energy",     "hoist_sway",   "time_profiles"};
+const std::vector<std::string> kFigures = {"pareto", "trajectories", "inputs",       "energy",
+                                           "hoist_sway", "power",    "time_profiles"};
 
 // A short sweep: nine alphas on a coarse grid in three chains.
 std::vector<std::string> ShortSweep(const std::string& out, int jobs, bool verify = false) {
@@ -126,11 +126,16 @@ TEST_F(ParetoCli, ShortSweepWritesFrontTradeoffsSolutionsAndFigures) {
               solution["verification"]["drive_replay"]["clearance"]["min"].get<double>() >= 0)
         << dir;
     char row[64];
-    std::snprintf(row, sizeof(row), "| %s | %.4f | %.4f |", dir.substr(6).c_str(),
+    std::snprintf(row, sizeof(row), "| %s | %.4f | %.4g |", dir.substr(6).c_str(),
                   h["final_time"].get<double>(), h["energy_end"].get<double>());
     EXPECT_NE(md.find(row), std::string::npos) << row << "\n" << md;
   }
   EXPECT_TRUE(fs::is_directory(out / "alpha-0.50"));
+  // Lab scale: joules in the texts, as in the files.
+  EXPECT_NE(md.find("| alpha | final time [s] | E(x_end) [J] | E_T [J] | E_H [J] |"),
+            std::string::npos) << md;
+  EXPECT_NE(md.find("energy saved [J]"), std::string::npos) << md;
+  EXPECT_NE(result.out.find(" J; "), std::string::npos) << result.out;
 
   // Every figure in both formats: a real PNG / SVG of sensible size (gnuplot said nothing on
   // stderr, or the command would have failed).
@@ -144,7 +149,16 @@ TEST_F(ParetoCli, ShortSweepWritesFrontTradeoffsSolutionsAndFigures) {
     EXPECT_NE(svg.find("</svg>"), std::string::npos) << name;
     EXPECT_GT(svg.size(), 10000u) << name;
     EXPECT_TRUE(fs::exists(out / "gnuplot" / (name + ".gp"))) << name;
+    // Every verified highlight is drawn with its drive replay (the front has none).
+    const std::string script = ReadFile(out / "gnuplot" / (name + ".gp"));
+    EXPECT_EQ(script.find("$r0a2 << EOD") != std::string::npos, name != "energy" &&
+              name != "power" && name != "pareto") << name;
   }
+  // Positive energies: the front relative to the fastest, as the paper draws it.
+  EXPECT_NE(ReadFile(out / "gnuplot" / "pareto.gp").find("energy relative to alpha = 0.90"),
+            std::string::npos);
+  EXPECT_NE(ReadFile(out / "gnuplot" / "inputs.gp").find("trolley force F_T [N]"),
+            std::string::npos);
   for (const auto& entry : fs::directory_iterator(out))
     EXPECT_EQ(entry.path().filename().string().find(".partial"), std::string::npos);
   EXPECT_NE(result.out.find("figures:"), std::string::npos) << result.out;
@@ -227,6 +241,24 @@ TEST_F(ParetoCli, PlainProgressLinesWhenNotATerminal) {
   EXPECT_EQ(quiet.exit_code, 0) << quiet.err;
   EXPECT_EQ(quiet.err, "");
   EXPECT_EQ(quiet.out, "");
+}
+
+// Without --highlight the highlights follow the alphas: the ends and the middle one.
+TEST_F(ParetoCli, DefaultHighlightsAreTheEndsAndTheMiddleOfTheAlphasGiven) {
+  const std::vector<std::pair<std::string, std::vector<double>>> cases = {
+      {"0.3,0.5", {0.3, 0.5}}, {"0.5,0.2,0.4,0.3", {0.2, 0.3, 0.5}}};
+  for (const auto& [alphas, expected] : cases) {
+    fs::remove_all(Out());
+    const Result result = Run({"pareto", "paper", "--alphas", alphas, "--intervals", "20",
+                               "--jobs", "1", "--no-figures", "--no-verify", "--quiet", "--out",
+                               Out()});
+    ASSERT_EQ(result.exit_code, 0) << alphas << ": " << result.err;
+    const Json front = Json::parse(ReadFile(fs::path(Out()) / "pareto.json"));
+    std::vector<double> highlighted;
+    for (const Json& h : front.at("highlighted")) highlighted.push_back(h.at("alpha"));
+    EXPECT_EQ(highlighted, expected) << alphas;
+    EXPECT_TRUE(fs::is_directory(fs::path(Out()) / "alpha-0.30")) << alphas;
+  }
 }
 
 // A lowering transfer (depth 0.2 to 0.4) regenerates more than it uses: every energy is

@@ -1,5 +1,7 @@
 #include "report/gnuplot_figure.h"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <set>
 #include <system_error>
@@ -43,6 +45,15 @@ std::string DataBlock(const std::string& name, const std::vector<std::array<doub
   std::string text = "$" + name + " << EOD\n";
   for (const auto& row : rows) text += Format("%.10g %.10g\n", row[0], row[1]);
   return text + "EOD\n";
+}
+
+std::string AxisRange(const std::string& axis, const std::vector<double>& values) {
+  if (values.empty()) return "set " + axis + "range [*:*]\n";
+  const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
+  const double size = std::max(std::fabs(*lo), std::fabs(*hi));
+  if (*hi - *lo > 1e-9 * size) return "set " + axis + "range [*:*]\n";
+  const double half = size > 0 ? 0.05 * size : 1.0;  // 5 % of the value either side
+  return Format("set %srange [%.10g:%.10g]\n", axis.c_str(), *lo - half, *hi + half);
 }
 
 const char* SeriesColour(size_t index) {

@@ -20,6 +20,11 @@ struct GnuplotFigure {
 // A gnuplot datablock $name of two-column rows.
 std::string DataBlock(const std::string& name, const std::vector<std::array<double, 2>>& rows);
 
+// "set <axis>range [*:*]\n" (autoscale, also undoing an earlier panel's range), or a range
+// around the values when they span nothing (one point, a constant): gnuplot would warn "empty
+// range" there, and a warning fails the figure.
+std::string AxisRange(const std::string& axis, const std::vector<double>& values);
+
 // Okabe-Ito colours, told apart by colour-blind readers too; index wraps around.
 const char* SeriesColour(size_t index);
 
