@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <system_error>
@@ -58,6 +59,22 @@ inline std::vector<std::string> SplitFields(const std::string& line, char separa
     fields.push_back(line.substr(begin, end - begin));
   fields.push_back(line.substr(begin));
   return fields;
+}
+
+// A CSV file (pareto.csv, trajectory.csv) as rows of named fields.
+inline std::vector<std::map<std::string, std::string>> ReadCsv(const fs::path& path) {
+  const std::vector<std::string> lines = SplitLines(ReadFile(path));
+  std::vector<std::map<std::string, std::string>> rows;
+  if (lines.empty()) return rows;
+  const std::vector<std::string> header = SplitFields(lines[0]);
+  for (size_t i = 1; i < lines.size(); ++i) {
+    const std::vector<std::string> fields = SplitFields(lines[i]);
+    EXPECT_EQ(fields.size(), header.size()) << lines[i];
+    std::map<std::string, std::string> row;
+    for (size_t k = 0; k < header.size() && k < fields.size(); ++k) row[header[k]] = fields[k];
+    rows.push_back(row);
+  }
+  return rows;
 }
 
 // Each test gets a fresh folder: the binary runs in root/work (so that even a default output

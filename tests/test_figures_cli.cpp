@@ -41,20 +41,6 @@ bool Contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }
 
-// pareto.csv as rows of named fields.
-std::vector<std::map<std::string, std::string>> ReadCsv(const fs::path& path) {
-  const std::vector<std::string> lines = SplitLines(ReadFile(path));
-  std::vector<std::map<std::string, std::string>> rows;
-  const std::vector<std::string> header = SplitFields(lines.at(0));
-  for (size_t i = 1; i < lines.size(); ++i) {
-    const std::vector<std::string> fields = SplitFields(lines[i]);
-    std::map<std::string, std::string> row;
-    for (size_t k = 0; k < header.size() && k < fields.size(); ++k) row[header[k]] = fields[k];
-    rows.push_back(row);
-  }
-  return rows;
-}
-
 class FiguresCli : public CliTest {
  protected:
   std::string Script(const std::string& name) const {

@@ -31,22 +31,6 @@ std::vector<std::string> ShortSweep(const std::string& out, int jobs, bool verif
   return args;
 }
 
-// pareto.csv as rows of named fields.
-std::vector<std::map<std::string, std::string>> ReadCsv(const fs::path& path) {
-  const std::vector<std::string> lines = SplitLines(ReadFile(path));
-  std::vector<std::map<std::string, std::string>> rows;
-  if (lines.empty()) return rows;
-  const std::vector<std::string> header = SplitFields(lines[0]);
-  for (size_t i = 1; i < lines.size(); ++i) {
-    const std::vector<std::string> fields = SplitFields(lines[i]);
-    EXPECT_EQ(fields.size(), header.size()) << lines[i];
-    std::map<std::string, std::string> row;
-    for (size_t k = 0; k < header.size() && k < fields.size(); ++k) row[header[k]] = fields[k];
-    rows.push_back(row);
-  }
-  return rows;
-}
-
 class ParetoCli : public CliTest {};
 
 TEST_F(ParetoCli, HelpExplainsEveryOption) {
