@@ -15,6 +15,9 @@ bool FigureArguments::ApplyTo(FigureOptions* options, std::string* error) const 
   if (no_figures) return true;
   if (ParseNameList("--format", formats, &options->formats, error) && options->IsValid(error))
     return true;
+  // The library names its field (FigureOptions::formats); the user typed --format.
+  const std::string field = "formats:";
+  if (error->rfind(field, 0) == 0) *error = "--format:" + error->substr(field.size());
   if (error->rfind("--", 0) != 0) *error = "--" + *error;
   return false;
 }

@@ -163,7 +163,7 @@ TEST_F(ConvergenceCli, BadArgumentsExitTwoAndWriteNothing) {
       {{"--jobs", "0"}, {"jobs"}},
       {{"--alpha", "2"}, {"alpha"}},
       {{"--intervals", "1"}, {"intervals"}},
-      {{"--format", "gif"}, {"formats", "gif"}},
+      {{"--format", "gif"}, {"--format:", "gif"}},
       {{"--max-iterations", "0"}, {"max_iterations"}},
   };
   for (const auto& [extra, mentions] : cases) {

@@ -107,8 +107,10 @@ TEST_F(FiguresCli, SolveWithoutReplayOrWithoutFigures) {
 }
 
 TEST_F(FiguresCli, SolveRefusesAnUnknownFormatBeforeSolving) {
-  ExpectBadInput(Run({"solve", "paper", "--format", "jpg", "--out", Out()}), {"formats", "jpg"},
-                 work_);
+  const Result result = Run({"solve", "paper", "--format", "jpg", "--out", Out()});
+  ExpectBadInput(result, {"--format: 'jpg' is not one of png, svg"}, work_);
+  // The option the user typed, not the library's field name.
+  EXPECT_EQ(result.err.find("formats"), std::string::npos) << result.err;
 }
 
 TEST_F(FiguresCli, AOnePointFrontDrawsEveryFigure) {

@@ -297,7 +297,7 @@ const BadArguments kBadArguments[] = {
     {{"--highlight", "0.555"}, {"highlight", "not one of the alphas"}},
     {{"--jobs", "0"}, {"jobs", ">= 1"}},
     {{"--chain-length", "0"}, {"chain_length", ">= 1"}},
-    {{"--format", "jpg"}, {"formats", "jpg"}},
+    {{"--format", "jpg"}, {"--format:", "jpg"}},
     {{"--intervals", "1"}, {"intervals"}},
 };
 
