@@ -47,7 +47,17 @@ add_library(stsopt
   src/transcription/lagrange_basis.cpp
   src/transcription/grid.cpp
   src/transcription/grid_obstacles.cpp
+  src/transcription/variable_layout.cpp
+  src/transcription/spatial_stages.cpp
+  src/transcription/term_assembly.cpp
+  src/transcription/row_family.cpp
+  src/transcription/collocation_defects.cpp
+  src/transcription/epigraph_rows.cpp
+  src/transcription/drive_limit_rows.cpp
+  src/transcription/state_bounds.cpp
+  src/transcription/boundary_conditions.cpp
   src/transcription/collocation_problem.cpp
+  src/transcription/trajectory_points.cpp
   src/transcription/initial_guess.cpp
   src/transcription/characteristic_scales.cpp
   src/transcription/solver_frame.cpp

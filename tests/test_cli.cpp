@@ -22,6 +22,7 @@
 #include "stsopt/io.h"
 #include "stsopt/solve.h"
 #include "transcription/collocation_problem.h"
+#include "transcription/trajectory_points.h"
 
 namespace {
 
@@ -549,7 +550,7 @@ TEST_F(CliTest, VerifyOfASolutionThatCannotBeReplayedExitsFour) {
   const stsopt::transcription::CollocationProblem problem(solution.scenario);
   const auto& layout = problem.layout();
   solution.iterate.x[layout.state(layout.node(1, 0), stsopt::model::kTime)] = -1.0;
-  solution.trajectory = problem.Trajectory(solution.iterate.x.data());
+  solution.trajectory = stsopt::transcription::TrajectoryOf(problem, solution.iterate.x.data());
   ASSERT_TRUE(stsopt::WriteSolution(Out(), solution, &error)) << error;
 
   const Result result = Run({"verify", Out(), "--write"});

@@ -9,6 +9,7 @@
 #include "stsopt/solve.h"
 #include "stsopt/verify.h"
 #include "transcription/characteristic_scales.h"
+#include "transcription/initial_guess.h"
 
 namespace stsopt {
 namespace {
@@ -36,7 +37,8 @@ TEST(Presets, RealCranesSolveColdWithinTheIterationBudgetAndSmallScaledDefects) 
     EXPECT_GT(solution.final_time, 15.0) << name;
     EXPECT_LT(solution.final_time, 120.0) << name;
     const Verification verification = Verify(solution);
-    const transcription::CharacteristicScales units = transcription::CharacteristicScalesOf(scenario);
+    const transcription::CharacteristicScales units = transcription::CharacteristicScalesOf(
+        scenario, transcription::EstimatedTransferTime(scenario));
     for (int i = 0; i < model::kNumSpatialStates; ++i)
       EXPECT_LT(verification.collocation_defect[i] * units.time / units.State(i), 1e-6)
           << name << ": state " << i;

@@ -15,6 +15,7 @@
 #include "stsopt/solve.h"
 #include "stsopt/verify.h"
 #include "transcription/collocation_problem.h"
+#include "transcription/trajectory_points.h"
 #include "verify/replay_sampling.h"
 
 namespace stsopt {
@@ -331,7 +332,7 @@ TEST(PolynomialClearance, CatchesAStackCornerCutBetweenGridPoints) {
   const double weight = scenario.crane.payload_mass * scenario.crane.gravity;
   for (int k = 0; k < layout.intervals(); ++k) x[layout.input(k, model::kHoistForce)] = weight;
 
-  for (const TrajectoryPoint& point : problem.Trajectory(x.data()))
+  for (const TrajectoryPoint& point : transcription::TrajectoryOf(problem, x.data()))
     ASSERT_GE(point.clearance, 0.0) << "x_p " << point.x_p;
 
   Solution solution;

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "transcription/initial_guess.h"
-
 namespace stsopt::transcription {
 
 double CharacteristicScales::State(int component) const {
@@ -23,10 +21,10 @@ double CharacteristicScales::State(int component) const {
   }
 }
 
-CharacteristicScales CharacteristicScalesOf(const Scenario& scenario) {
+CharacteristicScales CharacteristicScalesOf(const Scenario& scenario, double transfer_time) {
   CharacteristicScales scales;
   scales.length = std::max(std::fabs(scenario.end.x - scenario.start.x), scenario.rail_height);
-  scales.time = EstimatedTransferTime(scenario);
+  scales.time = transfer_time;
   const Limits& limits = scenario.limits;
   // Measured on the paper scenario and a 40 t / 50 m crane at alpha 0.01-0.99: these choices
   // (hoist by the weight, energies by the kinetic scale) took 738 cold iterations over six

@@ -30,6 +30,7 @@ struct CharacteristicScales {
   double sway = 0.1;  // [rad] limits.sway_angle
 };
 
-CharacteristicScales CharacteristicScalesOf(const Scenario& scenario);
+// `transfer_time` [s]: the initial guess's (InitialGuess::transfer_time, EstimatedTransferTime).
+CharacteristicScales CharacteristicScalesOf(const Scenario& scenario, double transfer_time);
 
 }  // namespace stsopt::transcription

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "model/crane_model.h"
+#include "transcription/trajectory_points.h"
 
 namespace stsopt::transcription {
 
@@ -32,7 +33,7 @@ TrajectoryPoint SolverFrame::ToScenario(TrajectoryPoint p) const {
 
 std::vector<TrajectoryPoint> SolverFrame::Trajectory(const CollocationProblem& problem,
                                                      const double* x) const {
-  std::vector<TrajectoryPoint> points = problem.Trajectory(x);
+  std::vector<TrajectoryPoint> points = TrajectoryOf(problem, x);
   for (TrajectoryPoint& point : points) point = ToScenario(point);
   return points;
 }

@@ -1,0 +1,58 @@
+#include "transcription/drive_limit_rows.h"
+
+#include <limits>
+#include <optional>
+
+#include "transcription/model_functions.h"
+
+namespace stsopt::transcription {
+
+using model::kNumDrives;
+
+void AddPowerLimitRows(const Limits& limits, const CharacteristicScales& units, Term* powers,
+                       TermAssembly* rows) {
+  const std::optional<double> power_limits[kNumDrives] = {limits.trolley_power,
+                                                          limits.hoist_power};
+  for (int d = 0; d < kNumDrives; ++d) {
+    if (!power_limits[d]) continue;
+    powers->rows[d].emplace_back(rows->AddRow(-*power_limits[d], *power_limits[d], units.Power(d)),
+                                 1.0);
+  }
+}
+
+void GridPowerRows::AddRows(int interval, double tau, TermAssembly* rows) {
+  // A z of degree q <= 1 is largest at an end of the interval, so the rows there hold it at
+  // every point in between (and a row at a collocation point would repeat them, a linearly
+  // dependent active set); higher degrees get a row at each epigraph point.
+  if (!scenario_.limits.grid_power) return;
+  const int aux_degree = scenario_.discretization.aux_degree;
+  if (aux_degree == 0 && tau != 0.0) return;
+  if (aux_degree == 1 && tau != 0.0 && tau != 1.0) return;
+  const int row = rows->AddRow(-std::numeric_limits<double>::infinity(),
+                               *scenario_.limits.grid_power, units_.GridPower());
+  for (int d = 0; d < kNumDrives; ++d)
+    rows->AddLinear(row, stages_.AuxCombination(interval, tau, d), 1.0);
+}
+
+TrolleySpeedRows::TrolleySpeedRows(const Scenario& scenario, const SpatialStages& stages,
+                                   const CharacteristicScales& units)
+    : scenario_(scenario),
+      stages_(stages),
+      units_(units),
+      trolley_speed_(MakePointFunction(TrolleySpeedFunction{})) {}
+
+void TrolleySpeedRows::AddRows(int interval, double tau, TermAssembly* rows) {
+  // The speed depends on the state alone, so an interval's end is the next one's start (one
+  // row, not two), and the rest points, where every state entering it is fixed at rest, need
+  // none.
+  if (!scenario_.limits.trolley_speed || tau == 1.0 || (interval == 0 && tau == 0.0)) return;
+  const double limit = *scenario_.limits.trolley_speed;
+  Term speed;
+  speed.function = trolley_speed_.get();
+  for (int component : TrolleySpeedFunction::kStates)
+    speed.inputs.push_back(stages_.StateCombination(interval, tau, component));
+  speed.rows = {{{rows->AddRow(-limit, limit, units_.speed()), 1.0}}};
+  rows->AddTerm(std::move(speed));
+}
+
+}  // namespace stsopt::transcription

@@ -1,0 +1,51 @@
+// The drive limits of the scenario (limits.trolley_power, hoist_power, grid_power,
+// trolley_speed) as rows at the points of an interval. The force limits and limits.hoist_speed
+// are bounds on variables (state_bounds.h).
+#pragma once
+
+#include <memory>
+
+#include "stsopt/scenario.h"
+#include "transcription/characteristic_scales.h"
+#include "transcription/point_function.h"
+#include "transcription/row_family.h"
+#include "transcription/spatial_stages.h"
+
+namespace stsopt::transcription {
+
+// -P_max <= P <= P_max for each drive with a power limit, as further rows of `powers`, the term
+// whose outputs are P_T and P_H (epigraph_rows.h): one evaluation serves both.
+void AddPowerLimitRows(const Limits& limits, const CharacteristicScales& units, Term* powers,
+                       TermAssembly* rows);
+
+// z_T + z_H <= limits.grid_power, linear in z.
+class GridPowerRows final : public RowFamily {
+ public:
+  // All three must outlive this object.
+  GridPowerRows(const Scenario& scenario, const SpatialStages& stages,
+                const CharacteristicScales& units)
+      : scenario_(scenario), stages_(stages), units_(units) {}
+  void AddRows(int interval, double tau, TermAssembly* rows) override;
+
+ private:
+  const Scenario& scenario_;
+  const SpatialStages& stages_;
+  const CharacteristicScales& units_;
+};
+
+// -v_max <= dx_T/dt <= v_max for limits.trolley_speed.
+class TrolleySpeedRows final : public RowFamily {
+ public:
+  // All three must outlive this object.
+  TrolleySpeedRows(const Scenario& scenario, const SpatialStages& stages,
+                   const CharacteristicScales& units);
+  void AddRows(int interval, double tau, TermAssembly* rows) override;
+
+ private:
+  const Scenario& scenario_;
+  const SpatialStages& stages_;
+  const CharacteristicScales& units_;
+  std::unique_ptr<PointFunction> trolley_speed_;
+};
+
+}  // namespace stsopt::transcription

@@ -1,0 +1,59 @@
+// The bounds on the states and inputs of the spatial phase: the stacks' depth bound, the depth,
+// rope, sway and hoist speed limits and the force limits. At the nodes, whose states are
+// variables, they are variable bounds; at the last Gauss point, whose state is interpolated,
+// they are rows (InterpolatedBoundRows).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "stsopt/scenario.h"
+#include "transcription/characteristic_scales.h"
+#include "transcription/grid_obstacles.h"
+#include "transcription/row_family.h"
+#include "transcription/spatial_stages.h"
+
+namespace stsopt::transcription {
+
+// The bounds of spatial state `component` where the payload may be at most `max_depth` deep.
+void StateBounds(const Limits& limits, double max_depth, int component, double* lower,
+                 double* upper);
+
+// The force bounds of every interval and the state bounds of every node; lower and upper are
+// resized to the layout. The rest points are fixed afterwards (boundary_conditions.h).
+void SetNodeBounds(const Scenario& scenario, const SpatialStages& stages,
+                   const GridObstacles& obstacles, std::vector<double>* lower,
+                   std::vector<double>* upper);
+
+// The bounds of the state interpolated at unit coordinate tau of an interval, as rows where
+// the nodes' own bounds do not imply them.
+class InterpolatedBoundRows final : public RowFamily {
+ public:
+  // All but `conflict` must outlive this object; so must `conflict`, where the first bound no
+  // node values can meet is described unless it holds a conflict already.
+  InterpolatedBoundRows(const Scenario& scenario, const SpatialStages& stages,
+                        const GridObstacles& obstacles, const CharacteristicScales& units,
+                        const std::vector<double>& variable_lower,
+                        const std::vector<double>& variable_upper, std::string* conflict)
+      : scenario_(scenario),
+        stages_(stages),
+        obstacles_(obstacles),
+        units_(units),
+        variable_lower_(variable_lower),
+        variable_upper_(variable_upper),
+        conflict_(conflict) {}
+  void AddRows(int interval, double tau, TermAssembly* rows) override;
+
+ private:
+  double InterpolatedMaxDepth(int interval, double tau) const;
+
+  const Scenario& scenario_;
+  const SpatialStages& stages_;
+  const GridObstacles& obstacles_;
+  const CharacteristicScales& units_;
+  const std::vector<double>& variable_lower_;
+  const std::vector<double>& variable_upper_;
+  std::string* conflict_;
+};
+
+}  // namespace stsopt::transcription

@@ -1,0 +1,58 @@
+#include "transcription/trajectory_points.h"
+
+#include "model/crane_model.h"
+
+namespace stsopt::transcription {
+
+using model::kNumDrives;
+using model::kNumInputs;
+using model::kNumSpatialStates;
+
+std::vector<TrajectoryPoint> TrajectoryOf(const CollocationProblem& problem, const double* x) {
+  const SpatialStages& stages = problem.stages();
+  const Scenario& scenario = problem.scenario();
+  const std::vector<double>& grid = stages.grid();
+  std::vector<TrajectoryPoint> points;
+  auto add = [&](int k, double tau, bool is_end) {
+    const double h = grid[k + 1] - grid[k];
+    double s[kNumSpatialStates], u[kNumInputs], z[kNumDrives], power[kNumDrives];
+    stages.StateAt(x, k, tau, s);
+    stages.InputsOf(x, k, u);
+    stages.AuxAt(x, k, tau, z);
+    model::SpatialPowers(s, u, power);
+    TrajectoryPoint p;
+    p.x_p = tau == 1.0 ? grid[k + 1] : grid[k] + h * tau;
+    p.t = s[model::kTime];
+    p.dx_p = s[model::kSpatialSpeed];
+    p.y_p = s[model::kSpatialDepth];
+    p.dy_p = s[model::kSpatialDepthRate];
+    p.l = s[model::kSpatialRope];
+    p.dl = s[model::kSpatialRopeRate];
+    p.theta = s[model::kSpatialSway];
+    p.dtheta = s[model::kSpatialSwayRate];
+    p.E_T = s[model::kTrolleyEnergy];
+    p.E_H = s[model::kHoistEnergy];
+    p.F_T = u[model::kTrolleyForce];
+    p.F_H = u[model::kHoistForce];
+    p.P_T = power[model::kTrolleyDrive];
+    p.P_H = power[model::kHoistDrive];
+    p.z_T = z[model::kTrolleyDrive];
+    p.z_H = z[model::kHoistDrive];
+    p.stack_height = scenario.StackHeightAt(p.x_p);
+    p.clearance = scenario.MaxDepthAt(p.x_p) - p.y_p;
+    p.trolley_speed = model::SpatialTrolleySpeed(s);
+    p.P_grid = model::SuppliedPower(p.P_T, scenario.regeneration.trolley) +
+               model::SuppliedPower(p.P_H, scenario.regeneration.hoist);
+    p.is_interval_end = is_end;
+    p.interval = k;
+    points.push_back(p);
+  };
+  for (int k = 0; k < stages.intervals(); ++k) {
+    add(k, 0.0, true);
+    for (double tau : stages.collocation_points()) add(k, tau, false);
+  }
+  add(stages.intervals() - 1, 1.0, true);
+  return points;
+}
+
+}  // namespace stsopt::transcription
