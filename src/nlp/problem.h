@@ -13,6 +13,21 @@ struct SparsityPattern {
   int size() const { return static_cast<int>(rows.size()); }
 };
 
+// The stage structure of an optimal-control NLP, for a KKT solve that works stage by stage
+// (issue 10): stage k owns the variables [variable_begin[k], variable_begin[k + 1]) and the
+// rows [row_begin[k], row_begin[k + 1]). A row of stage k involves only the variables of stages
+// k and k + 1: those reaching into stage k + 1 are what couples the two. So every Jacobian
+// nonzero of a stage-k row and every Hessian nonzero lies in stage k's own block or in the
+// coupling block of k and k + 1. The problem declares it from how it lays out its variables,
+// not from its sparsity; empty (num_stages() == 0) is "no structure".
+struct StageStructure {
+  std::vector<int> variable_begin;  // num_stages() + 1, from 0 to num_variables
+  std::vector<int> row_begin;       // num_stages() + 1, from 0 to num_constraints
+  int num_stages() const {
+    return variable_begin.empty() ? 0 : static_cast<int>(variable_begin.size()) - 1;
+  }
+};
+
 class Problem {
  public:
   virtual ~Problem() = default;
@@ -34,6 +49,9 @@ class Problem {
   virtual const SparsityPattern& HessianPattern() const = 0;
   virtual void HessianValues(const double* x, double objective_factor, const double* multipliers,
                              double* values) const = 0;
+
+  // See StageStructure; a problem that does not declare one has none.
+  virtual StageStructure Stages() const { return {}; }
 };
 
 }  // namespace stsopt::nlp

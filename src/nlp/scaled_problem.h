@@ -39,6 +39,8 @@ class ScaledProblem final : public Problem {
   const SparsityPattern& HessianPattern() const override { return problem_.HessianPattern(); }
   void HessianValues(const double* x, double objective_factor, const double* multipliers,
                      double* values) const override;
+  // Diagonal scaling keeps every variable and row where it was.
+  StageStructure Stages() const override { return problem_.Stages(); }
 
   // Primal and dual points between the spaces. With the Lagrangian f + lambda^T g - z_L^T x +
   // z_U^T x, lambda_j = f0 lambda~_j / c_j and z_i = f0 z~_i / d_i. Empty arrays stay empty.

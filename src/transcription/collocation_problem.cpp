@@ -86,7 +86,17 @@ void CollocationProblem::AddRowFamilies() {
                                   {collocation, at_each_point},
                                   {{1.0}, at_each_point},
                                   {{collocation.back()}, {bounds}}};
-  for (int k = 0; k < stages_.intervals(); ++k) AddStageRows(schedule, k, &rows_);
+  const VariableLayout& layout = stages_.layout();
+  for (int k = 0; k < layout.intervals(); ++k) {
+    stage_structure_.variable_begin.push_back(k == 0 ? 0 : layout.state(layout.node(k, 0), 0));
+    stage_structure_.row_begin.push_back(rows_.num_rows());
+    AddStageRows(schedule, k, &rows_);
+  }
+  // The end node, the last stage.
+  stage_structure_.variable_begin.push_back(layout.state(layout.num_nodes() - 1, 0));
+  stage_structure_.row_begin.push_back(rows_.num_rows());
+  stage_structure_.variable_begin.push_back(layout.size());
+  stage_structure_.row_begin.push_back(rows_.num_rows());
 }
 
 void CollocationProblem::SetObjective() {

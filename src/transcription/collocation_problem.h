@@ -40,6 +40,10 @@ class CollocationProblem final : public nlp::Problem {
   const nlp::SparsityPattern& HessianPattern() const override { return rows_.hessian_pattern(); }
   void HessianValues(const double* x, double objective_factor, const double* multipliers,
                      double* values) const override;
+  // Stage k < N: the states of node k d (the interval's start), the interval's inputs, epigraph
+  // coefficients and inner nodes, and the rows of interval k; its end node is stage k + 1's.
+  // Stage N holds the end node alone and no rows.
+  nlp::StageStructure Stages() const override { return stage_structure_; }
 
   // The size of every variable and row in the scenario's own units, for nlp::ScaledProblem
   // (see characteristic_scales.h), and the objective's size at the initial guess.
@@ -90,6 +94,7 @@ class CollocationProblem final : public nlp::Problem {
   std::vector<double> variable_lower_, variable_upper_;
   std::vector<double> objective_gradient_;
   nlp::Scaling scaling_;
+  nlp::StageStructure stage_structure_;
 };
 
 }  // namespace stsopt::transcription

@@ -1,0 +1,121 @@
+// The stage structure nlp::Problem declares for a stage-wise KKT solve (issue 10): the
+// transcription declares it from its variable layout, and here it is held against the actual
+// sparsity. Every Jacobian nonzero of a stage-k row and every Hessian nonzero must lie in stage
+// k's own block or in the coupling block of k and k + 1.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "nlp/scaled_problem.h"
+#include "stsopt/scenario.h"
+#include "transcription/collocation_problem.h"
+
+namespace stsopt {
+namespace {
+
+// The stage whose range [begin[k], begin[k + 1]) holds `index`.
+int StageOf(const std::vector<int>& begin, int index) {
+  return static_cast<int>(std::upper_bound(begin.begin(), begin.end(), index) - begin.begin()) - 1;
+}
+
+void ExpectTrueStructure(const nlp::Problem& problem, int intervals, const std::string& name) {
+  const nlp::StageStructure stages = problem.Stages();
+  // One stage per interval and the end node's.
+  ASSERT_EQ(stages.num_stages(), intervals + 1) << name;
+  ASSERT_EQ(stages.row_begin.size(), stages.variable_begin.size()) << name;
+  EXPECT_EQ(stages.variable_begin.front(), 0) << name;
+  EXPECT_EQ(stages.variable_begin.back(), problem.num_variables()) << name;
+  EXPECT_EQ(stages.row_begin.front(), 0) << name;
+  EXPECT_EQ(stages.row_begin.back(), problem.num_constraints()) << name;
+  for (int k = 0; k < stages.num_stages(); ++k) {
+    EXPECT_LT(stages.variable_begin[k], stages.variable_begin[k + 1]) << name << " stage " << k;
+    EXPECT_LE(stages.row_begin[k], stages.row_begin[k + 1]) << name << " stage " << k;
+    if (k < intervals)
+      EXPECT_LT(stages.row_begin[k], stages.row_begin[k + 1]) << name << " interval " << k;
+  }
+
+  // Each interval's rows reach into the next stage (its end node), and no further.
+  std::vector<bool> couples(stages.num_stages(), false);
+  const nlp::SparsityPattern& jacobian = problem.JacobianPattern();
+  for (int e = 0; e < jacobian.size(); ++e) {
+    const int row_stage = StageOf(stages.row_begin, jacobian.rows[e]);
+    const int column_stage = StageOf(stages.variable_begin, jacobian.cols[e]);
+    ASSERT_TRUE(column_stage == row_stage || column_stage == row_stage + 1)
+        << name << ": Jacobian (" << jacobian.rows[e] << ", " << jacobian.cols[e]
+        << ") of a stage-" << row_stage << " row on a stage-" << column_stage << " variable";
+    if (column_stage == row_stage + 1) couples[row_stage] = true;
+  }
+  for (int k = 0; k < intervals; ++k) EXPECT_TRUE(couples[k]) << name << " interval " << k;
+
+  const nlp::SparsityPattern& hessian = problem.HessianPattern();
+  for (int e = 0; e < hessian.size(); ++e) {
+    const int a = StageOf(stages.variable_begin, hessian.rows[e]);
+    const int b = StageOf(stages.variable_begin, hessian.cols[e]);
+    ASSERT_LE(std::abs(a - b), 1) << name << ": Hessian (" << hessian.rows[e] << ", "
+                                  << hessian.cols[e] << ") joins stages " << a << " and " << b;
+  }
+}
+
+TEST(StageStructure, HoldsForThePaperProblem) {
+  const Scenario scenario = PaperScenario();
+  const transcription::CollocationProblem problem(scenario);
+  ExpectTrueStructure(problem, scenario.discretization.intervals, "paper");
+}
+
+TEST(StageStructure, HoldsOnAGradedDegreeTwoGridWithEveryDriveLimit) {
+  // Every row family: degree 2 collocation, a quadratic z, and all the drive limits' rows.
+  Scenario scenario = PaperScenario();
+  scenario.discretization = {30, 2, 2, kGradedGrid, 0.6};
+  scenario.limits.trolley_speed = 0.6;
+  scenario.limits.hoist_speed = 0.5;
+  scenario.limits.trolley_power = 0.5;
+  scenario.limits.hoist_power = 2.0;
+  scenario.limits.grid_power = 2.0;
+  std::string error;
+  ASSERT_TRUE(scenario.IsValid(&error)) << error;
+  const transcription::CollocationProblem problem(scenario);
+  ASSERT_EQ(problem.grid_conflict(), "");
+  ExpectTrueStructure(problem, 30, "graded, degree 2");
+}
+
+TEST(StageStructure, TheScaledProblemHasTheSameStages) {
+  const transcription::CollocationProblem problem(PaperScenario());
+  const nlp::ScaledProblem scaled(problem, problem.scaling());
+  EXPECT_EQ(scaled.Stages().variable_begin, problem.Stages().variable_begin);
+  EXPECT_EQ(scaled.Stages().row_begin, problem.Stages().row_begin);
+  ExpectTrueStructure(scaled, PaperScenario().discretization.intervals, "scaled paper");
+}
+
+// A problem that declares nothing.
+class Unstructured final : public nlp::Problem {
+ public:
+  int num_variables() const override { return 1; }
+  int num_constraints() const override { return 0; }
+  void VariableBounds(double*, double*) const override {}
+  void ConstraintBounds(double*, double*) const override {}
+  void InitialPoint(double* x) const override { x[0] = 0.0; }
+  double Objective(const double* x) const override { return x[0] * x[0]; }
+  void ObjectiveGradient(const double* x, double* gradient) const override { gradient[0] = 2 * x[0]; }
+  void Constraints(const double*, double*) const override {}
+  const nlp::SparsityPattern& JacobianPattern() const override { return jacobian_; }
+  void JacobianValues(const double*, double*) const override {}
+  const nlp::SparsityPattern& HessianPattern() const override { return hessian_; }
+  void HessianValues(const double*, double factor, const double*, double* values) const override {
+    values[0] = 2 * factor;
+  }
+
+ private:
+  nlp::SparsityPattern jacobian_, hessian_{{0}, {0}};
+};
+
+TEST(StageStructure, AProblemThatDeclaresNoneHasNone) {
+  const Unstructured problem;
+  EXPECT_EQ(problem.Stages().num_stages(), 0);
+  const nlp::Scaling scaling{{1.0}, {}, 1.0};
+  EXPECT_EQ(nlp::ScaledProblem(problem, scaling).Stages().num_stages(), 0);
+}
+
+}  // namespace
+}  // namespace stsopt
