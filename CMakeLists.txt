@@ -63,6 +63,7 @@ add_library(stsopt
   src/transcription/solver_frame.cpp
   src/nlp/scaled_problem.cpp
   src/solver/ipopt_solver.cpp
+  src/solver/ipopt_cold_retry.cpp
   src/io/scenario_json.cpp
   src/io/solution_json.cpp
   src/io/atomic_file.cpp

@@ -276,6 +276,15 @@ bool CheckWarmStartMultipliers(const NlpIterate& warm_start, size_t n, size_t m,
   return true;
 }
 
+// A warm point moved off its bounds by at most 1e-6 (absolute) or 1e-9 of the bound's range,
+// its slacks alike: `prefix` "" for a primal-only start, "warm_start_" for a primal-dual one.
+void PushLittle(Ipopt::OptionsList* options, const std::string& prefix) {
+  options->SetNumericValue(prefix + "bound_push", 1e-6);
+  options->SetNumericValue(prefix + "bound_frac", 1e-9);
+  options->SetNumericValue(prefix + "slack_bound_push", 1e-6);
+  options->SetNumericValue(prefix + "slack_bound_frac", 1e-9);
+}
+
 }  // namespace
 
 bool ValidateIpoptOptions(const std::map<std::string, std::string>& options, std::string* error) {
@@ -286,8 +295,8 @@ bool ValidateIpoptOptions(const std::map<std::string, std::string>& options, std
   return true;
 }
 
-IpoptResult SolveWithIpopt(const nlp::Problem& problem, const IpoptSettings& settings,
-                           const NlpIterate* warm_start) {
+IpoptResult RunIpopt(const nlp::Problem& problem, const IpoptSettings& settings,
+                     const NlpIterate* warm_start) {
   IpoptResult result;
   const size_t n = problem.num_variables(), m = problem.num_constraints();
   if (warm_start != nullptr && warm_start->x.size() != n)
@@ -329,10 +338,7 @@ IpoptResult SolveWithIpopt(const nlp::Problem& problem, const IpoptSettings& set
     // it near-complementary for a small mu. Measured from the converged neighbour on the paper
     // (N 100; 7 pairs from 0.5 -> 0.5 to 0.02 -> 0.01): 652 iterations with IPOPT's defaults
     // for these, 273 with these (8 for the same alpha; mu_init 1e-6: 309, 1e-8: 293).
-    options.SetNumericValue("bound_push", 1e-6);
-    options.SetNumericValue("bound_frac", 1e-9);
-    options.SetNumericValue("slack_bound_push", 1e-6);
-    options.SetNumericValue("slack_bound_frac", 1e-9);
+    PushLittle(&options, "");
     options.SetStringValue("bound_mult_init_method", "mu-based");
     options.SetNumericValue("mu_init", 1e-7);
   }
@@ -346,10 +352,7 @@ IpoptResult SolveWithIpopt(const nlp::Problem& problem, const IpoptSettings& set
     // 1e-4, 769 + 272 = 1041; the kkt-error globalization 1116; the monotone rule from
     // mu_init 1e-7 / 1e-6 / 1e-5 / 1e-4: 1350 / 2086 / 2372 / 2269.
     options.SetStringValue("warm_start_init_point", "yes");
-    options.SetNumericValue("warm_start_bound_push", 1e-6);
-    options.SetNumericValue("warm_start_bound_frac", 1e-9);
-    options.SetNumericValue("warm_start_slack_bound_push", 1e-6);
-    options.SetNumericValue("warm_start_slack_bound_frac", 1e-9);
+    PushLittle(&options, "warm_start_");
     options.SetNumericValue("warm_start_mult_bound_push", 1e-6);
     options.SetStringValue("adaptive_mu_globalization", "never-monotone-mode");
     options.SetNumericValue("mu_max", 1e-4);

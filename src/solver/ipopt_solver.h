@@ -34,7 +34,13 @@ bool ValidateIpoptOptions(const std::map<std::string, std::string>& options, std
 
 // `warm_start`, if not null and its x of the problem's size, starts IPOPT there: primal and
 // dual with all three multiplier arrays, primal only with none; anything else is kInvalidInput.
+// A cold start (no warm start given) that IPOPT gives up on is retried once with another start
+// (ipopt_cold_retry.cpp); the result then counts both attempts and its message says so.
 IpoptResult SolveWithIpopt(const nlp::Problem& problem, const IpoptSettings& settings,
                            const NlpIterate* warm_start);
+
+// One IPOPT run as above, never retried.
+IpoptResult RunIpopt(const nlp::Problem& problem, const IpoptSettings& settings,
+                     const NlpIterate* warm_start);
 
 }  // namespace stsopt::solver
