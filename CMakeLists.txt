@@ -75,7 +75,10 @@ add_library(stsopt
   src/util/sha256.cpp
   src/verify/drive_replay.cpp
   src/verify/planned_trajectory.cpp
+  src/verify/clearance.cpp
+  src/verify/replay_measures.cpp
   src/verify/time_replay.cpp
+  src/verify/verification_report.cpp
   src/pareto/continuation_chains.cpp
   src/pareto/chain_runner.cpp
   src/pareto/point_json.cpp

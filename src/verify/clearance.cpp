@@ -1,0 +1,89 @@
+#include "verify/clearance.h"
+
+#include <algorithm>
+
+#include "model/crane_model.h"
+
+namespace stsopt {
+namespace {
+
+// Cubic Hermite interpolation of a value known with its rate at both ends of [0, span].
+double Hermite(double value_a, double rate_a, double value_b, double rate_b, double span,
+               double s) {
+  const double u = s / span, u2 = u * u, u3 = u2 * u;
+  return (2 * u3 - 3 * u2 + 1) * value_a + (u3 - 2 * u2 + u) * span * rate_a +
+         (-2 * u3 + 3 * u2) * value_b + (u3 - u2) * span * rate_b;
+}
+
+// The x positions where the stack profile steps, sorted and without repeats.
+std::vector<double> StackEdges(const Scenario& scenario) {
+  std::vector<double> edges;
+  for (const Stack& stack : scenario.stacks) {
+    edges.push_back(stack.from);
+    edges.push_back(stack.to);
+  }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  return edges;
+}
+
+}  // namespace
+
+Clearance ReplayClearance(const Scenario& scenario, const std::vector<ReplaySample>& samples) {
+  using namespace model;
+  const std::vector<double> edges = StackEdges(scenario);
+  Clearance worst;
+  for (size_t i = 0; i < samples.size(); ++i) {
+    const ReplaySample& b = samples[i];
+    worst.Offer(scenario.MaxDepthAt(b.state[kPosition]) - b.state[kDepth], b.state[kPosition],
+                b.t);
+    if (i == 0) continue;
+    const ReplaySample& a = samples[i - 1];
+    const double span = b.t - a.t;
+    if (!(span > 0.0)) continue;
+    auto position = [&](double s) {
+      return Hermite(a.state[kPosition], a.state[kSpeed], b.state[kPosition], b.state[kSpeed],
+                     span, s);
+    };
+    for (double edge : edges) {
+      const double side_a = a.state[kPosition] - edge, side_b = b.state[kPosition] - edge;
+      if (!(side_a * side_b < 0.0)) continue;
+      double lo = 0.0, hi = span;  // bisection keeps the sign change inside [lo, hi]
+      for (int iteration = 0; iteration < 60; ++iteration) {
+        const double mid = 0.5 * (lo + hi);
+        ((position(mid) - edge) * side_a > 0.0 ? lo : hi) = mid;
+      }
+      const double s = 0.5 * (lo + hi);
+      const double depth =
+          Hermite(a.state[kDepth], a.state[kDepthRate], b.state[kDepth], b.state[kDepthRate],
+                  span, s);
+      worst.Offer(scenario.MaxDepthAt(edge) - depth, edge, a.t + s);
+    }
+  }
+  return worst;
+}
+
+Clearance PolynomialClearance(const Scenario& scenario,
+                              const transcription::CollocationProblem& problem, const double* x,
+                              int samples) {
+  const std::vector<double> edges = StackEdges(scenario);
+  const std::vector<double>& grid = problem.grid();
+  Clearance worst;
+  double s[model::kNumSpatialStates];
+  auto offer = [&](int k, double tau, double x_p) {
+    problem.StateAt(x, k, tau, s);
+    worst.Offer(scenario.MaxDepthAt(x_p) - s[model::kSpatialDepth], x_p, s[model::kTime]);
+  };
+  for (int k = 0; k < problem.layout().intervals(); ++k) {
+    const double h = grid[k + 1] - grid[k];
+    for (int j = 0; j <= samples; ++j) {
+      const double tau = static_cast<double>(j) / samples;
+      offer(k, tau, j == samples ? grid[k + 1] : grid[k] + h * tau);
+    }
+    for (double edge : edges)
+      if (edge > grid[k] && edge < grid[k + 1]) offer(k, (edge - grid[k]) / h, edge);
+  }
+  return worst;
+}
+
+}  // namespace stsopt

@@ -1,0 +1,101 @@
+// The verification as the text `solve` and `verify` print.
+#include <string>
+
+#include "stsopt/verify.h"
+#include "util/format.h"
+
+namespace stsopt {
+
+using util::Format;
+
+namespace {
+
+std::string EndErrorLines(const ReplayMeasures& m) {
+  return Format("    end error       x_p %+.2f mm, speed %+.2f mm/s, depth %+.2f mm, rope %+.2f "
+                "mm\n"
+                "                    sway %+.2f mrad, sway rate %+.2f mrad/s, depth rate %+.2f "
+                "mm/s, rope rate %+.2f mm/s\n",
+                1e3 * m.end_position_error, 1e3 * m.end_speed_error, 1e3 * m.end_depth_error,
+                1e3 * m.end_rope_error, 1e3 * m.end_sway_error, 1e3 * m.end_sway_rate_error,
+                1e3 * m.end_depth_rate_error, 1e3 * m.end_rope_rate_error);
+}
+
+std::string ReplayLines(const ReplayMeasures& m) {
+  const PlanDeviation& d = m.deviation;
+  return EndErrorLines(m) +
+         Format("    clearance       %+.2f mm at x_p = %.4f m (t = %.3f s)\n", 1e3 * m.clearance,
+                m.clearance_x, m.clearance_t) +
+         Format("    off the plan    trolley speed %.2f mm/s, rope speed %.2f mm/s, trolley "
+                "%.2f mm, rope %.2f mm, payload x_p %.2f mm, depth %.2f mm\n",
+                1e3 * d.trolley_speed, 1e3 * d.rope_speed, 1e3 * d.trolley_position,
+                1e3 * d.rope, 1e3 * d.payload_position, 1e3 * d.payload_depth) +
+         Format("    bound violation rope %.2f mm, sway %.2f mrad, min depth %.2f mm\n",
+                1e3 * m.rope_violation, 1e3 * m.sway_violation, 1e3 * m.min_depth_violation);
+}
+
+// The same measures from the flat open-loop fields of a Verification.
+ReplayMeasures OpenLoopMeasures(const Verification& v) {
+  ReplayMeasures m;
+  m.end_position_error = v.end_position_error;
+  m.end_speed_error = v.end_speed_error;
+  m.end_depth_error = v.end_depth_error;
+  m.end_depth_rate_error = v.end_depth_rate_error;
+  m.end_rope_error = v.end_rope_error;
+  m.end_rope_rate_error = v.end_rope_rate_error;
+  m.end_sway_error = v.end_sway_error;
+  m.end_sway_rate_error = v.end_sway_rate_error;
+  m.clearance = v.replay_clearance;
+  m.clearance_x = v.replay_clearance_x;
+  m.clearance_t = v.replay_clearance_t;
+  m.rope_violation = v.rope_violation;
+  m.sway_violation = v.sway_violation;
+  m.min_depth_violation = v.min_depth_violation;
+  m.deviation = v.open_loop_deviation;
+  return m;
+}
+
+}  // namespace
+
+std::string VerificationReport(const Verification& v) {
+  std::string r;
+  const DriveReplayCheck& drive = v.drive;
+  const ReplayMeasures& m = drive.measures;
+  if (!m.replayed && !v.replayed) return "Verification        not replayed: " + v.reason + "\n";
+  r += Format("Verification        %s (decided by the drive replay)\n",
+              v.verified() ? "verified" : "NOT verified");
+  if (m.replayed) {
+    r += Format("  drive replay      speed loops %.3g rad/s, to t = %.4f s, %d steps, clearance "
+                "%+.2f mm\n",
+                drive.loops.bandwidth, m.final_time, m.steps, 1e3 * m.clearance);
+    r += ReplayLines(m);
+    r += Format("    force           beyond the plan: trolley %.4g N%s, hoist %.4g N%s\n",
+                drive.force_beyond_plan[0], drive.clipped[0] ? " (clipped at its limit)" : "",
+                drive.force_beyond_plan[1], drive.clipped[1] ? " (clipped at its limit)" : "");
+    r += Format("    energy          %.5f J\n", m.energy);
+  } else {
+    r += "  drive replay      not run: " + (drive.failure.empty() ? v.reason : drive.failure) +
+         "\n";
+  }
+  if (v.replayed) {
+    r += Format("  open-loop replay  planned forces alone, to t = %.4f s, %d steps, clearance "
+                "%+.2f mm%s\n",
+                v.final_time, v.replay_steps, 1e3 * v.replay_clearance,
+                v.hits_stack ? " (hits a stack)" : "");
+    r += ReplayLines(OpenLoopMeasures(v));
+    r += Format("    energy          %.5f J\n", v.replay_energy);
+  } else {
+    r += "  open-loop replay  did not run: " + v.open_loop_failure + "\n";
+  }
+  const double overestimate =
+      v.polynomial_energy != 0.0 ? 100.0 * (v.epigraph_energy / v.polynomial_energy - 1.0) : 0.0;
+  r += Format("  collocation       polynomial clearance %+.2f mm at x_p = %.4f m, largest "
+              "defect %.2e\n",
+              1e3 * v.polynomial_clearance, v.polynomial_clearance_x, v.max_collocation_defect);
+  r += Format("  energy            epigraph %.5f J, along the collocation states %.5f J "
+              "(epigraph %+.3f %%)\n",
+              v.epigraph_energy, v.polynomial_energy, overestimate);
+  if (!v.reason.empty()) r += "  reason            " + v.reason + "\n";
+  return r;
+}
+
+}  // namespace stsopt
