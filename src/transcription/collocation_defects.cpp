@@ -10,8 +10,7 @@ using model::kNumSpatialStates;
 
 CollocationDefects::CollocationDefects(const Scenario& scenario, const SpatialStages& stages,
                                        const CharacteristicScales& units)
-    : stages_(stages),
-      units_(units),
+    : SpatialRowFamily(scenario, stages, units),
       left_side_(MakePointFunction(LeftSideFunction{})),
       right_side_(MakePointFunction(RightSideFunction{scenario.crane})) {}
 

@@ -5,24 +5,18 @@
 
 #include <memory>
 
-#include "stsopt/scenario.h"
-#include "transcription/characteristic_scales.h"
 #include "transcription/point_function.h"
-#include "transcription/row_family.h"
-#include "transcription/spatial_stages.h"
+#include "transcription/spatial_row_family.h"
 
 namespace stsopt::transcription {
 
-class CollocationDefects final : public RowFamily {
+class CollocationDefects final : public SpatialRowFamily {
  public:
-  // All three must outlive this object.
   CollocationDefects(const Scenario& scenario, const SpatialStages& stages,
                      const CharacteristicScales& units);
   void AddRows(int interval, double tau, TermAssembly* rows) override;
 
  private:
-  const SpatialStages& stages_;
-  const CharacteristicScales& units_;
   std::unique_ptr<PointFunction> left_side_, right_side_;
 };
 

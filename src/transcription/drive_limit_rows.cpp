@@ -36,10 +36,7 @@ void GridPowerRows::AddRows(int interval, double tau, TermAssembly* rows) {
 
 TrolleySpeedRows::TrolleySpeedRows(const Scenario& scenario, const SpatialStages& stages,
                                    const CharacteristicScales& units)
-    : scenario_(scenario),
-      stages_(stages),
-      units_(units),
-      trolley_speed_(MakePointFunction(TrolleySpeedFunction{})) {}
+    : SpatialRowFamily(scenario, stages, units), trolley_speed_(MakePointFunction(TrolleySpeedFunction{})) {}
 
 void TrolleySpeedRows::AddRows(int interval, double tau, TermAssembly* rows) {
   // The speed depends on the state alone, so an interval's end is the next one's start (one

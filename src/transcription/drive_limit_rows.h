@@ -5,11 +5,8 @@
 
 #include <memory>
 
-#include "stsopt/scenario.h"
-#include "transcription/characteristic_scales.h"
 #include "transcription/point_function.h"
-#include "transcription/row_family.h"
-#include "transcription/spatial_stages.h"
+#include "transcription/spatial_row_family.h"
 
 namespace stsopt::transcription {
 
@@ -19,32 +16,22 @@ void AddPowerLimitRows(const Limits& limits, const CharacteristicScales& units, 
                        TermAssembly* rows);
 
 // z_T + z_H <= limits.grid_power, linear in z.
-class GridPowerRows final : public RowFamily {
+class GridPowerRows final : public SpatialRowFamily {
  public:
-  // All three must outlive this object.
   GridPowerRows(const Scenario& scenario, const SpatialStages& stages,
                 const CharacteristicScales& units)
-      : scenario_(scenario), stages_(stages), units_(units) {}
+      : SpatialRowFamily(scenario, stages, units) {}
   void AddRows(int interval, double tau, TermAssembly* rows) override;
-
- private:
-  const Scenario& scenario_;
-  const SpatialStages& stages_;
-  const CharacteristicScales& units_;
 };
 
 // -v_max <= dx_T/dt <= v_max for limits.trolley_speed.
-class TrolleySpeedRows final : public RowFamily {
+class TrolleySpeedRows final : public SpatialRowFamily {
  public:
-  // All three must outlive this object.
   TrolleySpeedRows(const Scenario& scenario, const SpatialStages& stages,
                    const CharacteristicScales& units);
   void AddRows(int interval, double tau, TermAssembly* rows) override;
 
  private:
-  const Scenario& scenario_;
-  const SpatialStages& stages_;
-  const CharacteristicScales& units_;
   std::unique_ptr<PointFunction> trolley_speed_;
 };
 

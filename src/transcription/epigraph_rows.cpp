@@ -13,10 +13,7 @@ using model::kNumSpatialStates;
 
 EpigraphRows::EpigraphRows(const Scenario& scenario, const SpatialStages& stages,
                            const CharacteristicScales& units)
-    : scenario_(scenario),
-      stages_(stages),
-      units_(units),
-      powers_(MakePointFunction(PowersFunction{})) {}
+    : SpatialRowFamily(scenario, stages, units), powers_(MakePointFunction(PowersFunction{})) {}
 
 void EpigraphRows::AddRows(int interval, double tau, TermAssembly* rows) {
   constexpr double kInf = std::numeric_limits<double>::infinity();

@@ -5,25 +5,18 @@
 
 #include <memory>
 
-#include "stsopt/scenario.h"
-#include "transcription/characteristic_scales.h"
 #include "transcription/point_function.h"
-#include "transcription/row_family.h"
-#include "transcription/spatial_stages.h"
+#include "transcription/spatial_row_family.h"
 
 namespace stsopt::transcription {
 
-class EpigraphRows final : public RowFamily {
+class EpigraphRows final : public SpatialRowFamily {
  public:
-  // All three must outlive this object.
   EpigraphRows(const Scenario& scenario, const SpatialStages& stages,
                const CharacteristicScales& units);
   void AddRows(int interval, double tau, TermAssembly* rows) override;
 
  private:
-  const Scenario& scenario_;
-  const SpatialStages& stages_;
-  const CharacteristicScales& units_;
   std::unique_ptr<PointFunction> powers_;
 };
 

@@ -8,10 +8,8 @@
 #include <vector>
 
 #include "stsopt/scenario.h"
-#include "transcription/characteristic_scales.h"
 #include "transcription/grid_obstacles.h"
-#include "transcription/row_family.h"
-#include "transcription/spatial_stages.h"
+#include "transcription/spatial_row_family.h"
 
 namespace stsopt::transcription {
 
@@ -27,18 +25,16 @@ void SetNodeBounds(const Scenario& scenario, const SpatialStages& stages,
 
 // The bounds of the state interpolated at unit coordinate tau of an interval, as rows where
 // the nodes' own bounds do not imply them.
-class InterpolatedBoundRows final : public RowFamily {
+class InterpolatedBoundRows final : public SpatialRowFamily {
  public:
-  // All but `conflict` must outlive this object; so must `conflict`, where the first bound no
-  // node values can meet is described unless it holds a conflict already.
+  // Everything must outlive this object. The first bound no node values can meet is described
+  // in *conflict, unless that holds a conflict already.
   InterpolatedBoundRows(const Scenario& scenario, const SpatialStages& stages,
                         const GridObstacles& obstacles, const CharacteristicScales& units,
                         const std::vector<double>& variable_lower,
                         const std::vector<double>& variable_upper, std::string* conflict)
-      : scenario_(scenario),
-        stages_(stages),
+      : SpatialRowFamily(scenario, stages, units),
         obstacles_(obstacles),
-        units_(units),
         variable_lower_(variable_lower),
         variable_upper_(variable_upper),
         conflict_(conflict) {}
@@ -47,10 +43,7 @@ class InterpolatedBoundRows final : public RowFamily {
  private:
   double InterpolatedMaxDepth(int interval, double tau) const;
 
-  const Scenario& scenario_;
-  const SpatialStages& stages_;
   const GridObstacles& obstacles_;
-  const CharacteristicScales& units_;
   const std::vector<double>& variable_lower_;
   const std::vector<double>& variable_upper_;
   std::string* conflict_;
