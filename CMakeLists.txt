@@ -47,12 +47,23 @@ add_library(stsopt
   src/transcription/lagrange_basis.cpp
   src/transcription/grid.cpp
   src/transcription/grid_obstacles.cpp
+  src/transcription/variable_layout.cpp
+  src/transcription/spatial_stages.cpp
+  src/transcription/term_assembly.cpp
+  src/transcription/row_family.cpp
+  src/transcription/collocation_defects.cpp
+  src/transcription/epigraph_rows.cpp
+  src/transcription/drive_limit_rows.cpp
+  src/transcription/state_bounds.cpp
+  src/transcription/boundary_conditions.cpp
   src/transcription/collocation_problem.cpp
+  src/transcription/trajectory_points.cpp
   src/transcription/initial_guess.cpp
   src/transcription/characteristic_scales.cpp
   src/transcription/solver_frame.cpp
   src/nlp/scaled_problem.cpp
   src/solver/ipopt_solver.cpp
+  src/solver/ipopt_cold_retry.cpp
   src/io/scenario_json.cpp
   src/io/solution_json.cpp
   src/io/atomic_file.cpp
@@ -64,8 +75,11 @@ add_library(stsopt
   src/util/sha256.cpp
   src/verify/drive_replay.cpp
   src/verify/planned_trajectory.cpp
+  src/verify/clearance.cpp
+  src/verify/replay_measures.cpp
   src/verify/time_replay.cpp
   src/verify/solution_replay.cpp
+  src/verify/verification_report.cpp
   src/pareto/continuation_chains.cpp
   src/pareto/chain_runner.cpp
   src/pareto/point_json.cpp
