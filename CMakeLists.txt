@@ -17,6 +17,10 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.2 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Boost 1.71 REQUIRED)  # header-only: Boost.Odeint for the time-domain replay
+# SuiteSparse (Debian ships no CMake or pkg-config files for it): AMD orders our LDL^T.
+find_path(SUITESPARSE_INCLUDE_DIR suitesparse/amd.h REQUIRED)
+find_library(AMD_LIBRARY amd REQUIRED)
+find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
 find_package(OpenSSL REQUIRED)  # libcrypto: the SHA-256 tying trajectory.csv to solution.json
 
 # The built-in real-scale scenarios: scenarios/<file>.json, compiled in as <file> with '-' for '_'.
@@ -53,6 +57,12 @@ add_library(stsopt
   src/transcription/solver_frame.cpp
   src/nlp/scaled_problem.cpp
   src/solver/ipopt_solver.cpp
+  src/solver/kkt_backend.cpp
+  src/backend.cpp
+  src/linear_solver/symmetric_matrix.cpp
+  src/linear_solver/amd_ordering.cpp
+  src/linear_solver/sparse_ldlt.cpp
+  src/linear_solver/ma27_api.cpp
   src/io/scenario_json.cpp
   src/io/solution_json.cpp
   src/io/atomic_file.cpp
@@ -84,12 +94,14 @@ target_include_directories(stsopt
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(stsopt PUBLIC Eigen3::Eigen PRIVATE PkgConfig::IPOPT nlohmann_json::nlohmann_json)
 target_compile_options(stsopt PRIVATE -Wall -Wextra)
-target_link_libraries(stsopt PRIVATE Boost::headers OpenSSL::Crypto)
+target_link_libraries(stsopt PRIVATE Boost::headers OpenSSL::Crypto ${AMD_LIBRARY} ${SUITESPARSECONFIG_LIBRARY})
+target_include_directories(stsopt PRIVATE ${SUITESPARSE_INCLUDE_DIR})
 
 add_executable(stsopt_cli
   app/main.cpp
   app/cli_common.cpp
   app/solve_command.cpp
+  app/backend_argument.cpp
   app/discretization_arguments.cpp
   app/pareto_command.cpp
   app/convergence_command.cpp

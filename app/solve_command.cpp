@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <optional>
 
+#include "backend_argument.h"
 #include "cli_common.h"
 #include "stsopt/io.h"
 #include "stsopt/scenario.h"
@@ -43,6 +44,7 @@ CLI::App* AddSolveCommand(CLI::App* app, SolveArguments* args) {
   command->add_option("--ipopt-option", args->ipopt_options,
                       "Expert IPOPT option as key=value; may be repeated, e.g. "
                       "--ipopt-option max_iter=500 --ipopt-option tol=1e-10");
+  AddBackendOption(command, &args->backend);
   command->add_option("--print-level", args->print_level,
                       "IPOPT print level 0..12 (default 0: silent)");
   command->add_flag("--quiet", args->quiet, "Print nothing on success");
@@ -61,7 +63,8 @@ int RunSolve(const SolveArguments& args) {
 
   SolveOptions options;
   options.print_level = args.print_level;
-  if (!ParseIpoptOptions(args.ipopt_options, &options.ipopt_options, &error) ||
+  if (!ApplyBackend(args.backend, &options, &error) ||
+      !ParseIpoptOptions(args.ipopt_options, &options.ipopt_options, &error) ||
       !options.IsValid(&error))
     return Fail(kExitBadInput, error);
   if (!scenario.IsValid(&error)) return Fail(kExitBadInput, error);  // bad input first

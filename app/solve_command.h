@@ -19,6 +19,7 @@ struct SolveArguments {
   std::string out;
   std::vector<std::string> ipopt_options;
   int print_level = 0;
+  std::string backend;
   bool quiet = false;
   bool no_verify = false;
 };

@@ -11,6 +11,7 @@ packages=(
   libssl-dev            # libcrypto's SHA-256: solution.json names its trajectory.csv
   gnuplot-nox           # the figures of stsopt pareto
   fonts-dejavu-core     # the font the figures name (pngcairo needs one installed)
+  libsuitesparse-dev    # AMD ordering and LDL factorization: the banded backend's KKT solve
   libgtest-dev libbenchmark-dev
 )
 missing=()

@@ -70,6 +70,7 @@ Solution Solve(const Scenario& scenario, const SolveOptions& options,
   summary.hessian_nonzeros = problem.HessianPattern().size();
 
   solver::IpoptSettings settings;
+  settings.backend = options.backend;
   settings.max_iterations = options.max_iterations;
   settings.tolerance = options.tolerance;
   settings.complementarity_tolerance = options.complementarity_tolerance;

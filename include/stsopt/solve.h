@@ -9,7 +9,18 @@
 
 namespace stsopt {
 
+// The NLP solver and its KKT (linear system) solve.
+// kIpoptMumps: IPOPT with MUMPS, the reference.
+// kIpoptLdl: IPOPT with our sparse LDL^T (AMD order, exact inertia by Sylvester's law, zero
+// pivots reported as singular so IPOPT regularizes, iterative refinement), behind IPOPT's MA27
+// interface (src/linear_solver/).
+enum class Backend { kIpoptMumps, kIpoptLdl };
+const char* ToString(Backend backend);  // "ipopt-mumps", "ipopt-ldl"
+const std::vector<Backend>& AllBackends();
+bool BackendFromString(const std::string& name, Backend* backend);
+
 struct SolveOptions {
+  Backend backend = Backend::kIpoptMumps;
   int max_iterations = 3000;
   double tolerance = 1e-8;       // IPOPT `tol`
   // IPOPT `compl_inf_tol`, in the NLP's characteristic units (nlp::ScaledProblem), so the

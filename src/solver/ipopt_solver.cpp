@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "solver/kkt_backend.h"
 #include "util/format.h"
 
 namespace stsopt::solver {
@@ -308,7 +309,7 @@ IpoptResult SolveWithIpopt(const nlp::Problem& problem, const IpoptSettings& set
   options.SetNumericValue("tol", settings.tolerance);
   options.SetNumericValue("compl_inf_tol", settings.complementarity_tolerance);
   options.SetStringValue("hessian_approximation", "exact");
-  options.SetStringValue("linear_solver", "mumps");
+  ConfigureKktSolver(settings.backend, &options);
   options.SetStringValue("mu_strategy", "adaptive");
   // The guess is already well inside its bounds; pushing it further (default 1e-2) costs the
   // paper problem a third more iterations.
@@ -370,6 +371,7 @@ IpoptResult SolveWithIpopt(const nlp::Problem& problem, const IpoptSettings& set
 
   Ipopt::SmartPtr<TnlpAdapter> adapter = new TnlpAdapter(problem, warm_start, &result);
   const Clock::time_point start = Clock::now();
+  const KktSolverSession kkt_session(settings.backend);
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(GetRawPtr(adapter));
   result.total_time = std::chrono::duration<double>(Clock::now() - start).count();
   result.evaluation_time = adapter->evaluation_seconds();

@@ -11,6 +11,7 @@
 namespace stsopt::solver {
 
 struct IpoptSettings {
+  Backend backend = Backend::kIpoptMumps;  // the KKT solve (kkt_backend.h)
   int max_iterations = 3000;
   double tolerance = 1e-8;
   double complementarity_tolerance = 1e-10;
