@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "backend_argument.h"
 #include "cli_common.h"
 #include "list_arguments.h"
 #include "progress_bar.h"
@@ -32,6 +33,7 @@ CLI::App* AddConvergenceCommand(CLI::App* app, ConvergenceArguments* args) {
                       "Worker processes solving side by side (default: the number of cores)");
   command->add_option("--max-iterations", args->max_iterations,
                       "IPOPT iterations per case before it counts as not converged (default 500)");
+  AddBackendOption(command, &args->backend);
   command->add_option("--out", args->out,
                       "Output folder (default results/<scenario name>/convergence)");
   command->add_option("--format", args->formats, "Figure formats: png, svg or png,svg (default)");
@@ -56,6 +58,7 @@ int RunConvergence(const ConvergenceArguments& args) {
     return Fail(kExitBadInput, error);
   options.jobs = args.jobs ? *args.jobs : CoreCount();
   if (args.max_iterations) options.solve.max_iterations = *args.max_iterations;
+  if (!ApplyBackend(args.backend, &options.solve, &error)) return Fail(kExitBadInput, error);
   if (!options.IsValid(&error)) return Fail(kExitBadInput, "--" + error);
   FigureOptions figures;
   if (!args.no_figures && (!ParseNameList("--format", args.formats, &figures.formats, &error) ||

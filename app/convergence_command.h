@@ -19,6 +19,7 @@ struct ConvergenceArguments {
   std::optional<int> jobs;  // default: the number of cores
   std::optional<int> max_iterations;
   std::string out;
+  std::string backend;
   std::string formats = "png,svg";
   bool no_figures = false;
   bool quiet = false;

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "list_arguments.h"
+#include "backend_argument.h"
 #include "cli_common.h"
 #include "progress_bar.h"
 #include "stsopt/figures.h"
@@ -37,6 +38,7 @@ CLI::App* AddParetoCommand(CLI::App* app, ParetoArguments* args) {
                       "(default 0.01,0.5,0.99)");
   command->add_option("--jobs", args->jobs,
                       "Worker processes solving side by side (default: the number of cores)");
+  AddBackendOption(command, &args->backend);
   command->add_option("--out", args->out, "Output folder (default results/<scenario name>)");
   command->add_option("--format", args->formats, "Figure formats: png, svg or png,svg (default)");
   args->discretization.AddTo(command);
@@ -66,6 +68,7 @@ int RunPareto(const ParetoArguments& args) {
   options.chain_length = args.chain_length;
   options.continuation = !args.cold;
   options.verify = !args.no_verify;
+  if (!ApplyBackend(args.backend, &options.solve, &error)) return Fail(kExitBadInput, error);
   if (!options.IsValid(&error)) return Fail(kExitBadInput, "--" + error);
 
   FigureOptions figures;

@@ -17,6 +17,7 @@ struct ParetoArguments {
   std::string highlight = "0.01,0.5,0.99";
   std::optional<int> jobs;  // default: the number of cores
   std::string out;
+  std::string backend;
   std::string formats = "png,svg";
   DiscretizationArguments discretization;
   int chain_length = 25;

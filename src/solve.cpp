@@ -97,11 +97,13 @@ Solution Solve(const Scenario& scenario, const SolveOptions& options,
     retry.options["mumps_pivtol"] = "1e-4";
     const int first_iterations = result.iterations;
     const double first_time = result.total_time, first_evaluation = result.evaluation_time;
+    const double first_kkt = result.kkt_time;
     const std::string first_status = result.status_name;
     result = solver::SolveWithIpopt(scaled, retry, nullptr);
     result.iterations += first_iterations;
     result.total_time += first_time;
     result.evaluation_time += first_evaluation;
+    result.kkt_time += first_kkt;
     if (!result.message.empty()) result.message += "; ";
     result.message += "retried cold (bound_mult_init_method constant, mumps_pivtol 1e-4) after " +
                       first_status;
@@ -117,6 +119,7 @@ Solution Solve(const Scenario& scenario, const SolveOptions& options,
                           : result.objective * problem.scaling().objective;
   summary.evaluation_time = result.evaluation_time;
   summary.solver_time = result.total_time - result.evaluation_time;
+  summary.kkt_time = result.kkt_time;
   FillFromIterate(frame, problem, std::move(result.solution), &solution);
   summary.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return solution;

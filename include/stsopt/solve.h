@@ -60,6 +60,7 @@ struct SolveSummary {
   double wall_time = 0.0;        // [s] whole solve, set-up included
   double evaluation_time = 0.0;  // [s] model, constraints and their derivatives
   double solver_time = 0.0;      // [s] the rest of the NLP solver (linear algebra mostly)
+  double kkt_time = 0.0;         // [s] of solver_time, the KKT solves (factor, solve, refine)
   int num_variables = 0;
   int num_constraints = 0;
   int jacobian_nonzeros = 0;

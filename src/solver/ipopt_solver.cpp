@@ -1,6 +1,7 @@
 #include "solver/ipopt_solver.h"
 
 #include <IpIpoptApplication.hpp>
+#include <IpIpoptData.hpp>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 
@@ -375,6 +376,8 @@ IpoptResult SolveWithIpopt(const nlp::Problem& problem, const IpoptSettings& set
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(GetRawPtr(adapter));
   result.total_time = std::chrono::duration<double>(Clock::now() - start).count();
   result.evaluation_time = adapter->evaluation_seconds();
+  if (Ipopt::IsValid(app->IpoptDataObject()))
+    result.kkt_time = app->IpoptDataObject()->TimingStats().PDSystemSolverTotal().TotalWallclockTime();
   result.status_name = StatusName(status);
   Classify(status, &result);
   if (adapter->duals_missing())

@@ -27,6 +27,7 @@ struct IpoptResult {
   double objective = 0.0;
   double total_time = 0.0;       // inside IpoptApplication::OptimizeTNLP
   double evaluation_time = 0.0;  // in our callbacks
+  double kkt_time = 0.0;  // IPOPT's PDSystemSolverTotal: factorizations, solves, refinement
   NlpIterate solution;           // primal and dual at the end
 };
 

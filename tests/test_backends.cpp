@@ -1,0 +1,113 @@
+// Both backends (stsopt::Backend) against each other: the same optimum on the paper, IPOPT's delta_c regularization on a rank-deficient
+// Jacobian with ipopt-ldl, and --backend on the command line.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <string>
+
+#include "linear_solver/ma27_api.h"
+#include "nlp/problem.h"
+#include "solver/ipopt_solver.h"
+#include "stsopt/scenario.h"
+#include "stsopt/solve.h"
+
+namespace stsopt {
+namespace {
+
+TEST(Backends, NamesReadBack) {
+  for (Backend backend : AllBackends()) {
+    Backend read = backend == Backend::kIpoptMumps ? Backend::kIpoptLdl : Backend::kIpoptMumps;
+    ASSERT_TRUE(BackendFromString(ToString(backend), &read));
+    EXPECT_EQ(read, backend);
+  }
+  Backend unchanged = Backend::kIpoptLdl;
+  EXPECT_FALSE(BackendFromString("ma57", &unchanged));
+}
+
+// At alpha 0.01 and 0.99 ipopt-ldl stops at IPOPT's acceptable level today (its inertia is off
+// by one or two near the end, and IPOPT regularizes every step; README, Backends): until that
+// is fixed it is not the default, and only the middle of the front is held to MUMPS's optimum.
+TEST(Backends, SameOptimumOnThePaperAtAlphaHalf) {
+  for (double alpha : {0.5}) {
+    Scenario scenario = PaperScenario();
+    scenario.alpha = alpha;
+    SolveOptions mumps, ldl;
+    mumps.backend = Backend::kIpoptMumps;
+    ldl.backend = Backend::kIpoptLdl;
+    const Solution reference = Solve(scenario, mumps);
+    const Solution ours = Solve(scenario, ldl);
+    ASSERT_TRUE(reference.summary.converged()) << reference.summary.FullReport();
+    ASSERT_TRUE(ours.summary.converged()) << "alpha " << alpha << ours.summary.FullReport();
+    EXPECT_NEAR(ours.summary.objective, reference.summary.objective,
+                1e-6 * std::abs(reference.summary.objective))
+        << "alpha " << alpha;
+    EXPECT_NEAR(ours.final_time, reference.final_time, 1e-5 * reference.final_time);
+  }
+}
+
+// min x0^2 + x1^2 + x2^2  s.t.  x0 + x1 = 1,  2 x0 + 2 x1 = 2,  x2 free: the two constraints
+// are one, so the KKT matrix is singular for delta_c = 0 and IPOPT must regularize it.
+class DuplicatedConstraint : public nlp::Problem {
+ public:
+  DuplicatedConstraint() {
+    jacobian_.rows = {0, 0, 1, 1};
+    jacobian_.cols = {0, 1, 0, 1};
+    hessian_.rows = {0, 1, 2};
+    hessian_.cols = {0, 1, 2};
+  }
+  int num_variables() const override { return 3; }
+  int num_constraints() const override { return 2; }
+  void VariableBounds(double* lower, double* upper) const override {
+    for (int i = 0; i < 3; ++i) lower[i] = -INFINITY, upper[i] = INFINITY;
+  }
+  void ConstraintBounds(double* lower, double* upper) const override {
+    lower[0] = upper[0] = 1;
+    lower[1] = upper[1] = 2;
+  }
+  void InitialPoint(double* x) const override { x[0] = 3, x[1] = -1, x[2] = 1; }
+  double Objective(const double* x) const override {
+    return x[0] * x[0] + x[1] * x[1] + x[2] * x[2];
+  }
+  void ObjectiveGradient(const double* x, double* g) const override {
+    for (int i = 0; i < 3; ++i) g[i] = 2 * x[i];
+  }
+  void Constraints(const double* x, double* g) const override {
+    g[0] = x[0] + x[1];
+    g[1] = 2 * x[0] + 2 * x[1];
+  }
+  const nlp::SparsityPattern& JacobianPattern() const override { return jacobian_; }
+  void JacobianValues(const double*, double* v) const override { v[0] = v[1] = 1, v[2] = v[3] = 2; }
+  const nlp::SparsityPattern& HessianPattern() const override { return hessian_; }
+  void HessianValues(const double*, double factor, const double*, double* v) const override {
+    v[0] = v[1] = v[2] = 2 * factor;
+  }
+
+ private:
+  nlp::SparsityPattern jacobian_, hessian_;
+};
+
+TEST(Backends, LdlReportsTheSingularJacobianAndIpoptRegularizesIt) {
+  const DuplicatedConstraint problem;
+  solver::IpoptSettings settings;
+  settings.backend = Backend::kIpoptLdl;
+  linear_solver::ResetMa27ThreadStatistics();
+  const solver::IpoptResult result = solver::SolveWithIpopt(problem, settings, nullptr);
+  const linear_solver::Ma27Statistics statistics = linear_solver::Ma27ThreadStatistics();
+  ASSERT_EQ(result.status, SolveStatus::kConverged) << result.status_name << " " << result.message;
+  EXPECT_GT(statistics.singular_reports, 0);  // what makes IPOPT set delta_c
+  EXPECT_NEAR(result.solution.x[0], 0.5, 1e-8);
+  EXPECT_NEAR(result.solution.x[1], 0.5, 1e-8);
+  EXPECT_NEAR(result.solution.x[2], 0.0, 1e-8);
+}
+
+TEST(Backends, CommandLineRefusesAnUnknownBackend) {
+  const std::string command = std::string(STSOPT_CLI) +
+                              " solve paper --backend ma57 --out /nonexistent/x 2>/dev/null";
+  const int status = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+}
+
+}  // namespace
+}  // namespace stsopt
