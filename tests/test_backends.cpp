@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 
@@ -101,12 +102,32 @@ TEST(Backends, LdlReportsTheSingularJacobianAndIpoptRegularizesIt) {
   EXPECT_NEAR(result.solution.x[2], 0.0, 1e-8);
 }
 
-TEST(Backends, CommandLineRefusesAnUnknownBackend) {
-  const std::string command = std::string(STSOPT_CLI) +
-                              " solve paper --backend ma57 --out /nonexistent/x 2>/dev/null";
-  const int status = std::system(command.c_str());
+int ExitCode(const std::string& line) {
+  const int status = std::system((std::string(STSOPT_CLI) + " " + line + " 2>/dev/null").c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(Backends, EveryCommandThatSolvesTakesTheBackendOption) {
+  // A regular file as the output's parent: the folder check fails (exit 5) right after the
+  // options are taken, so a known backend gets that far and an unknown one stops at exit 2.
+  const std::string file = ::testing::TempDir() + "backend_not_a_folder";
+  std::FILE* f = std::fopen(file.c_str(), "w");
+  ASSERT_NE(f, nullptr);
+  std::fclose(f);
+  for (const std::string command : {"solve paper", "pareto paper", "convergence paper"}) {
+    EXPECT_EQ(ExitCode(command + " --backend ma57 --out " + file + "/x"), 2) << command;
+    EXPECT_EQ(ExitCode(command + " --backend ipopt-ldl --out " + file + "/x"), 5) << command;
+    EXPECT_EQ(ExitCode(command + " --backend ipopt-mumps --out " + file + "/x"), 5) << command;
+  }
+}
+
+TEST(Backends, SolveCommandRunsWithIpoptLdl) {
+  const std::string out = ::testing::TempDir() + "backend_ldl";
+  const std::string line = std::string(STSOPT_CLI) + " solve paper --backend ipopt-ldl " +
+                           "--no-verify --quiet --out " + out;
+  const int status = std::system(line.c_str());
   ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 2);
+  EXPECT_EQ(WEXITSTATUS(status), 0);
 }
 
 }  // namespace
