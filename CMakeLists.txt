@@ -94,7 +94,8 @@ target_include_directories(stsopt
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(stsopt PUBLIC Eigen3::Eigen PRIVATE PkgConfig::IPOPT nlohmann_json::nlohmann_json)
 target_compile_options(stsopt PRIVATE -Wall -Wextra)
-target_link_libraries(stsopt PRIVATE Boost::headers OpenSSL::Crypto ${AMD_LIBRARY} ${SUITESPARSECONFIG_LIBRARY})
+target_link_libraries(stsopt PRIVATE Boost::headers OpenSSL::Crypto
+  ${AMD_LIBRARY} ${SUITESPARSECONFIG_LIBRARY})
 target_include_directories(stsopt PRIVATE ${SUITESPARSE_INCLUDE_DIR})
 
 add_executable(stsopt_cli

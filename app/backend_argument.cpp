@@ -5,7 +5,8 @@ namespace {
 
 std::string BackendNames() {
   std::string names;
-  for (Backend backend : AllBackends()) names += std::string(names.empty() ? "" : ", ") + ToString(backend);
+  for (Backend backend : AllBackends())
+    names += std::string(names.empty() ? "" : ", ") + ToString(backend);
   return names;
 }
 

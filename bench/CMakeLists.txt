@@ -2,4 +2,5 @@ find_package(benchmark REQUIRED)
 add_executable(stsopt_bench solve_benchmark.cpp pareto_benchmark.cpp real_scale_benchmark.cpp
   kkt_benchmark.cpp)
 target_link_libraries(stsopt_bench PRIVATE stsopt benchmark::benchmark)
-target_include_directories(stsopt_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)  # linear_solver statistics
+# src/: the linear_solver statistics
+target_include_directories(stsopt_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -1,5 +1,6 @@
-// Both backends (stsopt::Backend) against each other: the same optimum on the paper, IPOPT's delta_c regularization on a rank-deficient
-// Jacobian with ipopt-ldl, and --backend on the command line.
+// Both backends (stsopt::Backend) against each other: the same optimum on the paper, IPOPT's
+// delta_c regularization on a rank-deficient Jacobian with ipopt-ldl, and --backend on the
+// command line.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -35,7 +35,8 @@ Triplets LowerTriplets(const Eigen::MatrixXd& a) {
 }
 
 int NegativeEigenvalues(const Eigen::MatrixXd& a) {
-  const Eigen::VectorXd eigenvalues = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(a).eigenvalues();
+  const Eigen::VectorXd eigenvalues =
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(a).eigenvalues();
   return static_cast<int>((eigenvalues.array() < 0).count());
 }
 

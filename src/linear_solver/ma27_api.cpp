@@ -75,7 +75,9 @@ double SecondsSince(Clock::time_point start) {
 
 void InstallMa27Api() {
   static std::once_flag once;
-  std::call_once(once, [] { LSL_setMA27(stsopt_ma27ad, stsopt_ma27bd, stsopt_ma27cd, stsopt_ma27id); });
+  std::call_once(once, [] {
+    LSL_setMA27(stsopt_ma27ad, stsopt_ma27bd, stsopt_ma27cd, stsopt_ma27id);
+  });
 }
 
 Ma27InstanceScope::Ma27InstanceScope() : outer_(scope_handles) { scope_handles = &handles_; }

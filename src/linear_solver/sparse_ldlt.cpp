@@ -111,12 +111,14 @@ void SparseLdlt::SolveOnce(double* b) const {
   for (int j = 0; j < n; ++j) {
     const double xj = x[j];
     if (xj == 0.0) continue;
-    for (int p = column_start_[j]; p < column_start_[j + 1]; ++p) x[row_index_[p]] -= l_value_[p] * xj;
+    for (int p = column_start_[j]; p < column_start_[j + 1]; ++p)
+      x[row_index_[p]] -= l_value_[p] * xj;
   }
   for (int j = 0; j < n; ++j) x[j] /= pivot_[j];
   for (int j = n - 1; j >= 0; --j) {
     double xj = x[j];
-    for (int p = column_start_[j]; p < column_start_[j + 1]; ++p) xj -= l_value_[p] * x[row_index_[p]];
+    for (int p = column_start_[j]; p < column_start_[j + 1]; ++p)
+      xj -= l_value_[p] * x[row_index_[p]];
     x[j] = xj;
   }
   for (int k = 0; k < n; ++k) b[order_[k]] = x[k];

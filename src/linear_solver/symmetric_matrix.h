@@ -16,7 +16,8 @@ class SymmetricMatrix {
   void SetValues(const double* triplet_values);
 
   int dimension() const { return dimension_; }
-  // Column j holds rows row_index[k] with values value[k], k in [column_start[j], column_start[j+1]).
+  // Column j holds rows row_index[k] with values value[k],
+  // k in [column_start[j], column_start[j+1]).
   const std::vector<int>& column_start() const { return column_start_; }
   const std::vector<int>& row_index() const { return row_index_; }
   const std::vector<double>& value() const { return value_; }

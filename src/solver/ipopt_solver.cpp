@@ -377,7 +377,8 @@ IpoptResult SolveWithIpopt(const nlp::Problem& problem, const IpoptSettings& set
   result.total_time = std::chrono::duration<double>(Clock::now() - start).count();
   result.evaluation_time = adapter->evaluation_seconds();
   if (Ipopt::IsValid(app->IpoptDataObject()))
-    result.kkt_time = app->IpoptDataObject()->TimingStats().PDSystemSolverTotal().TotalWallclockTime();
+    result.kkt_time =
+        app->IpoptDataObject()->TimingStats().PDSystemSolverTotal().TotalWallclockTime();
   result.status_name = StatusName(status);
   Classify(status, &result);
   if (adapter->duals_missing())
