@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "list_arguments.h"
+#include "backend_argument.h"
 #include "cli_common.h"
 #include "progress_bar.h"
 #include "sweep_eta.h"
@@ -38,6 +39,7 @@ CLI::App* AddParetoCommand(CLI::App* app, ParetoArguments* args) {
                       "(default: the smallest, the middle and the largest of --alphas)");
   command->add_option("--jobs", args->jobs,
                       "Worker processes solving side by side (default: the number of cores)");
+  AddBackendOption(command, &args->backend);
   command->add_option("--out", args->out, "Output folder (default results/<scenario name>)");
   args->discretization.AddTo(command);
   command->add_option("--chain-length", args->chain_length,
@@ -68,6 +70,7 @@ int RunPareto(const ParetoArguments& args) {
   options.chain_length = args.chain_length;
   options.continuation = !args.cold;
   options.verify = !args.no_verify;
+  if (!ApplyBackend(args.backend, &options.solve, &error)) return Fail(kExitBadInput, error);
   if (!options.IsValid(&error)) return Fail(kExitBadInput, "--" + error);
 
   FigureOptions figures;

@@ -18,6 +18,7 @@ struct ParetoArguments {
   std::optional<std::string> highlight;  // default: DefaultHighlights of the alphas
   std::optional<int> jobs;  // default: the number of cores
   std::string out;
+  std::string backend;
   DiscretizationArguments discretization;
   int chain_length = 25;
   bool cold = false;

@@ -1,6 +1,7 @@
 #include "solver/ipopt_solver.h"
 
 #include <IpIpoptApplication.hpp>
+#include <IpIpoptData.hpp>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 
@@ -9,6 +10,7 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "solver/kkt_backend.h"
 #include "util/format.h"
 
 namespace stsopt::solver {
@@ -317,7 +319,7 @@ IpoptResult RunIpopt(const nlp::Problem& problem, const IpoptSettings& settings,
   options.SetNumericValue("tol", settings.tolerance);
   options.SetNumericValue("compl_inf_tol", settings.complementarity_tolerance);
   options.SetStringValue("hessian_approximation", "exact");
-  options.SetStringValue("linear_solver", "mumps");
+  ConfigureKktSolver(settings.backend, &options);
   options.SetStringValue("mu_strategy", "adaptive");
   // The guess is already well inside its bounds; pushing it further (default 1e-2) costs the
   // paper problem a third more iterations.
@@ -373,9 +375,13 @@ IpoptResult RunIpopt(const nlp::Problem& problem, const IpoptSettings& settings,
 
   Ipopt::SmartPtr<TnlpAdapter> adapter = new TnlpAdapter(problem, warm_start, &result);
   const Clock::time_point start = Clock::now();
+  const KktSolverSession kkt_session(settings.backend);
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(GetRawPtr(adapter));
   result.total_time = std::chrono::duration<double>(Clock::now() - start).count();
   result.evaluation_time = adapter->evaluation_seconds();
+  if (Ipopt::IsValid(app->IpoptDataObject()))
+    result.kkt_time =
+        app->IpoptDataObject()->TimingStats().PDSystemSolverTotal().TotalWallclockTime();
   result.status_name = StatusName(status);
   Classify(status, &result);
   if (adapter->duals_missing())

@@ -11,6 +11,7 @@
 namespace stsopt::solver {
 
 struct IpoptSettings {
+  Backend backend = Backend::kIpoptMumps;  // the KKT solve (kkt_backend.h)
   int max_iterations = 3000;
   double tolerance = 1e-8;
   double complementarity_tolerance = 1e-10;
@@ -26,6 +27,7 @@ struct IpoptResult {
   double objective = 0.0;
   double total_time = 0.0;       // inside IpoptApplication::OptimizeTNLP
   double evaluation_time = 0.0;  // in our callbacks
+  double kkt_time = 0.0;  // IPOPT's PDSystemSolverTotal: factorizations, solves, refinement
   NlpIterate solution;           // primal and dual at the end
 };
 
