@@ -36,7 +36,7 @@ demo-real: cli
 	@echo "$(STSOPT) pareto megamax-load --alphas 0.1:0.1:0.9 --out results/megamax-load"
 	@$(STSOPT) pareto megamax-load --alphas 0.1:0.1:0.9 --out results/megamax-load; code=$$?; \
 	if [ $$code -eq 4 ]; then \
-	  echo "make demo-real: exit 4: the open-loop replay of a 70 m move drifts off the plan (README, Real cranes)"; \
+	  echo "make demo-real: exit 4: a highlighted solution's drive replay is NOT verified (README, Real cranes)"; \
 	elif [ $$code -ne 0 ]; then exit $$code; fi
 
 # The figures the README shows, regenerated from a fresh sweep.

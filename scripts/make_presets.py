@@ -42,12 +42,17 @@ def row_x(first_row_x, row):
 
 TROLLEY_ACCELERATION = 0.78  # m/s^2, derived from the BCT Gdynia tender's ramp times
 HOIST_ACCELERATION = 0.67    # m/s^2 up, laden, the same source
+TROLLEY_SPEED = 4.0          # m/s, 240 m/min: ZPMC for DP World Australia (2018)
+HOIST_SPEED_LADEN = 1.5      # m/s, 90 m/min laden: the same crane
 
 
-def move(name, trolley, payload, rail, start, end, stacks):
-    """A scenario: start and end are (x, depth); the force limits give the published
-    accelerations to trolley and payload together (trolley) and to the payload (hoist)."""
-    return {
+def move(name, trolley, payload, rail, start, end, stacks, drive_limits_and_box=True):
+    """A scenario: start and end are (x, depth) of the box's bottom face; the force limits give
+    the published accelerations to trolley and payload together (trolley) and to the payload
+    (hoist), the speed limits are the post-Panamax crane's (laden hoist), and the box is an ISO
+    one, so its whole bottom clears the stacks. Without drive_limits_and_box: no speed limits
+    and a point payload (see megamax_load)."""
+    scenario = {
         "name": name,
         "crane": {"trolley_mass": trolley, "payload_mass": payload, "gravity": 9.81},
         "regeneration": {"trolley": 0.8, "hoist": 0.8},
@@ -59,11 +64,17 @@ def move(name, trolley, payload, rail, start, end, stacks):
                    "trolley_force": [-round((trolley + payload) * TROLLEY_ACCELERATION, -3),
                                      round((trolley + payload) * TROLLEY_ACCELERATION, -3)],
                    "hoist_force": [0.0, round(payload * (9.81 + HOIST_ACCELERATION))],
-                   "clearance": 0.5},
+                   "clearance": 0.5,
+                   "trolley_speed": TROLLEY_SPEED, "hoist_speed": HOIST_SPEED_LADEN},
+        "container": {"width": BOX_WIDTH, "height": TIER},
         "discretization": {"intervals": 100, "degree": 1, "aux_degree": 1, "grid": "uniform"},
         "objective": {"time_scale": 60.0, "energy_scale": 3.6e6},
         "alpha": 0.5,
     }
+    if not drive_limits_and_box:
+        del scenario["limits"]["trolley_speed"], scenario["limits"]["hoist_speed"]
+        del scenario["container"]
+    return scenario
 
 
 def post_panamax_discharge():
@@ -88,9 +99,13 @@ def megamax_load():
     rail = 51.0 + HEADROOM
     lanes = [(-10.0, False), (-14.0, True), (-6.0, True)]
     end_x = row_x(first_row, place_row)
+    # No speed limits and a point payload, for now: with them the 38 m lift out of the truck
+    # lane, nearly vertical in x_p, takes 300-600 cold iterations and is not always verified
+    # (measured at hoist limits of 1.5, 2.0 and 2.6 m/s); the timed lift-off of issue 9 is the
+    # remedy. No mega-max hoist speed is published either.
     return move("megamax-load", 40000.0, 37000.0, rail,
                 (-10.0, rail - CHASSIS_DECK), (end_x, rail - round(hatch + rows[place_row] * TIER, 4)),
-                stacks_for(rows, hatch, first_row, 7.0, lanes))
+                stacks_for(rows, hatch, first_row, 7.0, lanes), drive_limits_and_box=False)
 
 
 if __name__ == "__main__":
