@@ -348,12 +348,13 @@ bool Scenario::IsValid(std::string* error) const {
   // needs F_H > m2 g whenever it swings without falling. Trolley and payload start and end at
   // rest, so the horizontal momentum that only F_T changes must rise and fall again: F_T must
   // take both signs.
+  // Computed, not typed: 6 digits (49.05), not the exact spelling (49.050000000000004).
   const double weight = crane.payload_mass * crane.gravity;
   if (!(limits.hoist_force.min <= weight && weight < limits.hoist_force.max)) {
     return Fail(error, "limits.hoist_force: [" + FormatNumber(limits.hoist_force.min) + ", " +
                            FormatNumber(limits.hoist_force.max) +
                            "] N cannot hold and lift the payload, whose weight m2 g is " +
-                           FormatNumber(weight) + " N: need min <= m2 g < max");
+                           util::Format("%.6g", weight) + " N: need min <= m2 g < max");
   }
   if (!(limits.trolley_force.min < 0.0 && limits.trolley_force.max > 0.0)) {
     return Fail(error, "limits.trolley_force: [" + FormatNumber(limits.trolley_force.min) +

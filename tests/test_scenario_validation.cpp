@@ -254,6 +254,10 @@ const std::vector<InvalidCase> kInvalidCases = {
     // The paper's payload weighs 0.6 kg * 9.81 = 5.886 N.
     {"HoistForceBelowTheWeight", [](Scenario& s) { s.limits.hoist_force = {0.0, 5.8}; },
      "limits.hoist_force", "cannot hold and lift the payload, whose weight m2 g is 5.886 N"},
+    // 5 kg x 9.81 is 49.050000000000004 in binary; the message says what a person computes.
+    {"HoistForceBelowAHeavierWeight",
+     [](Scenario& s) { s.crane.payload_mass = 5.0; },
+     "limits.hoist_force", "whose weight m2 g is 49.05 N:"},
     {"HoistForceJustTheWeight", [](Scenario& s) { s.limits.hoist_force = {0.0, 5.886}; },
      "limits.hoist_force", "need min <= m2 g < max"},
     {"HoistForceAlwaysAboveTheWeight", [](Scenario& s) { s.limits.hoist_force = {6.0, 8.0}; },
