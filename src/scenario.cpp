@@ -19,6 +19,9 @@ namespace {
 // Shortest spelling that reads back as the same double, so that a message never shows two
 // different numbers as equal (0.30000000000000004 vs 0.3).
 std::string FormatNumber(double value) { return util::ExactNumber(value); }
+// A number the check computed (a difference, a weight), not one the user typed: 10 digits, so
+// 45 - 2.591 reads 42.409, not its exact binary spelling 42.409000000000006.
+std::string ComputedNumber(double value) { return util::Format("%.10g", value); }
 
 bool Fail(std::string* error, const std::string& message) {
   if (error != nullptr) *error = message;
@@ -51,7 +54,7 @@ bool CheckRestPoint(const Scenario& scenario, const RestPoint& point, const std:
   if (point.depth > max_depth) {
     return Fail(error, path + ".depth: deeper than the stack top" + where + ": depth " +
                            FormatNumber(point.depth) + " > rail_height - stack height = " +
-                           FormatNumber(max_depth));
+                           ComputedNumber(max_depth));
   }
   if (point.depth < scenario.limits.min_depth) {
     return Fail(error, path + ".depth: shallower than limits.min_depth (" +
@@ -98,26 +101,26 @@ bool CheckFootprintAtRest(const Scenario& scenario, const RestPoint& point,
                            "it must land in at " + path + ".x = " + FormatNumber(point.x) + ": " +
                            StackPath(left_index) + " and " + StackPath(right_index) +
                            ", higher than " + path + ".depth allows (rail_height - depth = " +
-                           FormatNumber(top) + "), leave [" + FormatNumber(left) + ", " +
-                           FormatNumber(right) + "], " + FormatNumber(right - left) + " m");
+                           ComputedNumber(top) + "), leave [" + FormatNumber(left) + ", " +
+                           FormatNumber(right) + "], " + ComputedNumber(right - left) + " m");
   }
   std::string move = "";
   if (left_index >= 0 && right_index >= 0) {
-    move = ", or put " + path + ".x strictly between " + FormatNumber(left + half_width) +
-           " and " + FormatNumber(right - half_width);
+    move = ", or put " + path + ".x strictly between " + ComputedNumber(left + half_width) +
+           " and " + ComputedNumber(right - half_width);
   } else if (left_index >= 0) {
-    move = ", or put " + path + ".x above " + FormatNumber(left + half_width);
+    move = ", or put " + path + ".x above " + ComputedNumber(left + half_width);
   } else {
-    move = ", or put " + path + ".x below " + FormatNumber(right - half_width);
+    move = ", or put " + path + ".x below " + ComputedNumber(right - half_width);
   }
   return Fail(error, path + ".depth: at " + path + ".x = " + FormatNumber(point.x) +
-                         " the container's footprint [" + FormatNumber(point.x - half_width) +
-                         ", " + FormatNumber(point.x + half_width) + "] overlaps " +
+                         " the container's footprint [" + ComputedNumber(point.x - half_width) +
+                         ", " + ComputedNumber(point.x + half_width) + "] overlaps " +
                          StackPath(overlapped) + " (height " +
                          FormatNumber(scenario.stacks[overlapped].height) + "), higher than depth " +
                          FormatNumber(point.depth) + " allows (rail_height - depth = " +
-                         FormatNumber(top) + "); rest at depth <= " +
-                         FormatNumber(scenario.rail_height - highest) + " there" + move);
+                         ComputedNumber(top) + "); rest at depth <= " +
+                         ComputedNumber(scenario.rail_height - highest) + " there" + move);
 }
 
 // start.lift / end.lower: >= 0, on a time phase (the spatial coordinate cannot hold a vertical
@@ -135,17 +138,17 @@ bool CheckVerticalTravel(const Scenario& scenario, const RestPoint& point,
   }
   const double top = point.MoveDepth();
   const std::string reach = ": " + FormatNumber(travel) + " m " + verb + " the payload from depth " +
-                            FormatNumber(point.depth) + " to " + FormatNumber(top);
+                            FormatNumber(point.depth) + " to " + ComputedNumber(top);
   if (top < scenario.limits.min_depth) {
     return Fail(error, path + reach + ", above limits.min_depth = " +
                            FormatNumber(scenario.limits.min_depth) + " below the rail; at most " +
-                           FormatNumber(point.depth - scenario.limits.min_depth) + " m");
+                           ComputedNumber(point.depth - scenario.limits.min_depth) + " m");
   }
   if (top < scenario.limits.rope_length.min) {
     return Fail(error, path + reach + ", shorter than limits.rope_length[0] = " +
                            FormatNumber(scenario.limits.rope_length.min) +
                            " (the rope hangs straight down); at most " +
-                           FormatNumber(point.depth - scenario.limits.rope_length.min) + " m");
+                           ComputedNumber(point.depth - scenario.limits.rope_length.min) + " m");
   }
   return true;
 }
@@ -297,7 +300,7 @@ bool Scenario::IsValid(std::string* error) const {
     if (stack.from < travel_from || stack.to > travel_to) {
       return Fail(error, path + ": [" + FormatNumber(stack.from) + ", " + FormatNumber(stack.to) +
                              "] is outside " + travel + ", [" +
-                             FormatNumber(travel_from) + ", " + FormatNumber(travel_to) + "]");
+                             ComputedNumber(travel_from) + ", " + ComputedNumber(travel_to) + "]");
     }
     if (i > 0) {
       const Stack& previous = stacks[i - 1];
@@ -348,13 +351,12 @@ bool Scenario::IsValid(std::string* error) const {
   // needs F_H > m2 g whenever it swings without falling. Trolley and payload start and end at
   // rest, so the horizontal momentum that only F_T changes must rise and fall again: F_T must
   // take both signs.
-  // Computed, not typed: 6 digits (49.05), not the exact spelling (49.050000000000004).
   const double weight = crane.payload_mass * crane.gravity;
   if (!(limits.hoist_force.min <= weight && weight < limits.hoist_force.max)) {
     return Fail(error, "limits.hoist_force: [" + FormatNumber(limits.hoist_force.min) + ", " +
                            FormatNumber(limits.hoist_force.max) +
                            "] N cannot hold and lift the payload, whose weight m2 g is " +
-                           util::Format("%.6g", weight) + " N: need min <= m2 g < max");
+                           ComputedNumber(weight) + " N: need min <= m2 g < max");
   }
   if (!(limits.trolley_force.min < 0.0 && limits.trolley_force.max > 0.0)) {
     return Fail(error, "limits.trolley_force: [" + FormatNumber(limits.trolley_force.min) +
@@ -395,14 +397,14 @@ bool Scenario::IsValid(std::string* error) const {
     const double room = rail_height - stacks[i].height;
     if (room < limits.min_depth) {
       return Fail(error, StackPath(i) + ".height: the payload cannot pass over it: " +
-                             "rail_height - height = " + FormatNumber(room) +
+                             "rail_height - height = " + ComputedNumber(room) +
                              " is less than limits.min_depth = " + FormatNumber(limits.min_depth));
     }
     const double safe_room = SafeDepthOver(stacks[i].height);
     if (safe_room < limits.min_depth) {
       return Fail(error, "limits.clearance: leaves the payload no depth to pass over " +
                              StackPath(i) + ": rail_height - height - clearance = " +
-                             FormatNumber(safe_room) + " is less than limits.min_depth = " +
+                             ComputedNumber(safe_room) + " is less than limits.min_depth = " +
                              FormatNumber(limits.min_depth));
     }
   }

@@ -270,6 +270,13 @@ const std::vector<InvalidCase> kInvalidCases = {
      "deeper than the stack top"},
     {"EndDeeperThanStackTop", [](Scenario& s) { s.end.depth = 0.46; }, "end.depth",
      "deeper than the stack top"},
+    // 0.75 - 0.55 is 0.19999999999999996 in binary: the computed depth reads 0.2.
+    {"EndDeeperThanStackTopSaysItsComputedDepthShort",
+     [](Scenario& s) {
+       s.stacks.back().height = 0.55;
+       s.end.depth = 0.25;
+     },
+     "end.depth", "depth 0.25 > rail_height - stack height = 0.2"},
     {"StartShallowerThanMinDepth", [](Scenario& s) { s.start.depth = 0.1; }, "start.depth",
      "shallower than limits.min_depth"},
     {"EndShallowerThanMinDepth", [](Scenario& s) { s.end.depth = 0.14; }, "end.depth",
