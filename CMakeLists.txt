@@ -45,6 +45,7 @@ add_library(stsopt
   src/solve_options.cpp
   src/power_peaks.cpp
   src/result_report.cpp
+  src/objective_advice.cpp
   src/util/human_units.cpp
   src/model/crane_model.cpp
   src/transcription/gauss_legendre.cpp
@@ -90,6 +91,7 @@ add_library(stsopt
   src/verify/replay_measures.cpp
   src/verify/time_replay.cpp
   src/verify/solution_replay.cpp
+  src/verify/plan_resolution.cpp
   src/verify/verification_report.cpp
   src/pareto/continuation_chains.cpp
   src/pareto/chain_runner.cpp

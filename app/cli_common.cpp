@@ -9,10 +9,12 @@ namespace stsopt::cli {
 const char* const kExitCodesHelp =
     "Exit codes: 0 solved (and verified, unless --no-verify), 2 bad input (nothing written),\n"
     "3 the solver did not converge (nothing written), 4 converged but NOT verified: the\n"
-    "drive-level replay (speed-controlled drives following the plan) hits a stack, breaks the\n"
-    "rope or depth limits, or could not be run (the files are written, with \"verified\":\n"
-    "false and the reason), 5 results or figures could not be written (the\n"
-    "output folder is checked before solving; the message names the path and the reason).\n"
+    "plan is under-resolved (an interval longer than a sway period), or the drive-level replay\n"
+    "(speed-controlled drives following the plan) hits a stack, breaks the rope or depth\n"
+    "limits, misses the planned objective by more than 5 %, or could not be run (the files are\n"
+    "written, with \"verified\": false and the reason), 5 results or figures could not be\n"
+    "written (the output folder is checked before solving; the message names the path and the\n"
+    "reason).\n"
     "pareto: 3 when some alpha did not converge (the others are written).";
 
 int CoreCount() {
@@ -32,6 +34,28 @@ int NotVerified(const std::string& what, const Verification& verification,
   if (!note.empty()) std::fprintf(stderr, "stsopt: %s\n", note.c_str());
   std::fprintf(stderr, "%s", advice.c_str());
   return kExitNotVerified;
+}
+
+std::string PrefixedLines(const std::string& words) {
+  constexpr size_t kWidth = 100 - 8;  // "stsopt: "
+  std::string text;
+  size_t begin = 0;
+  while (words.size() - begin > kWidth) {
+    size_t end = words.rfind(' ', begin + kWidth);
+    if (end == std::string::npos || end <= begin) end = words.find(' ', begin + kWidth);
+    if (end == std::string::npos) break;
+    text += "stsopt: " + words.substr(begin, end - begin) + "\n";
+    begin = end + 1;
+  }
+  return text + "stsopt: " + words.substr(begin) + "\n";
+}
+
+void PrintWarning(const std::vector<std::string>& lines) {
+  for (const std::string& line : lines) {
+    const bool verbatim = line.rfind("  ", 0) == 0;
+    std::fprintf(stderr, "%s",
+                 verbatim ? ("stsopt: " + line + "\n").c_str() : PrefixedLines(line).c_str());
+  }
 }
 
 std::vector<std::string> InFolder(const std::vector<std::string>& files,

@@ -31,6 +31,13 @@ int Fail(int code, const std::string& message);
 int NotVerified(const std::string& what, const Verification& verification,
                 const std::string& note, const std::string& advice);
 
+// `words` as lines of at most 100 columns, each starting "stsopt: " like every other message.
+std::string PrefixedLines(const std::string& words);
+
+// Prints a library's warning lines on standard error: prose wrapped, and lines that start with
+// two spaces (a command, a JSON snippet) as they are.
+void PrintWarning(const std::vector<std::string>& lines);
+
 // The paths of files written into a staged folder, as they are once it replaced `out`.
 std::vector<std::string> InFolder(const std::vector<std::string>& files,
                                   const std::string& staging, const std::string& out);

@@ -14,6 +14,9 @@
 #include <cstdio>
 #include <string>
 
+#include "cli_common.h"
+#include "stsopt/objective_advice.h"
+
 namespace stsopt::cli {
 namespace {
 
@@ -71,21 +74,44 @@ std::string DiscretizationOptions(const Discretization& d, int intervals,
 
 struct Advice {
   std::string text;
-  // Wrapped at 100 columns, each line "stsopt: "-prefixed like every other message.
-  void Say(const std::string& words) {
-    constexpr size_t kWidth = 100 - 8;
-    size_t begin = 0;
-    while (words.size() - begin > kWidth) {
-      size_t end = words.rfind(' ', begin + kWidth);
-      if (end == std::string::npos || end <= begin) end = words.find(' ', begin + kWidth);
-      if (end == std::string::npos) break;
-      text += "stsopt: " + words.substr(begin, end - begin) + "\n";
-      begin = end + 1;
-    }
-    text += "stsopt: " + words.substr(begin) + "\n";
-  }
+  void Say(const std::string& words) { text += PrefixedLines(words); }
   void Run(const std::string& command) { text += "stsopt:   " + command + "\n"; }
 };
+
+// An interval longer than a sway period: no margin helps, the plan itself must change. Without
+// an `objective` block at crane scale the move is slow (minutes: the 40 t case at alpha 0.1 took
+// 5693 s, 387 periods in one interval at N 100), and more intervals would be thousands, so the
+// block comes first; otherwise enough intervals for half a period each, the worst interval taken
+// to shrink with the grid.
+void UnderResolvedAdvice(const Scenario& scenario, const Verification& v,
+                         const std::string& rerun, Advice* advice) {
+  const PlanResolution& r = v.resolution;
+  const Discretization& d = scenario.discretization;
+  char head[160];
+  std::snprintf(head, sizeof(head), "next step: interval %d of the plan lasts %.4g s, %.3g periods "
+                "of the sway (%.3g s at a %s rope):", r.interval, r.duration, r.periods(),
+                r.period, Length(r.rope).c_str());
+  advice->Say(std::string(head) + " the collocation does not follow the crane there, so neither "
+              "the path nor the energy is what the crane does, and no margin helps.");
+  if (!ObjectiveScaleWarning(scenario, "").empty()) {
+    advice->Say("The scenario has no `objective` block, so alpha weighs 1 J as much as 1 s, "
+                "and at this scale the optimum is a slow move. Give it the scales of its own "
+                "move, then choose alpha with `stsopt alpha` from the prices of a crane hour "
+                "and a kWh:");
+    advice->Run(ObjectiveBlockFor(scenario));
+  }
+  const int wanted = static_cast<int>(
+      NiceAbove(d.intervals * std::ceil(2.0 * r.periods() / kMaxPeriodsPerInterval)));
+  constexpr int kMostIntervalsSuggested = 2000;
+  if (wanted <= kMostIntervalsSuggested) {
+    advice->Say("More intervals, so that each lasts at most half a period:");
+    advice->Run(rerun + DiscretizationOptions(d, wanted));
+  } else {
+    advice->Say("More intervals would take about " + std::to_string(wanted) + " for this move, "
+                "more than is practical: make the move shorter (the objective's scales, a "
+                "larger alpha).");
+  }
+}
 
 }  // namespace
 
@@ -101,6 +127,10 @@ std::string NotVerifiedAdvice(const Scenario& scenario, const Verification& v,
   const std::string finer = DiscretizationOptions(d, d.intervals, "--grid graded --grading 1");
   const std::string more_intervals = DiscretizationOptions(d, 2 * d.intervals);
 
+  if (v.resolution.interval >= 0 && !v.resolution.resolved()) {
+    UnderResolvedAdvice(scenario, v, rerun, &advice);
+    return advice.text;
+  }
   if (!m.replayed) {
     advice.Say("next step: the drive replay could not be run to the end, so nothing says what "
                "the crane does with this plan. We have not seen a margin or a grid fix that: "
@@ -149,9 +179,15 @@ std::string NotVerifiedAdvice(const Scenario& scenario, const Verification& v,
       advice.Say("or more intervals, which the replay follows more closely:");
       advice.Run(rerun + more_intervals + " --clearance " + Number(grid_margin));
     }
-  } else {
+  } else if (!v.drive.keeps_limits) {
     advice.Say("next step: the drive replay strays beyond the rope or depth limits; a grid "
                "graded toward the rest points keeps it closer to the plan:");
+    advice.Run(rerun + (OnFullCosineGrid(d) ? more_intervals : finer));
+  } else {
+    advice.Say("next step: carried out by the drives, the plan costs " +
+               Number(std::round(1e3 * v.objective_gap) / 10) + " % of its objective more or "
+               "less than it says: the drives correct what the discretization misses. A grid "
+               "that follows the crane more closely narrows that:");
     advice.Run(rerun + (OnFullCosineGrid(d) ? more_intervals : finer));
   }
   return advice.text;

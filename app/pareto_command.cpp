@@ -10,6 +10,7 @@
 #include "sweep_eta.h"
 #include "stsopt/figures.h"
 #include "stsopt/io.h"
+#include "stsopt/objective_advice.h"
 #include "stsopt/pareto.h"
 #include "stsopt/scenario.h"
 
@@ -85,6 +86,8 @@ int RunPareto(const ParetoArguments& args) {
   // Before the sweep, not after it: an unwritable folder should not cost the whole sweep.
   if (!CheckReplaceableOutputDirectory(out, &error)) return Fail(kExitOutputFailed, error);
 
+  // Before solving: a scenario at crane scale without its own objective scales.
+  if (!args.quiet) PrintWarning(ObjectiveScaleWarning(scenario, args.scenario));
   ProgressBar progress("stsopt pareto", args.quiet);
   SweepEta eta(static_cast<int>(options.alphas.size()), options.PlannedColdStarts(),
                options.PlannedWorkers());

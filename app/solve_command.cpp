@@ -11,6 +11,7 @@
 #include "solve_progress.h"
 #include "stsopt/figures.h"
 #include "stsopt/io.h"
+#include "stsopt/objective_advice.h"
 #include "stsopt/pareto.h"
 #include "stsopt/scenario.h"
 #include "stsopt/solve.h"
@@ -91,6 +92,8 @@ int RunSolve(const SolveArguments& args) {
   // Before the solve, not after it: an unwritable folder should not cost the whole solve.
   if (!CheckReplaceableOutputDirectory(out, &error)) return Fail(kExitOutputFailed, error);
 
+  // Before solving: a scenario at crane scale without its own objective scales.
+  if (!args.quiet) PrintWarning(ObjectiveScaleWarning(scenario, args.scenario));
   // On a terminal a line shows where IPOPT is; IPOPT's own output (--print-level) replaces it.
   SolveProgressLine progress(stderr, isatty(STDERR_FILENO) == 1 && args.print_level == 0,
                              args.quiet);

@@ -16,7 +16,7 @@ file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 # The command line's own pieces, tested without running the binary.
 set(test_cli_units_sources ${PROJECT_SOURCE_DIR}/app/sweep_eta.cpp
     ${PROJECT_SOURCE_DIR}/app/option_suggestion.cpp
-    ${PROJECT_SOURCE_DIR}/app/not_verified_advice.cpp
+    ${PROJECT_SOURCE_DIR}/app/not_verified_advice.cpp ${PROJECT_SOURCE_DIR}/app/cli_common.cpp
     ${PROJECT_SOURCE_DIR}/app/solve_progress.cpp)
 foreach(source ${test_sources})
   get_filename_component(name ${source} NAME_WE)

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <functional>
 #include <string>
 #include <vector>
@@ -153,6 +154,44 @@ struct DriveReplayCheck {
   std::string failure;  // why the replay did not run, when it did not
 };
 
+// How finely a plan's intervals resolve the sway. An input held over a whole sway period
+// cannot counter the swing, and the degree-d state polynomials cannot follow it either: the
+// collocation then claims a motion (and an energy) the crane does not have. Measured on plans
+// that hold (uniform grid, alpha 0.5): the longest interval lasts 0.25 periods in the paper at
+// N 100 (0.48 at N 20, 0.34 at N 40), 0.30 in post-panamax-discharge and 0.25 in megamax-load
+// at N 100; a 40 t move without an `objective` block (alpha 0.1, N 100) held 387 periods in
+// one interval and drew almost no energy for a 10 m lift. One period is the line: twice the
+// paper's worst at N 20, three to four times the others.
+constexpr double kMaxPeriodsPerInterval = 1.0;
+
+// The plan's worst interval: the most sway periods 2 pi sqrt(l / g) in its time span, with l
+// the shorter rope at the interval's two ends (the shorter rope swings faster).
+struct PlanResolution {
+  int interval = -1;      // -1: not measured
+  double duration = 0.0;  // t_{k+1} - t_k [s]
+  double rope = 0.0;      // [m]
+  double period = 0.0;    // [s]
+  double periods() const {
+    return period > 0.0 ? duration / period : (duration > 0.0 ? HUGE_VAL : 0.0);
+  }
+  bool resolved() const { return interval >= 0 && periods() <= kMaxPeriodsPerInterval; }
+};
+
+// switch_times t_0..t_N, and ropes[k] = {l at t_k, l at t_k+1} of interval k (N of them).
+PlanResolution ResolutionOf(const std::vector<double>& switch_times,
+                            const std::vector<std::array<double, 2>>& ropes, double gravity);
+
+// The energy is (1 - alpha) of the objective: the plan's objective must hold when the drives
+// carry the plan out. The gap is the change of the energy term, (1 - alpha) |E_drive - E_plan|
+// / energy_scale, as a share of the objective's size alpha t_f / time_scale + (1 - alpha)
+// |E_plan| / energy_scale (the sum of the terms' sizes: a negative energy may cancel the time
+// term). Measured (alpha 0.5, uniform grid): the paper 0.09 % at N 100 (0.34 % at N 20),
+// post-panamax-discharge 0.006 %, megamax-load 0.34 %, the 40 t case with its objective block 2.1 %; the 40 t case
+// without the block (alpha 0.1) 14 %.
+constexpr double kMaxObjectiveGap = 0.05;
+double ObjectiveGap(const Scenario& scenario, double final_time, double planned_energy,
+                    double replayed_energy);
+
 // What the crane really does with a solution's inputs. Lengths in m, angles in rad, SI.
 // `open_loop` replays the planned forces alone; `drive` is the drive-level replay, which decides.
 struct Verification {
@@ -179,11 +218,18 @@ struct Verification {
 
   DriveReplayCheck drive;
 
+  PlanResolution resolution;  // of the plan's intervals against the sway period
+  // ObjectiveGap() of the drive replay's energy against the plan's (epigraph_energy); 0 when
+  // the drive replay did not run.
+  double objective_gap = 0.0;
+
   std::string reason;  // why the solution is not verified; empty when it is
 
-  // The drive-level replay ran, cleared every stack and kept the limits.
+  // The plan resolves the sway, and the drive-level replay ran, cleared every stack, kept the
+  // limits and bore out the plan's objective to kMaxObjectiveGap.
   bool verified() const {
-    return drive.measures.replayed && !drive.measures.hits_stack && drive.keeps_limits;
+    return resolution.resolved() && drive.measures.replayed && !drive.measures.hits_stack &&
+           drive.keeps_limits && objective_gap <= kMaxObjectiveGap;
   }
 };
 

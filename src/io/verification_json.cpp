@@ -81,6 +81,11 @@ Ordered VerificationJson(const Verification& v) {
   json["verified"] = v.verified();
   json["reason"] = v.reason;
   json["decided_by"] = "drive_replay";
+  const PlanResolution& r = v.resolution;
+  json["resolution"] = {{"resolved", r.resolved()}, {"interval", r.interval},
+                        {"duration", r.duration}, {"rope", r.rope}, {"period", r.period},
+                        {"periods", r.periods()}, {"max_periods", kMaxPeriodsPerInterval}};
+  json["objective_gap"] = {{"value", v.objective_gap}, {"max", kMaxObjectiveGap}};
   json["drive_replay"] = DriveReplayJson(v.drive);
   json["open_loop"] = MeasuresJson(v.open_loop);
   // The open-loop replay again, as files before the drive replay had it at the top level.

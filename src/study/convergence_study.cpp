@@ -70,7 +70,10 @@ pareto::Json CaseToJson(const ConvergenceCase& c) {
         {"max_collocation_defect", v.max_collocation_defect},
         // What verified() reads of the drive replay, so that it survives the pipe.
         {"drive",
-         {v.drive.measures.replayed, v.drive.measures.hits_stack, v.drive.keeps_limits}}}}};
+         {v.drive.measures.replayed, v.drive.measures.hits_stack, v.drive.keeps_limits}},
+        {"resolution",
+         {v.resolution.interval, v.resolution.duration, v.resolution.rope, v.resolution.period}},
+        {"objective_gap", v.objective_gap}}}};
 }
 
 ConvergenceCase CaseFromJson(const pareto::Json& json, const Discretization& discretization) {
@@ -110,6 +113,11 @@ ConvergenceCase CaseFromJson(const pareto::Json& json, const Discretization& dis
   const auto drive = j.at("drive").get<std::vector<bool>>();
   v.drive.measures.replayed = drive.at(0), v.drive.measures.hits_stack = drive.at(1);
   v.drive.keeps_limits = drive.at(2);
+  const auto resolution = j.at("resolution").get<std::vector<double>>();
+  v.resolution.interval = static_cast<int>(resolution.at(0));
+  v.resolution.duration = resolution.at(1), v.resolution.rope = resolution.at(2);
+  v.resolution.period = resolution.at(3);
+  v.objective_gap = j.at("objective_gap").get<double>();
   return c;
 }
 

@@ -10,6 +10,7 @@
 #include "transcription/collocation_problem.h"
 #include "transcription/solver_frame.h"
 #include "util/format.h"
+#include "util/human_units.h"
 #include "verify/clearance.h"
 #include "verify/interval_integration.h"
 #include "verify/planned_trajectory.h"
@@ -121,6 +122,42 @@ std::string DriveReplayVerdict(const Limits& limits, DriveReplayCheck* drive) {
   return "the drive replay breaks " + list;
 }
 
+// The plan's resolution: each interval's rope at its two switch times.
+PlanResolution ResolutionOfPlan(const Scenario& scenario, const PlannedTrajectory& plan) {
+  const std::vector<double>& times = plan.switch_times();
+  std::vector<std::array<double, 2>> ropes(plan.forces().size());
+  for (size_t k = 0; k < ropes.size(); ++k) {
+    const int interval = static_cast<int>(k);
+    ropes[k] = {plan.StateAt(interval, times[k])[model::kRope],
+                plan.StateAt(interval, times[k + 1])[model::kRope]};
+  }
+  return ResolutionOf(times, ropes, scenario.crane.gravity);
+}
+
+std::string UnderResolvedReason(const PlanResolution& r) {
+  return Format("the plan is under-resolved: interval %d lasts %.4g s, %.3g sway periods "
+                "(2 pi sqrt(l/g) = %.4g s at l = %.4g m; at most %g resolves the sway), so the "
+                "collocation does not follow the crane; more intervals, or an `objective` block "
+                "that makes the move shorter, resolve it",
+                r.interval, r.duration, r.periods(), r.period, r.rope, kMaxPeriodsPerInterval);
+}
+
+std::string ObjectiveGapReason(double gap, double planned, double replayed) {
+  const util::Unit unit = util::EnergyUnitFor(std::max(std::fabs(planned), std::fabs(replayed)));
+  return Format("the drive replay's energy, %s against %s planned, changes the objective by "
+                "%.3g %% (at most %g %%)",
+                util::FormatIn(replayed, unit).c_str(), util::FormatIn(planned, unit).c_str(),
+                100.0 * gap, 100.0 * kMaxObjectiveGap);
+}
+
+// "a; b" of the reasons that apply, in the order given.
+std::string Joined(const std::vector<std::string>& reasons) {
+  std::string joined;
+  for (const std::string& reason : reasons)
+    if (!reason.empty()) joined += (joined.empty() ? "" : "; ") + reason;
+  return joined;
+}
+
 }  // namespace
 
 Replay ReplayInputs(const Scenario& scenario, const std::vector<double>& switch_times,
@@ -178,6 +215,10 @@ Verification Verify(const Solution& solution, const VerifyOptions& options) {
   MeasurePolynomials(frame, problem, x, options, &v);
 
   const PlannedTrajectory plan(frame, problem, x);
+  v.resolution = ResolutionOfPlan(scenario, plan);
+  // The root cause first: an under-resolved plan is what the replay then strays from.
+  const std::string resolution_reason =
+      v.resolution.resolved() ? "" : UnderResolvedReason(v.resolution);
   const Replay open_loop = ReplayInputs(scenario, plan.switch_times(), plan.forces(),
                                         options.replay);
   if (open_loop.completed) {
@@ -195,7 +236,7 @@ Verification Verify(const Solution& solution, const VerifyOptions& options) {
                                          drive.loops, options.replay);
   if (!driven.completed) {
     drive.failure = driven.failure;
-    v.reason = "the drive replay failed: " + driven.failure;
+    v.reason = Joined({resolution_reason, "the drive replay failed: " + driven.failure});
     return v;
   }
   drive.measures = MeasureReplay(scenario, plan, driven);
@@ -206,7 +247,13 @@ Verification Verify(const Solution& solution, const VerifyOptions& options) {
       drive.clipped[d] = drive.clipped[d] || sample.clipped[d];
     }
   }
-  v.reason = DriveReplayVerdict(scenario.limits, &drive);
+  v.objective_gap = ObjectiveGap(scenario, solution.final_time, v.epigraph_energy,
+                                 drive.measures.energy);
+  v.reason = Joined({resolution_reason, DriveReplayVerdict(scenario.limits, &drive),
+                     v.objective_gap <= kMaxObjectiveGap
+                         ? ""
+                         : ObjectiveGapReason(v.objective_gap, v.epigraph_energy,
+                                              drive.measures.energy)});
   return v;
 }
 

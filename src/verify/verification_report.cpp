@@ -70,8 +70,14 @@ std::string VerificationReport(const Verification& v) {
   r += Format("Verification        %s (decided by the drive replay)\n",
               v.verified() ? "verified" : "NOT verified");
   if (!v.reason.empty()) r += "  why               " + v.reason + "\n";
-  r += "  decided on        the drive replay runs to the end, clears every stack, keeps\n"
-       "                    limits.rope_length and limits.min_depth\n";
+  r += Format("  decided on        the plan resolves the sway (%.3g periods in its worst interval, "
+              "at most %g);\n"
+              "                    the drive replay runs to the end, clears every stack, keeps\n"
+              "                    limits.rope_length and limits.min_depth, and bears out the\n"
+              "                    objective (%s, at most %g %%)\n",
+              v.resolution.periods(), kMaxPeriodsPerInterval,
+              m.replayed ? Format("%.2g %%", 100.0 * v.objective_gap).c_str() : "not replayed",
+              100.0 * kMaxObjectiveGap);
   if (m.replayed) r += NotDecidedOn(v);
   if (m.replayed) {
     r += Format("  drive replay      speed loops %.3g rad/s, to t = %.4f s, %d steps, clearance "

@@ -1,0 +1,87 @@
+#include "stsopt/objective_advice.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "transcription/characteristic_scales.h"
+#include "transcription/initial_guess.h"
+#include "transcription/solver_frame.h"
+#include "util/format.h"
+
+namespace stsopt {
+
+using util::Format;
+
+CharacteristicObjective CharacteristicObjectiveOf(const Scenario& scenario) {
+  CharacteristicObjective c;
+  const transcription::SolverFrame frame(scenario);  // the guess is built for a move in +x
+  c.time = transcription::EstimatedTransferTime(frame.scenario());
+  // The highest stack under the container's footprint on the way, and the depth over it.
+  const double from = std::min(scenario.start.x, scenario.end.x);
+  const double to = std::max(scenario.start.x, scenario.end.x);
+  double highest = 0.0;
+  for (const Stack& stack : scenario.FootprintStacks())
+    if (stack.to > from && stack.from < to) highest = std::max(highest, stack.height);
+  const double over = scenario.SafeDepthOver(highest);
+  c.vertical_travel = std::max(0.0, scenario.start.depth - over) +
+                      std::max(0.0, scenario.end.depth - over);
+  if (c.vertical_travel == 0.0)
+    c.vertical_travel = std::fabs(scenario.end.depth - scenario.start.depth);
+  const CraneParameters& crane = scenario.crane;
+  if (c.vertical_travel > 0.0) {
+    c.energy = crane.payload_mass * crane.gravity * c.vertical_travel;
+  } else {
+    c.energy = transcription::CharacteristicScalesOf(frame.scenario(), c.time).energy;
+  }
+  return c;
+}
+
+namespace {
+
+// Two significant digits, as a person writes the number into the file: 19, 9.8e+06.
+std::string Rounded(double value) { return Format("%.2g", value); }
+
+}  // namespace
+
+std::string ObjectiveBlockFor(const Scenario& scenario) {
+  const CharacteristicObjective c = CharacteristicObjectiveOf(scenario);
+  return Format("\"objective\": {\"time_scale\": %s, \"energy_scale\": %s}",
+                Rounded(c.time).c_str(), Rounded(c.energy).c_str());
+}
+
+std::vector<std::string> ObjectiveScaleWarning(const Scenario& scenario,
+                                               const std::string& scenario_argument) {
+  const ObjectiveScales defaults;
+  if (scenario.objective.time_scale != defaults.time_scale ||
+      scenario.objective.energy_scale != defaults.energy_scale)
+    return {};
+  const CharacteristicObjective c = CharacteristicObjectiveOf(scenario);
+  const double ratio = c.energy_per_time();  // in J/s: what one second weighs in joules
+  if (!(ratio > 0.0) ||
+      (ratio <= kObjectiveScaleMismatch && ratio >= 1.0 / kObjectiveScaleMismatch))
+    return {};
+  const bool energy_rules = ratio > 1.0;
+  const std::string what =
+      c.vertical_travel > 0.0
+          ? "the payload's weight over the " + Rounded(c.vertical_travel) + " m the hoist travels"
+          : std::string("the kinetic energy of crane and payload at the move's mean speed");
+  return {
+      Format("warning: %s has no `objective` block, so alpha prices 1 J against 1 s. A fast "
+             "move here takes about %s s and moves about %s J (%s kWh: %s), so at alpha 0.5 "
+             "%s outweighs %s about %s to 1, and the optimum is %s. Add the scenario's own "
+             "scales to it:",
+             scenario.name.c_str(), Rounded(c.time).c_str(), Rounded(c.energy).c_str(),
+             Rounded(c.energy / 3.6e6).c_str(), what.c_str(),
+             energy_rules ? "energy" : "time", energy_rules ? "time" : "energy",
+             Rounded(energy_rules ? ratio : 1.0 / ratio).c_str(),
+             energy_rules ? "a slow move that saves joules, with intervals too long to "
+                            "resolve the sway"
+                          : "the fastest move, whatever its energy"),
+      "  " + ObjectiveBlockFor(scenario),
+      "and then choose alpha from what a crane hour and a kWh cost:",
+      Format("  stsopt alpha %s --time-price PER_HOUR --energy-price PER_KWH",
+             scenario_argument.c_str()),
+  };
+}
+
+}  // namespace stsopt
