@@ -82,6 +82,30 @@ TEST_F(NextStepsCli, ARealCraneLandingInTheStackGetsAGridThatVerifies) {
   EXPECT_EQ(next.exit_code, kExitSolved) << next.err;
 }
 
+// The 40 t case as a new user writes it, without an `objective` block: at alpha 0.1
+// and N 20 (measured: 112 iterations, 2 s) the optimum is a 2090 s move that holds 175 sway
+// periods in one interval and claims -0.26 kWh where its drive replay gives -0.10 kWh. It is
+// warned about before the solve and reported NOT verified as under-resolved, with the block.
+TEST_F(NextStepsCli, AGamedPlanWithoutObjectiveScalesIsNotVerified) {
+  const Result result = Run({"solve", STSOPT_SOURCE_DIR "/tests/data/real40t-unit.json",
+                             "--alpha", "0.1", "--intervals", "20", "--no-figures", "--out",
+                             "out"});
+  ASSERT_EQ(result.exit_code, kExitNotVerified) << result.err;
+  const std::string err = Unwrapped(result.err);
+  const size_t warning = err.find("warning: real40t-unit has no `objective` block");
+  ASSERT_NE(warning, std::string::npos) << result.err;
+  EXPECT_LT(warning, err.find("NOT verified")) << result.err;  // before the solve
+  EXPECT_NE(err.find("NOT verified: the plan is under-resolved"), std::string::npos)
+      << result.err;
+  EXPECT_NE(err.find("\"objective\": {\"time_scale\": 19, \"energy_scale\": 9.8e+06}"),
+            std::string::npos) << result.err;
+  const Json solution = Json::parse(ReadFile(work_ / "out" / "solution.json"));
+  const Json& v = solution.at("verification");
+  EXPECT_FALSE(v.at("verified").get<bool>());
+  EXPECT_FALSE(v.at("resolution").at("resolved").get<bool>());
+  EXPECT_GT(v.at("resolution").at("periods").get<double>(), 10.0);
+}
+
 // verify knows the scenario only from the file; a built-in one is named, with its alpha.
 TEST_F(NextStepsCli, VerifySuggestsTheSolveToRunAgain) {
   ASSERT_EQ(Run({"solve", "paper", "--intervals", "20", "--no-figures", "--quiet", "--out", "out"})

@@ -109,6 +109,7 @@ TEST(Tradeoffs, TheNumbersOfANotVerifiedSolutionAreMarked) {
     Verification v;  // verified: the drive replay ran, clear of the stacks, within the limits
     v.drive.measures.replayed = true;
     v.drive.keeps_limits = true;
+    v.resolution = {99, 0.2741, 0.3, 1.099};  // the paper's worst interval at N 100
     front.verifications.push_back(v);
   }
   front.verifications[1].drive.measures.hits_stack = true;  // alpha 0.50

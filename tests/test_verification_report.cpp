@@ -22,6 +22,8 @@ Verification PaperAtN100() {
   m.clearance = -0.0018;
   m.hits_stack = true;
   v.drive.keeps_limits = true;
+  v.resolution = {99, 0.2741, 0.3, 1.099};  // 0.249 periods in the last interval
+  v.objective_gap = 0.00087;
   v.reason = "the drive replay hits a stack: 1.8 mm inside at x_p = 0.9000 m (t = 2.127 s)";
   return v;
 }
@@ -38,6 +40,9 @@ TEST(VerificationReport, StatesWhatTheVerdictDoesNotDecide) {
   EXPECT_NE(report.find("energy 0.1921 J in the drive replay against 0.1947 J planned (-1.3 %)"),
             std::string::npos)
       << report;
+  EXPECT_NE(report.find("the plan resolves the sway (0.249 periods in its worst interval, at "
+                        "most 1)"), std::string::npos) << report;
+  EXPECT_NE(report.find("objective (0.087 %, at most 5 %)"), std::string::npos) << report;
 }
 
 TEST(VerificationReport, ASwayWithinItsBoundAndCraneScaleEnergies) {
