@@ -29,7 +29,8 @@ CharacteristicObjective CharacteristicObjectiveOf(const Scenario& scenario);
 std::string ObjectiveBlockFor(const Scenario& scenario);
 
 // The warning applies when the energy per time is this many times larger or smaller than
-// 1 J/s. The paper: 0.43 J/s (1.18 J over 2.7 s); the 40 t move: about 5e5 J/s.
+// 1 J/s. The paper: 0.35 J/s (1.18 J over 3.3 s); the 40 t move: 5.2e5 J/s (9.8 MJ
+// over 19 s).
 constexpr double kObjectiveScaleMismatch = 100.0;
 
 // Lines to print before solving (without a prefix), empty when the scenario has its own
