@@ -21,7 +21,14 @@ namespace {
 std::string FormatNumber(double value) { return util::ExactNumber(value); }
 // A number the check computed (a difference, a weight), not one the user typed: 10 digits, so
 // 45 - 2.591 reads 42.409, not its exact binary spelling 42.409000000000006.
-std::string ComputedNumber(double value) { return util::Format("%.10g", value); }
+// Beside the number it is compared with, it keeps every digit when 10 would spell the two alike
+// (a box resting exactly on a stack top, 40 - 32.137, against a typed 7.863).
+std::string ComputedNumber(double value, double compared_with) {
+  const std::string short_text = util::Format("%.10g", value);
+  const bool reads_alike = short_text == util::Format("%.10g", compared_with);
+  return reads_alike && value != compared_with ? util::ExactNumber(value) : short_text;
+}
+std::string ComputedNumber(double value) { return ComputedNumber(value, value); }
 
 bool Fail(std::string* error, const std::string& message) {
   if (error != nullptr) *error = message;
@@ -54,7 +61,7 @@ bool CheckRestPoint(const Scenario& scenario, const RestPoint& point, const std:
   if (point.depth > max_depth) {
     return Fail(error, path + ".depth: deeper than the stack top" + where + ": depth " +
                            FormatNumber(point.depth) + " > rail_height - stack height = " +
-                           ComputedNumber(max_depth));
+                           ComputedNumber(max_depth, point.depth));
   }
   if (point.depth < scenario.limits.min_depth) {
     return Fail(error, path + ".depth: shallower than limits.min_depth (" +
@@ -300,7 +307,7 @@ bool Scenario::IsValid(std::string* error) const {
     if (stack.from < travel_from || stack.to > travel_to) {
       return Fail(error, path + ": [" + FormatNumber(stack.from) + ", " + FormatNumber(stack.to) +
                              "] is outside " + travel + ", [" +
-                             ComputedNumber(travel_from) + ", " + ComputedNumber(travel_to) + "]");
+                             ComputedNumber(travel_from, stack.from) + ", " + ComputedNumber(travel_to, stack.to) + "]");
     }
     if (i > 0) {
       const Stack& previous = stacks[i - 1];
@@ -397,14 +404,14 @@ bool Scenario::IsValid(std::string* error) const {
     const double room = rail_height - stacks[i].height;
     if (room < limits.min_depth) {
       return Fail(error, StackPath(i) + ".height: the payload cannot pass over it: " +
-                             "rail_height - height = " + ComputedNumber(room) +
+                             "rail_height - height = " + ComputedNumber(room, limits.min_depth) +
                              " is less than limits.min_depth = " + FormatNumber(limits.min_depth));
     }
     const double safe_room = SafeDepthOver(stacks[i].height);
     if (safe_room < limits.min_depth) {
       return Fail(error, "limits.clearance: leaves the payload no depth to pass over " +
                              StackPath(i) + ": rail_height - height - clearance = " +
-                             ComputedNumber(safe_room) + " is less than limits.min_depth = " +
+                             ComputedNumber(safe_room, limits.min_depth) + " is less than limits.min_depth = " +
                              FormatNumber(limits.min_depth));
     }
   }

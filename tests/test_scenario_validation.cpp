@@ -277,6 +277,14 @@ const std::vector<InvalidCase> kInvalidCases = {
        s.end.depth = 0.25;
      },
      "end.depth", "depth 0.25 > rail_height - stack height = 0.2"},
+    // A depth typed 0.2 over that stack is deeper than 0.19999999999999996: the message then
+    // keeps the digits that tell the two apart.
+    {"EndJustDeeperThanAComputedStackTopSaysWhereTheyDiffer",
+     [](Scenario& s) {
+       s.stacks.back().height = 0.55;
+       s.end.depth = 0.2;
+     },
+     "end.depth", "depth 0.2 > rail_height - stack height = 0.19999999999999996"},
     {"StartShallowerThanMinDepth", [](Scenario& s) { s.start.depth = 0.1; }, "start.depth",
      "shallower than limits.min_depth"},
     {"EndShallowerThanMinDepth", [](Scenario& s) { s.end.depth = 0.14; }, "end.depth",
