@@ -2,22 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace stsopt::linear_solver {
-namespace {
-
-double MaxAbs(const std::vector<double>& v) {
-  double m = 0;
-  for (double x : v) m = std::max(m, std::abs(x));
-  return m;
-}
-
-// A residual this small (relative, in the infinity norm) is as good as double precision gets.
-constexpr double kResidualGoal = 1e-15;
-constexpr int kMaxRefinementSteps = 5;
-
-}  // namespace
 
 void SparseLdlt::Analyse(const SymmetricMatrix& matrix, std::vector<int> order) {
   const int n = matrix.dimension();
@@ -125,39 +111,7 @@ void SparseLdlt::SolveOnce(double* b) const {
 }
 
 SolveReport SparseLdlt::Solve(const SymmetricMatrix& matrix, double* b) const {
-  const int n = dimension();
-  SolveReport report;
-  const std::vector<double> rhs(b, b + n);
-  const double rhs_norm = MaxAbs(rhs);
-  double matrix_norm = 0;  // the infinity norm, bounded by the largest row entry times n
-  for (double m : matrix.row_max()) matrix_norm = std::max(matrix_norm, m);
-  SolveOnce(b);
-  residual_.resize(n);
-  correction_.resize(n);
-  std::vector<double> best(b, b + n);
-  double best_residual = std::numeric_limits<double>::infinity();
-  for (int step = 0;; ++step) {
-    matrix.Multiply(b, residual_.data());
-    double residual_norm = 0, x_norm = 0;
-    for (int i = 0; i < n; ++i) {
-      residual_[i] = rhs[i] - residual_[i];
-      residual_norm = std::max(residual_norm, std::abs(residual_[i]));
-      x_norm = std::max(x_norm, std::abs(b[i]));
-    }
-    const double denominator = matrix_norm * x_norm + rhs_norm;
-    const double relative = denominator > 0 ? residual_norm / denominator : 0.0;
-    if (!(relative < best_residual)) break;  // no longer improving: keep the best
-    best_residual = relative;
-    std::copy(b, b + n, best.begin());
-    report.refinement_steps = step;
-    if (relative <= kResidualGoal || step == kMaxRefinementSteps) break;
-    std::copy(residual_.begin(), residual_.end(), correction_.begin());
-    SolveOnce(correction_.data());
-    for (int i = 0; i < n; ++i) b[i] += correction_[i];
-  }
-  std::copy(best.begin(), best.end(), b);
-  report.relative_residual = best_residual;
-  return report;
+  return RefinedSolve(matrix, b, [this](double* v) { SolveOnce(v); }, &residual_, &correction_);
 }
 
 }  // namespace stsopt::linear_solver

@@ -9,6 +9,7 @@
 
 #include <vector>
 
+#include "linear_solver/iterative_refinement.h"
 #include "linear_solver/symmetric_matrix.h"
 
 namespace stsopt::linear_solver {
@@ -18,11 +19,6 @@ struct FactorResult {
   int rank = 0;                 // pivots accepted before a tiny one (the dimension if none)
   int negative_eigenvalues = 0;
   int positive_eigenvalues = 0;
-};
-
-struct SolveReport {
-  int refinement_steps = 0;
-  double relative_residual = 0;  // |b - A x|_inf / (|A|_inf |x|_inf + |b|_inf)
 };
 
 class SparseLdlt {

@@ -1,0 +1,69 @@
+// Sparse LDL^T of a symmetric indefinite matrix with threshold pivoting: D is block diagonal
+// with 1x1 and 2x2 blocks, so the inertia is exact by Sylvester's law (a 2x2 block with a
+// negative determinant is one positive and one negative eigenvalue, otherwise both have the
+// sign of its trace). Left-looking, in a fill-reducing order (AMD), on a pattern that grows as
+// it goes (pivoting changes the fill, so there is no static symbolic phase):
+// - a column whose diagonal passes the threshold test |d| >= u * max_i |l_i| is a 1x1 pivot;
+// - otherwise it is paired with the row of its largest off-diagonal entry into a 2x2 pivot if
+//   that passes the same test (MA57's: |D^-1| times the two columns' maxima <= 1/u);
+// - otherwise it is delayed to the end of the order; when it comes up again it takes whichever
+//   of the two is more stable, and if both are numerically zero the matrix is reported singular
+//   (so that IPOPT regularizes it, as with MA27's INFO(1) = 3).
+#pragma once
+
+#include <utility>
+#include <vector>
+
+#include "linear_solver/iterative_refinement.h"
+#include "linear_solver/sparse_ldlt.h"
+#include "linear_solver/symmetric_matrix.h"
+
+namespace stsopt::linear_solver {
+
+struct PivotingStatistics {
+  int two_by_two_pivots = 0;
+  int delayed_pivots = 0;
+};
+
+class PivotingLdlt {
+ public:
+  void Analyse(const SymmetricMatrix& matrix, std::vector<int> order);
+  // `threshold` is u above (0 < u <= 0.5); a pivot (or a 2x2 determinant) below
+  // `zero_tolerance` relative to its entries counts as zero.
+  FactorResult Factor(const SymmetricMatrix& matrix, double threshold, double zero_tolerance);
+  // Solves A x = b in place (b becomes x), refining against `matrix` (the one factored); after
+  // a singular factorization, b is left as it is and the residual reported as 1.
+  SolveReport Solve(const SymmetricMatrix& matrix, double* b) const;
+
+  int dimension() const { return static_cast<int>(order_.size()); }
+  long long factor_nonzeros() const { return static_cast<long long>(l_row_.size()); }
+  const PivotingStatistics& statistics() const { return statistics_; }
+
+ private:
+  // A column of the not-yet-eliminated part of A - L D L^T, dense in `value`, its rows listed.
+  struct Column {
+    std::vector<double> value;
+    std::vector<char> in_pattern;
+    std::vector<int> pattern;
+    void Clear();
+  };
+  void ComputeColumn(const SymmetricMatrix& matrix, int column, Column* out);
+  void AppendPivot(int column, double diagonal, double off_diagonal, int partner_step);
+  void SolveOnce(double* b) const;
+
+  std::vector<int> order_;
+  // The factor, by elimination step s: column sequence_[s] of L (original row indices) in
+  // l_row_ / l_value_ [l_start_[s], l_start_[s+1]); D's diagonal; for a 2x2 block (steps s and
+  // s + 1), the off-diagonal and the partner's step (-1 for a 1x1 block).
+  std::vector<int> sequence_, l_start_, l_row_, partner_step_;
+  std::vector<double> l_value_, diagonal_, off_diagonal_;
+  // Per original row r, the steps s with L(r, s) != 0 and that value (left-looking needs rows).
+  std::vector<std::vector<std::pair<int, double>>> row_entries_;
+  std::vector<char> eliminated_;
+  std::vector<double> row_coefficient_;  // L(k, s) by step, scattered for one column k
+  Column first_, second_;
+  PivotingStatistics statistics_;
+  mutable std::vector<double> work_, residual_, correction_;
+};
+
+}  // namespace stsopt::linear_solver

@@ -1,0 +1,193 @@
+// The threshold-pivoting sparse LDL^T behind the ipopt-ldl backend: exact inertia (against
+// Eigen's dense eigenvalues) on matrices where 1x1 pivots in a fixed order fail, solutions
+// against a dense LU, and singular matrices still reported singular.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+
+#include <random>
+#include <vector>
+
+#include "kkt_test_matrices.h"
+#include "linear_solver/amd_ordering.h"
+#include "linear_solver/pivoting_ldlt.h"
+#include "linear_solver/sparse_ldlt.h"
+#include "linear_solver/symmetric_matrix.h"
+
+namespace stsopt::linear_solver {
+namespace {
+
+constexpr double kThreshold = 0.01;
+constexpr double kZeroTolerance = 1e-14;
+
+struct Factored {
+  SymmetricMatrix matrix;
+  PivotingLdlt ldlt;
+  FactorResult result;
+};
+void Factor(const Eigen::MatrixXd& a, Factored* f) {
+  const Triplets t = LowerTriplets(a);
+  int bad = 0;
+  ASSERT_TRUE(f->matrix.SetPattern(a.rows(), t.rows.size(), t.rows.data(), t.cols.data(), &bad));
+  f->matrix.SetValues(t.values.data());
+  f->ldlt.Analyse(f->matrix, AmdOrdering(f->matrix));
+  f->result = f->ldlt.Factor(f->matrix, kThreshold, kZeroTolerance);
+}
+
+// What the 1x1-pivot factorization in the same (AMD) order makes of `a`.
+FactorResult FactorWithoutPivoting(const Eigen::MatrixXd& a) {
+  const Triplets t = LowerTriplets(a);
+  SymmetricMatrix matrix;
+  int bad = 0;
+  matrix.SetPattern(a.rows(), t.rows.size(), t.rows.data(), t.cols.data(), &bad);
+  matrix.SetValues(t.values.data());
+  SparseLdlt ldlt;
+  ldlt.Analyse(matrix, AmdOrdering(matrix));
+  return ldlt.Factor(matrix, kZeroTolerance);
+}
+
+// max |x - x_dense| / max |x_dense| for A x = b with a random b, x_dense from a dense LU.
+double ErrorAgainstDenseLu(const Factored& f, const Eigen::MatrixXd& a, std::mt19937* random) {
+  std::normal_distribution<double> normal;
+  Eigen::VectorXd b(a.rows());
+  for (int i = 0; i < a.rows(); ++i) b[i] = normal(*random);
+  const Eigen::VectorXd x_dense = Eigen::FullPivLU<Eigen::MatrixXd>(a).solve(b);
+  Eigen::VectorXd x = b;
+  f.ldlt.Solve(f.matrix, x.data());
+  return (x - x_dense).lpNorm<Eigen::Infinity>() / x_dense.lpNorm<Eigen::Infinity>();
+}
+
+void ExpectExactInertia(const Factored& f, const Eigen::MatrixXd& a) {
+  ASSERT_FALSE(f.result.singular);
+  const int negative = NegativeEigenvalues(a);
+  EXPECT_EQ(f.result.negative_eigenvalues, negative);
+  EXPECT_EQ(f.result.positive_eigenvalues, a.rows() - negative);
+}
+
+TEST(PivotingLdlt, SwapBlocksEmbeddedInAKktMatrixGetExactInertia) {
+  // diag(2, 3) plus three [[0, b], [b, 0]] blocks (eigenvalues +-b), coupled weakly to the
+  // first rows: every zero diagonal needs a 2x2 pivot, a 1x1 pivot on it is zero.
+  const int n = 8;
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, n);
+  a(0, 0) = 2;
+  a(1, 1) = 3;
+  for (int k = 0; k < 3; ++k) {
+    const int i = 2 + 2 * k;
+    a(i, i + 1) = a(i + 1, i) = 1.0 + k;
+    a(i, k % 2) = a(k % 2, i) = 0.1;
+  }
+  EXPECT_TRUE(FactorWithoutPivoting(a).singular);  // what the 1x1 factorization reports
+  Factored f;
+  Factor(a, &f);
+  ExpectExactInertia(f, a);
+  EXPECT_EQ(f.result.negative_eigenvalues, 3);
+  EXPECT_GE(f.ldlt.statistics().two_by_two_pivots, 1);
+  std::mt19937 random(1);
+  EXPECT_LT(ErrorAgainstDenseLu(f, a, &random), 1e-13);
+}
+
+TEST(PivotingLdlt, SaddlePointWithZeroLeadingBlock) {
+  // [0 B^T; B C], B square and nonsingular: n positive and n negative eigenvalues whatever C.
+  std::mt19937 random(5);
+  std::normal_distribution<double> normal;
+  const int half = 10;
+  int failures_without_pivoting = 0;
+  for (int trial = 0; trial < 5; ++trial) {
+    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(2 * half, 2 * half);
+    for (int i = 0; i < half; ++i) {
+      a(half + i, i) = a(i, half + i) = 1.0 + std::abs(normal(random));
+      if (i + 1 < half) a(half + i, i + 1) = a(i + 1, half + i) = normal(random);
+      a(half + i, half + i) = normal(random);
+    }
+    failures_without_pivoting += FactorWithoutPivoting(a).singular;
+    Factored f;
+    Factor(a, &f);
+    ExpectExactInertia(f, a);
+    EXPECT_EQ(f.result.negative_eigenvalues, half);
+    EXPECT_LT(ErrorAgainstDenseLu(f, a, &random), 1e-11);
+  }
+  EXPECT_GT(failures_without_pivoting, 0);
+}
+
+TEST(PivotingLdlt, StageKktWithZeroConstraintBlockNeverStopsAndHasExactInertia) {
+  // A zero constraint block: every constraint row's pivot is zero until its variables are
+  // eliminated (AMD usually orders those first; pivoting must not rely on it).
+  std::mt19937 random(11);
+  for (bool indefinite : {false, true}) {
+    for (double row_scale : {0.0, 2.0}) {
+      for (int trial = 0; trial < 4; ++trial) {
+        const Eigen::MatrixXd k = StageKkt(12, 4, 2, row_scale, 0.0, indefinite, &random);
+        Factored f;
+        Factor(k, &f);
+        ExpectExactInertia(f, k);
+        EXPECT_LT(ErrorAgainstDenseLu(f, k, &random), row_scale == 0 ? 1e-10 : 1e-7)
+            << "indefinite " << indefinite << " row scale " << row_scale;
+      }
+    }
+  }
+}
+
+TEST(PivotingLdlt, TinyConstraintDiagonalDoesNotFlipTheInertia) {
+  // IPOPT's late iterations: delta_c about 1e-11 on the constraint rows and barrier terms of
+  // 1e-11 on some variables. A tiny pivot taken as 1x1 makes growth that can flip signs.
+  std::mt19937 random(23);
+  for (int trial = 0; trial < 6; ++trial) {
+    Eigen::MatrixXd k = StageKkt(10, 3, 2, 1.0, 1e-11, trial % 2 == 1, &random);
+    for (int i = 0; i < 10; ++i) k(3 * i, 3 * i) += 1e-11;
+    Factored f;
+    Factor(k, &f);
+    ExpectExactInertia(f, k);
+    EXPECT_LT(ErrorAgainstDenseLu(f, k, &random), 1e-6);
+  }
+}
+
+TEST(PivotingLdlt, RandomSparseKktWithZeroDiagonalBlocksSolvesLikeADenseLu) {
+  // [H J^T; J 0], H sparse with zero diagonal entries, J with a few entries a row.
+  std::mt19937 random(31);
+  std::normal_distribution<double> normal;
+  std::uniform_real_distribution<double> uniform;
+  for (int trial = 0; trial < 10; ++trial) {
+    const int nv = 30, nc = 12, n = nv + nc;
+    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, n);
+    for (int i = 0; i < nv; ++i) {
+      if (uniform(random) < 0.6) a(i, i) = normal(random);  // else a zero diagonal
+      for (int j = 0; j < i; ++j)
+        if (uniform(random) < 0.08) a(i, j) = a(j, i) = normal(random);
+    }
+    for (int r = 0; r < nc; ++r) {
+      a(nv + r, r) = a(r, nv + r) = 1.0 + uniform(random);  // full row rank
+      for (int e = 0; e < 3; ++e) {
+        const int j = static_cast<int>(uniform(random) * nv);
+        a(nv + r, j) = a(j, nv + r) = normal(random);
+      }
+    }
+    if (Eigen::FullPivLU<Eigen::MatrixXd>(a).rank() < n) continue;
+    Factored f;
+    Factor(a, &f);
+    ExpectExactInertia(f, a);
+    const double condition = [&] {
+      const Eigen::VectorXd s = Eigen::JacobiSVD<Eigen::MatrixXd>(a).singularValues();
+      return s[0] / s[n - 1];
+    }();
+    EXPECT_LT(ErrorAgainstDenseLu(f, a, &random), 1e-14 * condition + 1e-12) << trial;
+  }
+}
+
+TEST(PivotingLdlt, RankDeficientMatricesAreReportedSingular) {
+  std::mt19937 random(3);
+  Eigen::MatrixXd k = StageKkt(6, 3, 1, 0, 0.0, false, &random);
+  const int primal = 7 * 3 + 6 * 1, r0 = primal + 4, r1 = primal + 5;
+  k.row(r1) = k.row(r0);
+  k.col(r1) = k.col(r0);
+  Factored f;
+  Factor(k, &f);
+  EXPECT_TRUE(f.result.singular);
+  EXPECT_LT(f.result.rank, k.rows());
+  Eigen::MatrixXd empty_row = Eigen::MatrixXd::Identity(3, 3);
+  empty_row(1, 1) = 0;
+  Factor(empty_row, &f);
+  EXPECT_TRUE(f.result.singular);
+}
+
+}  // namespace
+}  // namespace stsopt::linear_solver
