@@ -9,6 +9,8 @@
 #include <random>
 #include <vector>
 
+#include "linear_solver/symmetric_matrix.h"
+
 namespace stsopt::linear_solver {
 
 // The lower triangle of a dense symmetric matrix as MA27 triplets (1-based), exact zeros off
@@ -27,6 +29,16 @@ inline Triplets LowerTriplets(const Eigen::MatrixXd& a) {
       t.values.push_back(a(i, j));
     }
   return t;
+}
+
+// `matrix` set to the dense `a` (pattern and values) through its MA27 triplets.
+inline bool SetDense(const Eigen::MatrixXd& a, SymmetricMatrix* matrix) {
+  const Triplets t = LowerTriplets(a);
+  int bad = 0;
+  if (!matrix->SetPattern(a.rows(), t.rows.size(), t.rows.data(), t.cols.data(), &bad))
+    return false;
+  matrix->SetValues(t.values.data());
+  return true;
 }
 
 inline int NegativeEigenvalues(const Eigen::MatrixXd& a) {

@@ -26,21 +26,15 @@ struct Factored {
   FactorResult result;
 };
 void Factor(const Eigen::MatrixXd& a, Factored* f) {
-  const Triplets t = LowerTriplets(a);
-  int bad = 0;
-  ASSERT_TRUE(f->matrix.SetPattern(a.rows(), t.rows.size(), t.rows.data(), t.cols.data(), &bad));
-  f->matrix.SetValues(t.values.data());
+  ASSERT_TRUE(SetDense(a, &f->matrix));
   f->ldlt.Analyse(f->matrix, AmdOrdering(f->matrix));
   f->result = f->ldlt.Factor(f->matrix, kThreshold, kZeroTolerance);
 }
 
 // What the 1x1-pivot factorization in the same (AMD) order makes of `a`.
 FactorResult FactorWithoutPivoting(const Eigen::MatrixXd& a) {
-  const Triplets t = LowerTriplets(a);
   SymmetricMatrix matrix;
-  int bad = 0;
-  matrix.SetPattern(a.rows(), t.rows.size(), t.rows.data(), t.cols.data(), &bad);
-  matrix.SetValues(t.values.data());
+  SetDense(a, &matrix);
   SparseLdlt ldlt;
   ldlt.Analyse(matrix, AmdOrdering(matrix));
   return ldlt.Factor(matrix, kZeroTolerance);

@@ -23,10 +23,7 @@ struct Factored {
   FactorResult result;
 };
 void Factor(const Eigen::MatrixXd& a, Factored* f) {
-  const Triplets t = LowerTriplets(a);
-  int bad = 0;
-  ASSERT_TRUE(f->matrix.SetPattern(a.rows(), t.rows.size(), t.rows.data(), t.cols.data(), &bad));
-  f->matrix.SetValues(t.values.data());
+  ASSERT_TRUE(SetDense(a, &f->matrix));
   f->ldlt.Analyse(f->matrix, AmdOrdering(f->matrix));
   f->result = f->ldlt.Factor(f->matrix, 1e-14);
 }
