@@ -5,7 +5,10 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
+#include <fstream>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "kkt_test_matrices.h"
@@ -19,6 +22,7 @@ namespace {
 
 constexpr double kThreshold = 0.01;
 constexpr double kZeroTolerance = 1e-14;
+constexpr double kTinyDiagonal = 1e-8;
 
 struct Factored {
   SymmetricMatrix matrix;
@@ -181,6 +185,91 @@ TEST(PivotingLdlt, RankDeficientMatricesAreReportedSingular) {
   empty_row(1, 1) = 0;
   Factor(empty_row, &f);
   EXPECT_TRUE(f.result.singular);
+}
+
+// IPOPT's KKT matrix at iteration ~80 of the paper at N 20, alpha 0.99 with the ipopt-ldl
+// backend (mu 1e-11, delta_c about 1e-11): MA27 triplets "n nz" then "i j value" lines.
+// The 1x1 factorization in AMD order counts 441 negative eigenvalues, the matrix has 440.
+constexpr char kPaperKkt[] = STSOPT_SOURCE_DIR
+    "/tests/data/kkt_paper_n20_alpha099_late_iteration_wrong_inertia_without_pivoting.txt";
+
+void ReadPaperKkt(SymmetricMatrix* matrix, Eigen::MatrixXd* dense) {
+  std::ifstream in(kPaperKkt);
+  ASSERT_TRUE(in) << kPaperKkt;
+  int n = 0, nz = 0;
+  in >> n >> nz;
+  std::vector<int> rows(nz), cols(nz);
+  std::vector<double> values(nz);
+  for (int t = 0; t < nz; ++t) in >> rows[t] >> cols[t] >> values[t];
+  ASSERT_TRUE(in);
+  int bad = 0;
+  ASSERT_TRUE(matrix->SetPattern(n, nz, rows.data(), cols.data(), &bad));
+  matrix->SetValues(values.data());
+  *dense = Eigen::MatrixXd::Zero(n, n);
+  for (int t = 0; t < nz; ++t) {
+    (*dense)(rows[t] - 1, cols[t] - 1) += values[t];
+    if (rows[t] != cols[t]) (*dense)(cols[t] - 1, rows[t] - 1) += values[t];
+  }
+}
+
+TEST(PivotingLdlt, PaperKktGetsExactInertiaWithFillNearTheOneByOneFactorization) {
+  SymmetricMatrix matrix;
+  Eigen::MatrixXd dense;
+  ReadPaperKkt(&matrix, &dense);
+  const int negative = NegativeEigenvalues(dense);
+  ASSERT_EQ(negative, 440);  // one per constraint: IPOPT's expected inertia
+  SparseLdlt static_ldlt;
+  static_ldlt.Analyse(matrix, AmdOrdering(matrix));
+  const FactorResult static_result = static_ldlt.Factor(matrix, kZeroTolerance);
+  ASSERT_FALSE(static_result.singular);
+  EXPECT_EQ(static_result.negative_eigenvalues, 441);  // what this matrix reproduces
+  const double static_fill = static_ldlt.factor_nonzeros();
+  // Partners next in the order and delays only as far as the parent: before, a partner
+  // anywhere and a delay to the end gave 13x (u = 0.01) and 8x (u = 1e-8) this fill.
+  struct Case {
+    bool matched_order;
+    double threshold, max_fill_ratio;
+  };
+  for (const Case& c : {Case{false, 0.01, 5.0}, Case{false, 1e-8, 4.0}, Case{true, 0.01, 4.0},
+                        Case{true, 1e-8, 2.0}}) {
+    PivotingLdlt ldlt;
+    ldlt.Analyse(matrix, c.matched_order ? MatchedAmdOrdering(matrix, kTinyDiagonal)
+                                         : AmdOrdering(matrix));
+    const FactorResult result = ldlt.Factor(matrix, c.threshold, kZeroTolerance);
+    ASSERT_FALSE(result.singular);
+    EXPECT_EQ(result.negative_eigenvalues, negative) << c.matched_order << " " << c.threshold;
+    EXPECT_LE(ldlt.factor_nonzeros(), c.max_fill_ratio * static_fill)
+        << c.matched_order << " " << c.threshold;
+    // The normwise backward error of a solve, against the dense matrix.
+    std::mt19937 random(2);
+    std::normal_distribution<double> normal;
+    Eigen::VectorXd b(dense.rows());
+    for (int i = 0; i < b.size(); ++i) b[i] = normal(random);
+    Eigen::VectorXd x = b;
+    ldlt.Solve(matrix, x.data());
+    const double backward_error =
+        (dense * x - b).lpNorm<Eigen::Infinity>() /
+        (dense.lpNorm<Eigen::Infinity>() * x.lpNorm<Eigen::Infinity>() +
+         b.lpNorm<Eigen::Infinity>());
+    EXPECT_LT(backward_error, 1e-14) << c.matched_order << " " << c.threshold;
+  }
+}
+
+TEST(MatchedAmdOrdering, PaperKktKeepsConstraintRowsAfterTheirVariables) {
+  // In the matched order even the 1x1 factorization finds the inertia of this matrix, which it
+  // misses by one in plain AMD order (the test above).
+  SymmetricMatrix matrix;
+  Eigen::MatrixXd dense;
+  ReadPaperKkt(&matrix, &dense);
+  const std::vector<int> order = MatchedAmdOrdering(matrix, kTinyDiagonal);
+  std::vector<int> sorted = order;
+  std::sort(sorted.begin(), sorted.end());
+  for (int k = 0; k < matrix.dimension(); ++k) ASSERT_EQ(sorted[k], k);  // a permutation
+  SparseLdlt ldlt;
+  ldlt.Analyse(matrix, order);
+  const FactorResult result = ldlt.Factor(matrix, kZeroTolerance);
+  ASSERT_FALSE(result.singular);
+  EXPECT_EQ(result.negative_eigenvalues, NegativeEigenvalues(dense));
 }
 
 }  // namespace

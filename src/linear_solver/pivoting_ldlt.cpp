@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <queue>
+#include <tuple>
 
 namespace stsopt::linear_solver {
 namespace {
@@ -46,9 +48,6 @@ void PivotingLdlt::Analyse(const SymmetricMatrix& matrix, std::vector<int> order
 }
 
 void PivotingLdlt::ComputeColumn(const SymmetricMatrix& matrix, int column, Column* out) {
-  const auto& start = matrix.column_start();
-  const auto& rows = matrix.row_index();
-  const auto& values = matrix.value();
   auto add = [out](int r, double v) {
     if (!out->in_pattern[r]) {
       out->in_pattern[r] = 1;
@@ -56,27 +55,79 @@ void PivotingLdlt::ComputeColumn(const SymmetricMatrix& matrix, int column, Colu
     }
     out->value[r] += v;
   };
-  for (int p = start[column]; p < start[column + 1]; ++p)
-    if (!eliminated_[rows[p]]) add(rows[p], values[p]);
-  // Column k of A - sum_s L(:, s) (D L(k, :)^T)_s over the eliminated steps s with L(k, s) != 0.
+  // A column computed before (a delayed one, or a 2x2 partner tried) starts from what it was
+  // then and takes only the updates since: a delayed column costs its new updates per visit.
+  ColumnCache& cache = cache_[column];
+  size_t first_update = 0;
+  if (cache.valid) {
+    for (const auto& [r, v] : cache.entries)
+      if (!eliminated_[r]) add(r, v);
+    first_update = cache.updates_applied;
+  } else {
+    const auto& start = matrix.column_start();
+    const auto& rows = matrix.row_index();
+    const auto& values = matrix.value();
+    for (int p = start[column]; p < start[column + 1]; ++p)
+      if (!eliminated_[rows[p]]) add(rows[p], values[p]);
+  }
+  // Column k of A - sum_s L(:, s) (D L(k, :)^T)_s over the eliminated steps s with L(k, s) != 0
+  // (both steps of a 2x2 block are appended together, so they are on the same side of
+  // first_update).
   const auto& entries = row_entries_[column];
-  for (const auto& [s, l] : entries) row_coefficient_[s] = l;
-  for (const auto& [s, l] : entries) {
+  for (size_t e = first_update; e < entries.size(); ++e)
+    row_coefficient_[entries[e].first] = entries[e].second;
+  for (size_t e = first_update; e < entries.size(); ++e) {
+    const auto [s, l] = entries[e];
     double coefficient = diagonal_[s] * l;
     if (partner_step_[s] >= 0) coefficient += off_diagonal_[s] * row_coefficient_[partner_step_[s]];
     for (int p = l_start_[s]; p < l_start_[s + 1]; ++p)
       if (!eliminated_[l_row_[p]]) add(l_row_[p], -l_value_[p] * coefficient);
   }
-  for (const auto& entry : entries) row_coefficient_[entry.first] = 0.0;
+  for (size_t e = first_update; e < entries.size(); ++e) row_coefficient_[entries[e].first] = 0.0;
+  cache.valid = true;
+  cache.updates_applied = entries.size();
+  cache.entries.clear();
+  for (int r : out->pattern) cache.entries.emplace_back(r, out->value[r]);
 }
 
 void PivotingLdlt::AppendPivot(int column, double diagonal, double off_diagonal,
                                int partner_step) {
   sequence_.push_back(column);
+  cache_[column] = ColumnCache();  // frees its entries
   diagonal_.push_back(diagonal);
   off_diagonal_.push_back(off_diagonal);
   partner_step_.push_back(partner_step);
   eliminated_[column] = 1;
+}
+
+bool PivotingLdlt::ComesBefore(int a, int b) const {
+  return anchor_[a] != anchor_[b] ? anchor_[a] < anchor_[b] : visit_[a] < visit_[b];
+}
+
+PivotingLdlt::TwoByTwo PivotingLdlt::TryTwoByTwo(const SymmetricMatrix& matrix, int c, int t,
+                                                 double zero_tolerance) {
+  const auto& row_max = matrix.row_max();
+  TwoByTwo candidate;
+  candidate.partner = t;
+  second_.Clear();
+  ComputeColumn(matrix, t, &second_);
+  candidate.d = first_.value[c];
+  candidate.e = second_.value[t];
+  candidate.b = first_.value[t];
+  candidate.det = candidate.d * candidate.e - candidate.b * candidate.b;
+  int unused = 0;
+  const double max_c = PatternMax(first_.value, first_.pattern, c, t, &unused);
+  const double max_t = PatternMax(second_.value, second_.pattern, c, t, &unused);
+  // Nonzero against the block's entries, and the coupling against the rows' scale (after a
+  // rank loss, the remaining columns are rounding noise of consistent relative size).
+  const double d = candidate.d, e = candidate.e, b = candidate.b, det = candidate.det;
+  candidate.nonzero = std::abs(det) > zero_tolerance * (std::abs(d * e) + b * b) &&
+                      std::isfinite(det) &&
+                      std::abs(b) > zero_tolerance * std::max(row_max[c], row_max[t]);
+  candidate.growth = std::max(std::abs(e) * max_c + std::abs(b) * max_t,
+                              std::abs(b) * max_c + std::abs(d) * max_t) /
+                     std::abs(det);
+  return candidate;
 }
 
 FactorResult PivotingLdlt::Factor(const SymmetricMatrix& matrix, double threshold,
@@ -94,8 +145,18 @@ FactorResult PivotingLdlt::Factor(const SymmetricMatrix& matrix, double threshol
   l_value_.clear();
   for (auto& entries : row_entries_) entries.clear();
   eliminated_.assign(n, 0);
-  std::vector<int> queue = order_;
+  cache_.assign(n, ColumnCache());
+  // Columns come up by (anchor, visit): first in the order given, a delayed column right after
+  // its parent (the first column that will update it), so that it waits only as long as its
+  // column cannot change and its fill stays in its own subtree.
+  anchor_.assign(n, 0);
+  visit_.assign(n, 0);
+  for (int k = 0; k < n; ++k) anchor_[order_[k]] = k;
   std::vector<char> delayed(n, 0);
+  using Entry = std::tuple<int, int, int>;  // anchor, visit, column
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+  for (int k = 0; k < n; ++k) queue.emplace(k, 0, order_[k]);
+  int visit_counter = 0;
   auto count_sign = [&result](double eigenvalue_sign) {
     if (eigenvalue_sign < 0) ++result.negative_eigenvalues;
     else ++result.positive_eigenvalues;
@@ -118,53 +179,81 @@ FactorResult PivotingLdlt::Factor(const SymmetricMatrix& matrix, double threshol
     }
     l_start_.push_back(static_cast<int>(l_row_.size()));
   };
-  for (size_t q = 0; q < queue.size(); ++q) {
-    const int c = queue[q];
-    if (eliminated_[c]) continue;  // taken earlier as the partner of a 2x2 pivot
+  while (!queue.empty()) {
+    const auto [anchor, visit, c] = queue.top();
+    queue.pop();
+    // Stale: taken earlier as the partner of a 2x2 pivot, or queued again after a delay.
+    if (eliminated_[c] || anchor != anchor_[c] || visit != visit_[c]) continue;
+    first_.Clear();
+    second_.Clear();
     ComputeColumn(matrix, c, &first_);
     const double d = first_.value[c];
-    int t = -1;
-    const double column_max = PatternMax(first_.value, first_.pattern, c, -1, &t);
+    int unused = -1;
+    const double column_max = PatternMax(first_.value, first_.pattern, c, -1, &unused);
     const bool d_nonzero = std::abs(d) > zero_tolerance * row_max[c] && std::isfinite(d);
     const double growth_1x1 = column_max == 0 ? 0.0 : column_max / std::abs(d);
     bool take_1x1 = d_nonzero && growth_1x1 * threshold <= 1.0;
+    TwoByTwo pair;
     bool take_2x2 = false;
-    double e = 0, b = 0, det = 0;
-    if (!take_1x1 && t >= 0) {
-      ComputeColumn(matrix, t, &second_);
-      e = second_.value[t];
-      b = first_.value[t];
-      det = d * e - b * b;
-      int unused = 0;
-      const double max_c = PatternMax(first_.value, first_.pattern, c, t, &unused);
-      const double max_t = PatternMax(second_.value, second_.pattern, c, t, &unused);
-      // Nonzero against the block's entries, and the coupling against the rows' scale (after
-      // a rank loss, the remaining columns are rounding noise of consistent relative size).
-      const bool det_nonzero =
-          std::abs(det) > zero_tolerance * (std::abs(d * e) + b * b) && std::isfinite(det) &&
-          std::abs(b) > zero_tolerance * std::max(row_max[c], row_max[t]);
-      const double growth_2x2 =
-          std::max(std::abs(e) * max_c + std::abs(b) * max_t,
-                   std::abs(b) * max_c + std::abs(d) * max_t) / std::abs(det);
-      take_2x2 = det_nonzero && growth_2x2 * threshold <= 1.0;
-      if (!take_2x2 && delayed[c]) {
-        // Second time round: no more delays, the more stable of the two if either is nonzero.
-        if (det_nonzero && (!d_nonzero || growth_2x2 < growth_1x1)) take_2x2 = true;
-        else take_1x1 = d_nonzero;
+    // The next column that will change this one and has not failed itself (a delayed column
+    // waits for an update as this one would).
+    int fresh_parent = -1;
+    for (int r : first_.pattern)
+      if (r != c && !delayed[r] && (fresh_parent < 0 || ComesBefore(r, fresh_parent)))
+        fresh_parent = r;
+    std::vector<TwoByTwo> tried;
+    if (!take_1x1) {
+      // 2x2 partners near this column in the order: the delayed columns it is coupled with
+      // (they wait at the same place) and the fresh parent, the strongest couplings first.
+      candidates_.clear();
+      for (int r : first_.pattern)
+        if (r != c && (delayed[r] || r == fresh_parent)) candidates_.push_back(r);
+      const int tries = std::min<int>(kMaxPartnerTries, static_cast<int>(candidates_.size()));
+      std::partial_sort(candidates_.begin(), candidates_.begin() + tries, candidates_.end(),
+                        [this](int x, int y) {
+                          return std::abs(first_.value[x]) > std::abs(first_.value[y]);
+                        });
+      for (int k = 0; k < tries && !take_2x2; ++k) {
+        tried.push_back(TryTwoByTwo(matrix, c, candidates_[k], zero_tolerance));
+        take_2x2 = tried.back().nonzero && tried.back().growth * threshold <= 1.0;
       }
-    } else if (!take_1x1 && delayed[c]) {
-      take_1x1 = d_nonzero;
+      if (take_2x2) pair = tried.back();
+    }
+    if (!take_1x1 && !take_2x2 && fresh_parent >= 0) {
+      // Strictly later each time (the fresh parent has not come up yet), so this ends.
+      if (!delayed[c]) ++statistics_.delayed_columns;
+      delayed[c] = 1;
+      ++statistics_.delayed_pivots;
+      anchor_[c] = anchor_[fresh_parent];
+      visit_[c] = ++visit_counter;
+      queue.emplace(anchor_[c], visit_[c], c);
+      continue;
+    }
+    if (!take_1x1 && !take_2x2) {
+      // Only delayed columns are left to pair with: the most stable nonzero pivot.
+      ++statistics_.forced_pivots;
+      for (const TwoByTwo& candidate : tried)
+        if (candidate.nonzero && (!pair.nonzero || candidate.growth < pair.growth))
+          pair = candidate;
+      if (pair.nonzero && (!d_nonzero || pair.growth < growth_1x1)) {
+        take_2x2 = true;
+        if (pair.partner != tried.back().partner)
+          pair = TryTwoByTwo(matrix, c, pair.partner, zero_tolerance);  // second_ back to it
+      } else {
+        take_1x1 = d_nonzero;
+      }
     }
     if (take_1x1) {
       store_column(c, -1, first_, first_, 1.0 / d, 0.0);
       AppendPivot(c, d, 0.0, -1);
       count_sign(d);
     } else if (take_2x2) {
+      const int t = pair.partner;
+      const double e = pair.e, b = pair.b, det = pair.det;
       const int s = static_cast<int>(sequence_.size());
       // [L(r, s) L(r, s+1)] = [w_c(r) w_t(r)] D^-1, D^-1 = [e -b; -b d] / det.
       store_column(c, t, first_, second_, e / det, -b / det);
       store_column(c, t, second_, first_, d / det, -b / det);
-      // The second column's pattern came first from `second_`; both hold the union of rows.
       AppendPivot(c, d, b, s + 1);
       AppendPivot(t, e, b, s);
       ++statistics_.two_by_two_pivots;
@@ -175,10 +264,6 @@ FactorResult PivotingLdlt::Factor(const SymmetricMatrix& matrix, double threshol
         count_sign(d + e);
         count_sign(d + e);
       }
-    } else if (!delayed[c]) {
-      delayed[c] = 1;
-      ++statistics_.delayed_pivots;
-      queue.push_back(c);
     } else {
       first_.Clear();
       second_.Clear();
@@ -186,9 +271,9 @@ FactorResult PivotingLdlt::Factor(const SymmetricMatrix& matrix, double threshol
       result.rank = static_cast<int>(sequence_.size());
       return result;
     }
-    first_.Clear();
-    second_.Clear();
   }
+  first_.Clear();
+  second_.Clear();
   result.rank = n;
   return result;
 }
