@@ -27,11 +27,11 @@ TEST(Backends, NamesReadBack) {
   EXPECT_FALSE(BackendFromString("ma57", &unchanged));
 }
 
-// At alpha 0.01 and 0.99 ipopt-ldl stops at IPOPT's acceptable level today (its inertia is off
-// by one or two near the end, and IPOPT regularizes every step; README, Backends): until that
-// is fixed it is not the default, and only the middle of the front is held to MUMPS's optimum.
-TEST(Backends, SameOptimumOnThePaperAtAlphaHalf) {
-  for (double alpha : {0.5}) {
+// The ends of the front are where the 1x1 factorization alone got the inertia wrong near the
+// optimum and IPOPT stopped at its acceptable level; with the threshold-pivoting fallback
+// ipopt-ldl meets tol there too (README, Backends).
+TEST(Backends, SameOptimumOnThePaperAtBothEndsAndTheMiddleOfTheFront) {
+  for (double alpha : {0.01, 0.5, 0.99}) {
     Scenario scenario = PaperScenario();
     scenario.alpha = alpha;
     SolveOptions mumps, ldl;

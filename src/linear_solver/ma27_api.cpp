@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "linear_solver/amd_ordering.h"
+#include "linear_solver/pivoting_ldlt.h"
 #include "linear_solver/sparse_ldlt.h"
 #include "linear_solver/symmetric_matrix.h"
 
@@ -22,10 +23,23 @@ using Clock = std::chrono::steady_clock;
 // delta_c is at least about 1e-8 mu^(1/4) >= 1e-11 against entries of order one, well above.
 constexpr double kZeroPivotTolerance = 1e-14;
 constexpr int kMagic = 0x53545331;  // marks IKEEP / IW as holding one of our handles
+// A diagonal this small against its row marks a constraint row at the first factorization
+// (IPOPT's delta_c is 0 there), to be ordered after the variable it is matched with.
+constexpr double kTinyDiagonal = 1e-8;
+// IPOPT sets CNTL(1) to ma27_pivtol (default 1e-8) and raises it toward ma27_pivtolmax when it
+// wants more accurate solves; the threshold u of the pivoting factorization, clamped to MA27's
+// range.
+constexpr double kMinThreshold = 1e-12, kMaxThreshold = 0.5;
 
+// Each factorization tries the 1x1 factorization first (fast, no pivoting) with the threshold
+// test as its growth limit; where a pivot fails it (or is zero), the threshold-pivoting one
+// factors the matrix in the same order. Both give the same factor where the first passes.
 struct Instance {
   SymmetricMatrix matrix;
+  bool ordered = false;  // the order needs the first factorization's values
   SparseLdlt ldlt;
+  PivotingLdlt pivoting;
+  bool pivoted = false;  // the last factorization is the pivoting one
 };
 
 struct Registry {
@@ -102,7 +116,7 @@ extern "C" {
 void stsopt_ma27id(int* ICNTL, double* CNTL) {
   std::fill(ICNTL, ICNTL + 30, 0);
   std::fill(CNTL, CNTL + 5, 0.0);
-  CNTL[0] = 0.1;  // MA27's threshold; IPOPT sets its own ma27_pivtol, which we do not use
+  CNTL[0] = 0.1;  // MA27's threshold; IPOPT replaces it with its ma27_pivtol
 }
 
 void stsopt_ma27ad(int* N, int* NZ, const int* IRN, const int* ICN, int* /*IW*/, int* /*LIW*/,
@@ -125,7 +139,7 @@ void stsopt_ma27ad(int* N, int* NZ, const int* IRN, const int* ICN, int* /*IW*/,
     INFO[1] = bad_entry + 1;
     return;
   }
-  instance->ldlt.Analyse(instance->matrix, AmdOrdering(instance->matrix));
+  instance->ordered = false;
   ++statistics.analyses;
   *NSTEPS = 1;
   *OPS = 0.0;
@@ -135,7 +149,7 @@ void stsopt_ma27ad(int* N, int* NZ, const int* IRN, const int* ICN, int* /*IW*/,
 
 void stsopt_ma27bd(int* /*N*/, int* /*NZ*/, const int* /*IRN*/, const int* /*ICN*/, double* A,
                    int* /*LA*/, int* IW, int* LIW, int* IKEEP, int* /*NSTEPS*/, int* MAXFRT,
-                   int* /*IW1*/, int* /*ICNTL*/, double* /*CNTL*/, int* INFO) {
+                   int* /*IW1*/, int* /*ICNTL*/, double* CNTL, int* INFO) {
   using namespace stsopt::linear_solver;
   std::fill(INFO, INFO + 20, 0);
   Instance* instance = FindInstance(IKEEP);
@@ -145,7 +159,20 @@ void stsopt_ma27bd(int* /*N*/, int* /*NZ*/, const int* /*IRN*/, const int* /*ICN
   }
   const Clock::time_point start = Clock::now();
   instance->matrix.SetValues(A);
-  const FactorResult result = instance->ldlt.Factor(instance->matrix, kZeroPivotTolerance);
+  if (!instance->ordered) {
+    std::vector<int> order = MatchedAmdOrdering(instance->matrix, kTinyDiagonal);
+    instance->ldlt.Analyse(instance->matrix, order);
+    instance->pivoting.Analyse(instance->matrix, std::move(order));
+    instance->ordered = true;
+  }
+  const double threshold = std::clamp(CNTL[0], kMinThreshold, kMaxThreshold);
+  FactorResult result =
+      instance->ldlt.Factor(instance->matrix, kZeroPivotTolerance, 1.0 / threshold);
+  instance->pivoted = result.singular || result.unstable;
+  if (instance->pivoted) {
+    result = instance->pivoting.Factor(instance->matrix, threshold, kZeroPivotTolerance);
+    ++statistics.pivoting_factorizations;
+  }
   statistics.factor_seconds += SecondsSince(start);
   ++statistics.factorizations;
   IW[0] = kMagic;
@@ -167,7 +194,8 @@ void stsopt_ma27cd(int* /*N*/, double* /*A*/, int* /*LA*/, int* IW, int* /*LIW*/
   Instance* instance = FindInstance(IW);
   if (instance == nullptr) return;  // cannot happen after a successful ma27bd_
   const Clock::time_point start = Clock::now();
-  const SolveReport report = instance->ldlt.Solve(instance->matrix, RHS);
+  const SolveReport report = instance->pivoted ? instance->pivoting.Solve(instance->matrix, RHS)
+                                               : instance->ldlt.Solve(instance->matrix, RHS);
   statistics.solve_seconds += SecondsSince(start);
   ++statistics.solves;
   statistics.refinement_steps += report.refinement_steps;

@@ -84,16 +84,21 @@ void PivotingLdlt::ComputeColumn(const SymmetricMatrix& matrix, int column, Colu
       if (!eliminated_[l_row_[p]]) add(l_row_[p], -l_value_[p] * coefficient);
   }
   for (size_t e = first_update; e < entries.size(); ++e) row_coefficient_[entries[e].first] = 0.0;
+}
+
+void PivotingLdlt::SaveColumn(int column, const Column& computed) {
+  // Only for a column that stays (delayed, or a partner not taken): most are eliminated at once.
+  ColumnCache& cache = cache_[column];
   cache.valid = true;
-  cache.updates_applied = entries.size();
+  cache.updates_applied = row_entries_[column].size();
   cache.entries.clear();
-  for (int r : out->pattern) cache.entries.emplace_back(r, out->value[r]);
+  for (int r : computed.pattern) cache.entries.emplace_back(r, computed.value[r]);
 }
 
 void PivotingLdlt::AppendPivot(int column, double diagonal, double off_diagonal,
                                int partner_step) {
   sequence_.push_back(column);
-  cache_[column] = ColumnCache();  // frees its entries
+  cache_[column].valid = false;
   diagonal_.push_back(diagonal);
   off_diagonal_.push_back(off_diagonal);
   partner_step_.push_back(partner_step);
@@ -111,6 +116,7 @@ PivotingLdlt::TwoByTwo PivotingLdlt::TryTwoByTwo(const SymmetricMatrix& matrix, 
   candidate.partner = t;
   second_.Clear();
   ComputeColumn(matrix, t, &second_);
+  SaveColumn(t, second_);  // kept if this pair is not taken
   candidate.d = first_.value[c];
   candidate.e = second_.value[t];
   candidate.b = first_.value[t];
@@ -145,7 +151,8 @@ FactorResult PivotingLdlt::Factor(const SymmetricMatrix& matrix, double threshol
   l_value_.clear();
   for (auto& entries : row_entries_) entries.clear();
   eliminated_.assign(n, 0);
-  cache_.assign(n, ColumnCache());
+  cache_.resize(n);
+  for (ColumnCache& cache : cache_) cache.valid = false;  // keeps the storage
   // Columns come up by (anchor, visit): first in the order given, a delayed column right after
   // its parent (the first column that will update it), so that it waits only as long as its
   // column cannot change and its fill stays in its own subtree.
@@ -224,6 +231,7 @@ FactorResult PivotingLdlt::Factor(const SymmetricMatrix& matrix, double threshol
       if (!delayed[c]) ++statistics_.delayed_columns;
       delayed[c] = 1;
       ++statistics_.delayed_pivots;
+      SaveColumn(c, first_);
       anchor_[c] = anchor_[fresh_parent];
       visit_[c] = ++visit_counter;
       queue.emplace(anchor_[c], visit_[c], c);

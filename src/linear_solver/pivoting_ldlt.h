@@ -71,6 +71,7 @@ class PivotingLdlt {
   };
 
   void ComputeColumn(const SymmetricMatrix& matrix, int column, Column* out);
+  void SaveColumn(int column, const Column& computed);  // into cache_
   // Column `c` is in first_; computes the partner's column into second_.
   TwoByTwo TryTwoByTwo(const SymmetricMatrix& matrix, int c, int partner, double zero_tolerance);
   bool ComesBefore(int a, int b) const;  // in the current processing order

@@ -35,7 +35,8 @@ void SparseLdlt::Analyse(const SymmetricMatrix& matrix, std::vector<int> order) 
   work_.assign(n, 0.0);
 }
 
-FactorResult SparseLdlt::Factor(const SymmetricMatrix& matrix, double pivot_tolerance) {
+FactorResult SparseLdlt::Factor(const SymmetricMatrix& matrix, double pivot_tolerance,
+                               double growth_limit) {
   const int n = matrix.dimension();
   const auto& start = matrix.column_start();
   const auto& rows = matrix.row_index();
@@ -71,6 +72,12 @@ FactorResult SparseLdlt::Factor(const SymmetricMatrix& matrix, double pivot_tole
       const int end = column_start_[i] + filled[i];
       for (int p = column_start_[i]; p < end; ++p) y[row_index_[p]] -= l_value_[p] * yi;
       const double l_ki = yi / pivot_[i];
+      if (std::abs(l_ki) > growth_limit) {
+        std::fill(y.begin(), y.end(), 0.0);
+        result.unstable = true;
+        result.rank = k;
+        return result;
+      }
       d -= l_ki * yi;
       row_index_[end] = k;
       l_value_[end] = l_ki;

@@ -7,6 +7,7 @@
 // but growing) pivot sequence loses.
 #pragma once
 
+#include <limits>
 #include <vector>
 
 #include "linear_solver/iterative_refinement.h"
@@ -19,13 +20,19 @@ struct FactorResult {
   int rank = 0;                 // pivots accepted before a tiny one (the dimension if none)
   int negative_eigenvalues = 0;
   int positive_eigenvalues = 0;
+  // Stopped at a multiplier |l_ij| above the growth limit (the threshold test |d_j| >= u
+  // max_i |a_ij| fails for u = 1 / limit): the caller should factor with pivoting instead.
+  bool unstable = false;
 };
 
 class SparseLdlt {
  public:
   // The symbolic factorization of `matrix`'s pattern in elimination order `order`.
   void Analyse(const SymmetricMatrix& matrix, std::vector<int> order);
-  FactorResult Factor(const SymmetricMatrix& matrix, double pivot_tolerance);
+  // With a finite `growth_limit`, a multiplier above it stops the factorization (`unstable`):
+  // a column that passes is exactly what threshold pivoting with u = 1 / growth_limit keeps.
+  FactorResult Factor(const SymmetricMatrix& matrix, double pivot_tolerance,
+                      double growth_limit = std::numeric_limits<double>::infinity());
   // Solves A x = b in place (b becomes x), refining against `matrix` (the one factored).
   SolveReport Solve(const SymmetricMatrix& matrix, double* b) const;
 
