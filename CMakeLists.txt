@@ -96,7 +96,6 @@ add_library(stsopt
   src/verify/clearance.cpp
   src/verify/replay_measures.cpp
   src/verify/time_replay.cpp
-  src/verify/solution_replay.cpp
   src/verify/plan_resolution.cpp
   src/verify/verification_report.cpp
   src/pareto/continuation_chains.cpp

@@ -114,7 +114,8 @@ int RunSolve(const SolveArguments& args) {
   }
   // Verified before writing, so that the file carries the verdict with the solution.
   std::optional<Verification> verification;
-  if (!args.no_verify) verification = Verify(solution);
+  Replay drive_replay;  // the one that decided, drawn beside the plan
+  if (!args.no_verify) verification = Verify(solution, {}, &drive_replay);
   const Verification* written = verification ? &*verification : nullptr;
   // Everything goes into a new folder that then replaces `out` whole: no figure of an earlier
   // run stays behind, and an interrupted run leaves the earlier one as it was.
@@ -127,8 +128,7 @@ int RunSolve(const SolveArguments& args) {
   bool drawn_all = true;
   if (!args.figures.no_figures) {
     // The path the crane takes beside the plan, unless the replays were skipped.
-    const Replay replay = written ? DriveReplayOf(solution) : Replay{};
-    const FigureSolution drawn{&solution, 0, written ? &replay : nullptr};
+    const FigureSolution drawn{&solution, 0, written ? &drive_replay : nullptr};
     drawn_all = DrawSolutionFigures(staging, {drawn}, figures, &files, &figure_error);
   }
   // A figure that failed still leaves the solution: it is written, as the README promises.

@@ -139,6 +139,34 @@ TEST(DriveReplay, WithTheLoopsOffIsTheOpenLoopReplay) {
   EXPECT_EQ(v.verified(), !v.open_loop.hits_stack && v.drive.keeps_limits);
 }
 
+// The figures draw the replay that decided: Verify hands out its samples, and they end where its
+// measures say (the end errors), so no second replay is needed to draw it.
+TEST(DriveReplay, VerifyHandsOutTheSamplesOfTheReplayThatDecided) {
+  const Solution solution = SolvedPaper(20);
+  ASSERT_TRUE(solution.summary.converged()) << solution.summary.FullReport();
+  Replay driven;
+  const Verification v = Verify(solution, {}, &driven);
+  ASSERT_TRUE(driven.completed && v.drive.measures.replayed) << driven.failure;
+  const ReplaySample& last = driven.samples.back();
+  EXPECT_NEAR(last.t, v.drive.measures.final_time, 1e-12);
+  EXPECT_NEAR(last.state[kPosition] - solution.scenario.end.x,
+              v.drive.measures.end_position_error, 1e-12);
+  EXPECT_NEAR(last.state[kDepth] - solution.scenario.end.depth, v.drive.measures.end_depth_error,
+              1e-12);
+  // The same as a replay run on its own.
+  const Replay again = DriveReplayOf(solution);
+  ASSERT_EQ(again.samples.size(), driven.samples.size());
+  EXPECT_EQ(again.samples.back().state[kPosition], last.state[kPosition]);
+  // A solution Verify cannot replay says why, in the replay too.
+  Solution foreign = solution;
+  foreign.iterate.x.pop_back();
+  Replay none;
+  const Verification refused = Verify(foreign, {}, &none);
+  EXPECT_FALSE(none.completed);
+  EXPECT_EQ(none.failure, refused.reason);
+  EXPECT_NE(none.failure.find("NLP variables"), std::string::npos) << none.failure;
+}
+
 TEST(DriveReplay, TracksThePaperPlanFarBetterThanTheOpenLoopReplay) {
   // Measured at N = 100, 5 rad/s: the open-loop replay ends 25.7 mm too deep and dips 13.4 mm
   // into the stack at x = 0.9; the drive replay ends 0.8 mm deep and dips 1.8 mm. Its trolley

@@ -18,7 +18,7 @@ struct FigureOptions {
 };
 
 // One solution on the trajectory figures, in the colour SeriesColour(colour) (highlight
-// position), with its drive replay (the path the crane really takes, DriveReplayOf) dashed
+// position), with its drive replay (the path the crane really takes, from Verify) dashed
 // beside the plan when `drive_replay` is given.
 struct FigureSolution {
   const Solution* solution = nullptr;

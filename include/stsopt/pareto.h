@@ -99,6 +99,7 @@ struct ParetoFront {
   std::vector<Solution> highlighted;  // in the order of ParetoOptions::highlight
   // Verify() of each converged highlighted solution, same order; empty when not verified.
   std::vector<Verification> verifications;
+  std::vector<Replay> drive_replays;  // the drive replay of each verification, for the figures
   std::vector<Tradeoff> tradeoffs;    // every pair of converged highlighted solutions
   int jobs = 1;
   int chains = 0;

@@ -100,9 +100,9 @@ Replay ReplayDrivesFrom(const CraneParameters& crane,
                         const SpeedReferenceAt& reference, const SpeedLoops& loops,
                         const ReplayOptions& options = {});
 
-// The drive-level replay of a solution exactly as Verify() runs it (same plan, loops and
-// options), with its samples: the path the crane really takes, for the figures. Needs what
-// Verify() needs; otherwise completed is false and failure says why.
+// The drive-level replay of a solution with its samples, for a caller that wants the path alone:
+// Verify() with `drive_replay` (below), the verdict dropped. Needs what Verify() needs;
+// otherwise completed is false and failure says why.
 Replay DriveReplayOf(const Solution& solution, const ReplayOptions& options = {});
 
 struct VerifyOptions {
@@ -235,7 +235,11 @@ struct Verification {
 
 // Needs solution.scenario and solution.iterate.x (of the size the scenario's transcription
 // has); anything else is reported through replayed = false and reason.
-Verification Verify(const Solution& solution, const VerifyOptions& options = {});
+// With `drive_replay`, it also receives the drive replay's samples (the path the crane really
+// takes, for the figures): the very replay that decided, not a second run of it. When Verify
+// stops before replaying (an invalid scenario, a foreign NLP point), its failure says why.
+Verification Verify(const Solution& solution, const VerifyOptions& options = {},
+                    Replay* drive_replay = nullptr);
 
 // A few lines for people: mm, mm/s, mrad, mrad/s, J.
 std::string VerificationReport(const Verification& verification);

@@ -170,8 +170,10 @@ ParetoFront SweepParetoFront(const Scenario& scenario, const ParetoOptions& opti
   if (options.verify) {
     for (const Solution& s : front.highlighted) {
       Verification verification;
-      if (s.summary.converged()) verification = Verify(s);
+      Replay drive_replay;
+      if (s.summary.converged()) verification = Verify(s, {}, &drive_replay);
       front.verifications.push_back(verification);
+      front.drive_replays.push_back(std::move(drive_replay));
     }
   }
   front.tradeoffs = ComputeTradeoffs(front.points, options.highlight);

@@ -119,17 +119,14 @@ bool DrawParetoFigures(const std::string& directory, const ParetoFront& front,
     return false;
 
   // The converged highlighted solutions, each keeping its highlight colour, and the drive
-  // replay of each that was verified (replayed again here: Verification keeps no samples).
-  std::vector<Replay> replays(front.highlighted.size());
+  // replay of each that was verified.
   std::vector<FigureSolution> solutions;
   for (size_t i = 0; i < front.highlighted.size(); ++i) {
     const Solution& s = front.highlighted[i];
     if (!s.summary.converged() || s.trajectory.empty()) continue;
     FigureSolution drawn{&s, i};
-    if (front.verification_of(i) != nullptr) {
-      replays[i] = DriveReplayOf(s);
-      drawn.drive_replay = &replays[i];
-    }
+    if (front.verification_of(i) != nullptr && i < front.drive_replays.size())
+      drawn.drive_replay = &front.drive_replays[i];
     solutions.push_back(drawn);
   }
   return DrawSolutionFigures(directory, solutions, options, files, error);

@@ -196,7 +196,10 @@ Replay ReplayInputsFrom(const CraneParameters& crane,
   return replay;
 }
 
-Verification Verify(const Solution& solution, const VerifyOptions& options) {
+namespace {
+
+Verification VerifyKeepingTheDriveReplay(const Solution& solution, const VerifyOptions& options,
+                                         Replay* driven_out) {
   Verification v;
   const Scenario& scenario = solution.scenario;
   v.epigraph_energy = solution.energy_total();
@@ -238,9 +241,9 @@ Verification Verify(const Solution& solution, const VerifyOptions& options) {
   DriveReplayCheck& drive = v.drive;
   drive.loops = SpeedLoopsFor(scenario);
   const SpeedReferenceAt reference = [&plan](int k, double t) { return plan.SpeedsAt(k, t); };
-  const Replay driven = ReplayDrivesFrom(scenario.crane, StartAtRest(scenario),
-                                         plan.switch_times(), plan.forces(), reference,
-                                         drive.loops, options.replay);
+  Replay& driven = *driven_out;
+  driven = ReplayDrivesFrom(scenario.crane, StartAtRest(scenario), plan.switch_times(),
+                            plan.forces(), reference, drive.loops, options.replay);
   if (!driven.completed) {
     drive.failure = driven.failure;
     v.reason = Joined({resolution_reason, "the drive replay failed: " + driven.failure});
@@ -262,6 +265,26 @@ Verification Verify(const Solution& solution, const VerifyOptions& options) {
                          : ObjectiveGapReason(v.objective_gap, v.epigraph_energy,
                                               drive.measures.energy)});
   return v;
+}
+
+}  // namespace
+
+Verification Verify(const Solution& solution, const VerifyOptions& options,
+                    Replay* drive_replay) {
+  Replay driven;
+  Verification v = VerifyKeepingTheDriveReplay(solution, options, &driven);
+  if (!driven.completed && driven.failure.empty() && driven.samples.empty())
+    driven.failure = v.reason;  // stopped before the replay: say why there is none
+  if (drive_replay != nullptr) *drive_replay = std::move(driven);
+  return v;
+}
+
+Replay DriveReplayOf(const Solution& solution, const ReplayOptions& options) {
+  VerifyOptions verify_options;
+  verify_options.replay = options;
+  Replay replay;
+  Verify(solution, verify_options, &replay);
+  return replay;
 }
 
 }  // namespace stsopt
