@@ -1,5 +1,6 @@
 #include "pareto_command.h"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "list_arguments.h"
@@ -130,17 +131,40 @@ int RunPareto(const ParetoArguments& args) {
                 std::to_string(failed) + " of " + std::to_string(front.points.size()) +
                     " alphas did not converge (see pareto.csv)");
   }
+  // Every highlighted solution that is NOT verified is named; the next step follows the one
+  // that goes deepest into a stack, so that the margin it suggests covers the others too.
+  std::vector<size_t> failing;
   for (size_t i = 0; i < front.highlighted.size(); ++i) {
     const Verification* v = front.verification_of(i);
-    if (v != nullptr && !v->verified()) {
-      std::string rerun = "stsopt pareto " + args.scenario;
-      if (args.alphas != ParetoArguments{}.alphas) rerun += " --alphas " + args.alphas;
-      if (!args.out.empty()) rerun += " --out " + args.out;
-      return NotVerified("the solution at alpha " + AlphaLabel(front.highlighted[i].scenario.alpha),
-                         *v, "every result is written all the same (its solution.json says "
-                             "\"verified\": false)",
-                         NotVerifiedAdvice(front.highlighted[i].scenario, *v, rerun));
+    if (v != nullptr && !v->verified()) failing.push_back(i);
+  }
+  if (!failing.empty()) {
+    const auto deepest = std::min_element(failing.begin(), failing.end(), [&](size_t a, size_t b) {
+      return front.verifications[a].drive.measures.clearance <
+             front.verifications[b].drive.measures.clearance;
+    });
+    const size_t worst = *deepest;
+    for (size_t i : failing) {
+      if (i == worst) continue;
+      std::fprintf(stderr, "stsopt: the solution at alpha %s is NOT verified: %s\n",
+                   AlphaLabel(front.highlighted[i].scenario.alpha).c_str(),
+                   front.verifications[i].reason.c_str());
     }
+    std::string rerun = "stsopt pareto " + args.scenario;
+    if (args.alphas != ParetoArguments{}.alphas) rerun += " --alphas " + args.alphas;
+    if (!args.out.empty()) rerun += " --out " + args.out;
+    const std::string which =
+        failing.size() == 1 ? ""
+                            : "; " + std::to_string(failing.size()) + " of the " +
+                                  std::to_string(front.highlighted.size()) +
+                                  " highlighted solutions are NOT verified, and the next step "
+                                  "follows this one, the deepest";
+    return NotVerified("the solution at alpha " + AlphaLabel(front.highlighted[worst].scenario.alpha),
+                       front.verifications[worst],
+                       "every result is written all the same (its solution.json says "
+                       "\"verified\": false)" + which,
+                       NotVerifiedAdvice(front.highlighted[worst].scenario,
+                                         front.verifications[worst], rerun));
   }
   return kExitSolved;
 }

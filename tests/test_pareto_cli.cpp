@@ -52,6 +52,36 @@ TEST_F(ParetoCli, ShortSweepWritesFrontTradeoffsSolutionsAndFigures) {
   ASSERT_EQ(result.exit_code, 4) << result.err;
   EXPECT_NE(result.err.find("NOT verified"), std::string::npos) << result.err;
   const fs::path out = Out();
+  // Every NOT verified highlighted solution is named, and the next step follows the deepest.
+  {
+    const Json front = Json::parse(ReadFile(out / "pareto.json"));
+    double deepest = 1e300;
+    std::string deepest_alpha;
+    int failing = 0;
+    for (const Json& h : front["highlighted"]) {
+      const std::string dir = h["directory"].get<std::string>();
+      const Json solution = Json::parse(ReadFile(out / dir / "solution.json"));
+      if (solution["verification"]["verified"].get<bool>()) continue;
+      ++failing;
+      const std::string alpha = dir.substr(6);  // alpha-0.50
+      EXPECT_NE(result.err.find("the solution at alpha " + alpha + " is NOT verified"),
+                std::string::npos) << alpha << "\n" << result.err;
+      const double clearance =
+          solution["verification"]["drive_replay"]["clearance"]["min"].get<double>();
+      if (clearance < deepest) deepest = clearance, deepest_alpha = alpha;
+    }
+    ASSERT_GE(failing, 2) << result.err;  // the coarse grid fails more than one
+    EXPECT_NE(result.err.find("the next step follows this one, the deepest"), std::string::npos)
+        << result.err;
+    const size_t advice = result.err.find("stsopt: next step");
+    const size_t named = result.err.find("the solution at alpha " + deepest_alpha +
+                                         " is NOT verified");
+    ASSERT_NE(advice, std::string::npos) << result.err;
+    EXPECT_LT(named, advice) << result.err;
+    const size_t after = result.err.find("is NOT verified", result.err.find('\n', named));
+    EXPECT_TRUE(after == std::string::npos || after > advice)
+        << "the deepest comes last, right before its next step:\n" << result.err;
+  }
 
   // pareto.csv: the documented header, one converged row per alpha, ascending.
   EXPECT_EQ(SplitFields(SplitLines(ReadFile(out / "pareto.csv"))[0]), kCsvHeader);
