@@ -31,14 +31,30 @@ std::vector<double> StackEdges(const Scenario& scenario) {
 
 }  // namespace
 
+double LandingAllowance(const Scenario& scenario) {
+  return kLandingShare *
+         std::max(std::abs(scenario.end.x - scenario.start.x), scenario.rail_height);
+}
+
 Clearance ReplayClearance(const Scenario& scenario, const std::vector<ReplaySample>& samples) {
   using namespace model;
   const std::vector<double> edges = StackEdges(scenario);
+  const double allowance = LandingAllowance(scenario);
   Clearance worst;
+  auto offer = [&](double x_p, double depth, double t) {
+    double clearance = scenario.MaxDepthAt(x_p) - depth;
+    for (const RestPoint* rest : {&scenario.start, &scenario.end}) {
+      // At its set-down height over the surface it is set down on (the box may end a few mm
+      // off in x: a chassis or a stack top is flat).
+      const bool landing = std::abs(depth - rest->depth) <= allowance &&
+                           std::abs(scenario.MaxDepthAt(x_p) - rest->depth) <= allowance;
+      if (landing && clearance < 0.0 && clearance >= -allowance) clearance = 0.0;
+    }
+    worst.Offer(clearance, x_p, t);
+  };
   for (size_t i = 0; i < samples.size(); ++i) {
     const ReplaySample& b = samples[i];
-    worst.Offer(scenario.MaxDepthAt(b.state[kPosition]) - b.state[kDepth], b.state[kPosition],
-                b.t);
+    offer(b.state[kPosition], b.state[kDepth], b.t);
     if (i == 0) continue;
     const ReplaySample& a = samples[i - 1];
     const double span = b.t - a.t;
@@ -59,7 +75,7 @@ Clearance ReplayClearance(const Scenario& scenario, const std::vector<ReplaySamp
       const double depth =
           Hermite(a.state[kDepth], a.state[kDepthRate], b.state[kDepth], b.state[kDepthRate],
                   span, s);
-      worst.Offer(scenario.MaxDepthAt(edge) - depth, edge, a.t + s);
+      offer(edge, depth, a.t + s);
     }
   }
   return worst;
