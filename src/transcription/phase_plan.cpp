@@ -55,10 +55,22 @@ TimeWindow VerticalWindow(const RestPoint& point) {
 
 }  // namespace
 
+namespace {
+double PlanMargin(const Scenario& scenario) {
+  if (scenario.discretization.phases != kTimedEndsPhases) return 0.0;
+  return kPlanMarginShare *
+         std::max(std::abs(scenario.end.x - scenario.start.x), scenario.rail_height);
+}
+}  // namespace
+
 double PlanSafeDepthOver(const Scenario& scenario, double stack_height) {
-  const bool margin = scenario.discretization.phases == kTimedEndsPhases && stack_height > 0.0;
-  const double length = std::max(std::abs(scenario.end.x - scenario.start.x), scenario.rail_height);
-  return scenario.SafeDepthOver(stack_height) - (margin ? kPlanMarginShare * length : 0.0);
+  return scenario.SafeDepthOver(stack_height) - (stack_height > 0.0 ? PlanMargin(scenario) : 0.0);
+}
+
+Limits PlanLimits(const Scenario& scenario) {
+  Limits limits = scenario.limits;
+  limits.min_depth += PlanMargin(scenario);
+  return limits;
 }
 
 PhasePlan PlanPhases(const Scenario& scenario) {

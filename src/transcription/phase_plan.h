@@ -39,6 +39,11 @@ inline constexpr double kPlanMarginShare = 1e-3;
 // less the timed ends' plan margin where s > 0).
 double PlanSafeDepthOver(const Scenario& scenario, double stack_height);
 
+// The limits the plan keeps: with timed ends limits.min_depth is raised by the same plan margin,
+// since the fastest moves ride it and the drive replay would break it (paper, alpha 0.99 in a
+// sweep: 0.5 mm). The rest points, fixed, need not keep it.
+Limits PlanLimits(const Scenario& scenario);
+
 struct PhasePlan {
   bool timed_ends = false;
   std::vector<double> spatial_grid;  // the spatial phase's grid

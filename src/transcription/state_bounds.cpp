@@ -73,7 +73,7 @@ void SetNodeBounds(const Scenario& scenario, const SpatialStages& stages,
   const VariableLayout& layout = stages.layout();
   std::vector<double>& lower = *lower_bounds;
   std::vector<double>& upper = *upper_bounds;
-  const Limits& limits = scenario.limits;
+  const Limits limits = PlanLimits(scenario);
   for (int k = 0; k < layout.intervals(); ++k) {
     lower[layout.input(k, model::kTrolleyForce)] = limits.trolley_force.min;
     upper[layout.input(k, model::kTrolleyForce)] = limits.trolley_force.max;
@@ -118,7 +118,7 @@ void InterpolatedBoundRows::AddRows(int interval, double tau, TermAssembly* rows
   const double max_depth = InterpolatedMaxDepth(interval, tau);
   for (int i = 0; i < kNumSpatialStates; ++i) {
     double lo, hi;
-    StateBounds(scenario_.limits, max_depth, i, &lo, &hi);
+    StateBounds(PlanLimits(scenario_), max_depth, i, &lo, &hi);
     if (lo == -kInf && hi == kInf) continue;
     // What the nodes' own bounds allow at tau: the row is implied when that lies within it,
     // and can never be met when the two do not meet (this row is the only one on the state's

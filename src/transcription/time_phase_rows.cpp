@@ -63,7 +63,7 @@ void TimeStateBounds(const Limits& limits, const TimeWindow& window, int compone
 void SetTimeNodeBounds(const Scenario& scenario, const TimeStages& stages,
                        std::vector<double>* lower, std::vector<double>* upper) {
   const VariableLayout& layout = stages.layout();
-  const Limits& limits = scenario.limits;
+  const Limits limits = PlanLimits(scenario);
   for (int k = 0; k < layout.intervals(); ++k) {
     (*lower)[layout.input(k, model::kTrolleyForce)] = limits.trolley_force.min;
     (*upper)[layout.input(k, model::kTrolleyForce)] = limits.trolley_force.max;
@@ -121,7 +121,7 @@ void EqualDurationRows::AddRows(int interval, double, TermAssembly* rows) {
 void TimeBoundRows::AddRows(int interval, double tau, TermAssembly* rows) {
   for (int i = 0; i < kNumTimePhaseStates; ++i) {
     double lo, hi;
-    TimeStateBounds(scenario_.limits, stages_.window(), i, &lo, &hi);
+    TimeStateBounds(PlanLimits(scenario_), stages_.window(), i, &lo, &hi);
     if (lo == -kInf && hi == kInf) continue;
     const LinearCombination c = stages_.StateCombination(interval, tau, i);
     double implied_lo, implied_hi;
