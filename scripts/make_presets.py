@@ -12,6 +12,16 @@ ROW_PITCH = 2.5        # m, Liftech row pitch
 BOX_WIDTH = 2.438      # m, ISO 668
 CHASSIS_DECK = 1.5     # m above the quay, a typical terminal chassis (estimate)
 HEADROOM = 2.0         # m from the trolley rail down to the spreader's underside at full lift (estimate)
+CLEARANCE = 0.5        # m kept above every stack while the box moves
+# The vertical lift-off and set-down (issue 9): a box on a chassis beside a loaded lane, or on a
+# stack beside a neighbour one tier higher, rises one tier and the clearance straight up before
+# it moves sideways (3.2 m: 2.591 + 0.5 and the timed ends' plan margin, rounded up); a box on a
+# stack between equal neighbours rises the clearance (0.6 m).
+TIER_LIFT = 3.2
+CLEARANCE_LIFT = 0.6
+# Timed ends at N 30, d 2, 8 time intervals: the default discretization (README "Timed ends").
+DISCRETIZATION = {"intervals": 30, "degree": 2, "aux_degree": 1, "grid": "uniform",
+                  "phases": "timed_ends", "time_intervals": 8}
 
 
 def stacks_for(rows, hatch_height, first_row_x, hull_side_x, truck_lanes):
@@ -46,8 +56,9 @@ TROLLEY_SPEED = 4.0          # m/s, 240 m/min: ZPMC for DP World Australia (2018
 HOIST_SPEED_LADEN = 1.5      # m/s, 90 m/min laden: the same crane
 
 
-def move(name, trolley, payload, rail, start, end, stacks, drive_limits_and_box=True):
-    """A scenario: start and end are (x, depth) of the box's bottom face; the force limits give
+def move(name, trolley, payload, rail, start, end, stacks, lift, lower, drive_limits_and_box=True):
+    """A scenario: start and end are (x, depth) of the box's bottom face, lift and lower the
+    vertical rise and descent there (m); the force limits give
     the published accelerations to trolley and payload together (trolley) and to the payload
     (hoist), the speed limits are the post-Panamax crane's (laden hoist), and the box is an ISO
     one, so its whole bottom clears the stacks. Without drive_limits_and_box: no speed limits
@@ -57,17 +68,17 @@ def move(name, trolley, payload, rail, start, end, stacks, drive_limits_and_box=
         "crane": {"trolley_mass": trolley, "payload_mass": payload, "gravity": 9.81},
         "regeneration": {"trolley": 0.8, "hoist": 0.8},
         "rail_height": rail,
-        "start": {"x": start[0], "depth": start[1]},
-        "end": {"x": end[0], "depth": end[1]},
+        "start": {"x": start[0], "depth": start[1], "lift": lift},
+        "end": {"x": end[0], "depth": end[1], "lower": lower},
         "stacks": clipped(stacks, start[0], end[0]),
         "limits": {"min_depth": HEADROOM + TIER, "rope_length": [1.0, rail], "sway_angle": 0.1,
                    "trolley_force": [-round((trolley + payload) * TROLLEY_ACCELERATION, -3),
                                      round((trolley + payload) * TROLLEY_ACCELERATION, -3)],
                    "hoist_force": [0.0, round(payload * (9.81 + HOIST_ACCELERATION))],
-                   "clearance": 0.5,
+                   "clearance": CLEARANCE,
                    "trolley_speed": TROLLEY_SPEED, "hoist_speed": HOIST_SPEED_LADEN},
         "container": {"width": BOX_WIDTH, "height": TIER},
-        "discretization": {"intervals": 100, "degree": 1, "aux_degree": 1, "grid": "uniform"},
+        "discretization": dict(DISCRETIZATION),
         "objective": {"time_scale": 60.0, "energy_scale": 3.6e6},
         "alpha": 0.5,
     }
@@ -88,7 +99,8 @@ def post_panamax_discharge():
     box_bottom = round(hatch + rows[pick_row] * TIER, 4)  # on the 7 tiers left behind, as stored
     return move("post-panamax-discharge", 35000.0, 65000.0, rail,
                 (start_x, rail - box_bottom), (-10.0, rail - CHASSIS_DECK),
-                stacks_for(rows, hatch, first_row, 5.0, lanes))
+                stacks_for(rows, hatch, first_row, 5.0, lanes),
+                lift=CLEARANCE_LIFT, lower=TIER_LIFT)  # between equal neighbours; beside a loaded lane
 
 
 def megamax_load():
@@ -105,7 +117,9 @@ def megamax_load():
     # remedy. No mega-max hoist speed is published either.
     return move("megamax-load", 40000.0, 37000.0, rail,
                 (-10.0, rail - CHASSIS_DECK), (end_x, rail - round(hatch + rows[place_row] * TIER, 4)),
-                stacks_for(rows, hatch, first_row, 7.0, lanes), drive_limits_and_box=False)
+                stacks_for(rows, hatch, first_row, 7.0, lanes),
+                # off the chassis beside a loaded lane; onto 7 tiers, a row away from 8
+                lift=TIER_LIFT, lower=TIER_LIFT, drive_limits_and_box=False)
 
 
 if __name__ == "__main__":

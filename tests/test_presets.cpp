@@ -1,7 +1,12 @@
-// The built-in real-scale scenarios: they load and validate, and a cold solve converges within
-// issue 8's 300 iterations with every collocation defect below 1e-6 in the NLP's units.
+// The built-in real-scale scenarios: they load and validate, and a cold solve at each preset's
+// own (default) discretization converges within issue 8's 300 iterations with every collocation
+// defect below 1e-6 in the NLP's units, and is verified to issue 9's bar: the drive replay ends
+// within 1 cm of the target and 1 cm/s of rest, and clears every stack by the clearance.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <string>
 
 #include "stsopt/io.h"
@@ -42,6 +47,29 @@ TEST(Presets, RealCranesSolveColdWithinTheIterationBudgetAndSmallScaledDefects) 
     for (int i = 0; i < model::kNumSpatialStates; ++i)
       EXPECT_LT(verification.collocation_defect[i] * units.time / units.State(i), 1e-6)
           << name << ": state " << i;
+
+    EXPECT_EQ(scenario.discretization.phases, kTimedEndsPhases) << name;
+    EXPECT_TRUE(verification.verified()) << name << ": " << VerificationReport(verification);
+    const ReplayMeasures& drive = verification.drive.measures;
+    EXPECT_LT(std::fabs(drive.end_position_error), 0.01) << name;
+    EXPECT_LT(std::fabs(drive.end_depth_error), 0.01) << name;
+    EXPECT_LT(std::fabs(drive.end_speed_error), 0.01) << name;
+    EXPECT_LT(std::fabs(drive.end_depth_rate_error), 0.01) << name;
+    EXPECT_LT(std::fabs(drive.end_rope_rate_error), 0.01) << name;
+    EXPECT_LT(std::fabs(scenario.end.depth * drive.end_sway_rate_error), 0.01) << name;
+    // Away from the vertical lift-off and set-down (trolley still over a rest point, on or just
+    // above the stack it rests on) every sample keeps the clearance, less 1 cm of tracking.
+    const Replay replay = DriveReplayOf(solution);
+    ASSERT_TRUE(replay.completed) << name << ": " << replay.failure;
+    const Scenario profile = scenario.PointPayload();
+    double worst = std::numeric_limits<double>::infinity();
+    for (const ReplaySample& sample : replay.samples) {
+      const double x_p = sample.state[model::kPosition];
+      if (std::fabs(x_p - scenario.start.x) < 0.01 || std::fabs(x_p - scenario.end.x) < 0.01)
+        continue;
+      worst = std::min(worst, profile.MaxDepthAt(x_p) - sample.state[model::kDepth]);
+    }
+    EXPECT_GT(worst, scenario.limits.clearance - 0.01) << name;
   }
 }
 
