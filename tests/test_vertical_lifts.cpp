@@ -20,11 +20,12 @@ using Problem = transcription::CollocationProblem;
 
 constexpr double kTier = 2.591;  // one ISO box high [m]
 
+// As built in: timed ends, N 30, d 2, 8 time intervals, a 0.6 m lift off the deck stack and a
+// 3.2 m lowering onto the chassis beside the loaded lane.
 Scenario Preset() {
   Scenario scenario;
   std::string error;
   EXPECT_TRUE(LoadScenario("post-panamax-discharge", &scenario, &error)) << error;
-  scenario.discretization.phases = kTimedEndsPhases;
   return scenario;
 }
 
@@ -38,18 +39,15 @@ Scenario HoldLift() {
   cell.height = 32.137 + scenario.limits.clearance - 10.0;
   scenario.start.depth = scenario.rail_height - cell.height;
   scenario.start.vertical_travel = 10.0;
-  // The truck side's second chassis stack would need an end.lower (DeckSetDown has one).
-  scenario.stacks.erase(scenario.stacks.begin() + 1);  // [-7.25, -4.75]
   return scenario;
 }
 
 // The reverse move, truck to deck, onto the deck stack at x = 28 whose neighbour (rows
 // 24.281..26.719) is one tier higher: the box comes down the last tier and the clearance
-// straight. The truck side's second chassis stack is left out (it would need a lift too).
+// straight. It leaves the chassis with the preset's 3.2 m lowering as its lift.
 Scenario DeckSetDown(double lower) {
   Scenario scenario = Preset();
   std::swap(scenario.start, scenario.end);
-  scenario.stacks.erase(scenario.stacks.begin() + 1);  // [-7.25, -4.75]
   for (Stack& stack : scenario.stacks)
     if (stack.from == 24.281) stack.height += kTier;
   scenario.end.vertical_travel = lower;
@@ -71,6 +69,22 @@ std::vector<TrajectoryPoint> RowsOf(const Solution& solution, Problem::Phase pha
 
 // IPOPT relaxes bounds by 1e-8 of their size (bound_relax_factor) and meets rows to its tol.
 bool AtMost(double value, double limit) { return value <= limit * (1 + 1e-7); }
+
+// Issue 9's bar on a real crane: verified, and the drive replay ends within 1 cm of the target
+// and 1 cm/s of rest in every speed (dx_p, dy_p, dl, l dtheta).
+void ExpectVerifiedToACentimetre(const Solution& solution, const Scenario& scenario) {
+  const Verification v = Verify(solution);
+  EXPECT_TRUE(v.verified()) << VerificationReport(v);
+  const ReplayMeasures& drive = v.drive.measures;
+  ASSERT_TRUE(drive.replayed) << VerificationReport(v);
+  EXPECT_FALSE(drive.hits_stack) << VerificationReport(v);
+  EXPECT_LT(std::fabs(drive.end_position_error), 0.01);
+  EXPECT_LT(std::fabs(drive.end_depth_error), 0.01);
+  EXPECT_LT(std::fabs(drive.end_speed_error), 0.01);
+  EXPECT_LT(std::fabs(drive.end_depth_rate_error), 0.01);
+  EXPECT_LT(std::fabs(drive.end_rope_rate_error), 0.01);
+  EXPECT_LT(std::fabs(scenario.end.depth * drive.end_sway_rate_error), 0.01);
+}
 
 class VerticalLiftSolve : public ::testing::Test {
  protected:
@@ -123,6 +137,9 @@ TEST_F(VerticalLiftSolve, HoldLiftRisesTenMetresWithTheTrolleyStillThenMoves) {
     EXPECT_NEAR(x_p, scenario.start.x, 1e-6) << "t " << sample.t;
   }
   EXPECT_GT(lift_samples, 10);
+  // Set down on the chassis with the preset's 3.2 m lowering beside the loaded lane (measured
+  // before, without the lowering and without that lane: 10.4 mm into the chassis).
+  ExpectVerifiedToACentimetre(solution, scenario);
 }
 
 TEST_F(VerticalLiftSolve, DeckBoxIsLoweredTheLastTierBesideItsHigherNeighbour) {
@@ -138,9 +155,7 @@ TEST_F(VerticalLiftSolve, DeckBoxIsLoweredTheLastTierBesideItsHigherNeighbour) {
   // t_f and the energies span the lowering: its hoist regenerates while it lowers.
   EXPECT_GT(lower.back().t, lower.front().t);
   EXPECT_NEAR(solution.energy_hoist, solution.trajectory.back().E_H, 1e-9);
-  const Verification v = Verify(solution);
-  EXPECT_TRUE(v.verified()) << VerificationReport(v);
-  EXPECT_FALSE(v.drive.measures.hits_stack) << VerificationReport(v);
+  ExpectVerifiedToACentimetre(solution, scenario);
 }
 
 // Bad input names the field; a lowering too short to clear the higher neighbour in the
@@ -205,7 +220,7 @@ TEST(VerticalLiftInput, ScenarioFilesReadAndWriteLiftAndLowerStrictly) {
   EXPECT_NE(error.find("end"), std::string::npos) << error;
   EXPECT_NE(error.find("lift"), std::string::npos) << error;
   // Without them the file has neither key, as before.
-  EXPECT_EQ(ScenarioToJson(Preset()).find("\"lift\""), std::string::npos);
+  EXPECT_EQ(ScenarioToJson(PaperScenario()).find("\"lift\""), std::string::npos);
 }
 
 }  // namespace
