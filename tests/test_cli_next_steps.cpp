@@ -1,5 +1,6 @@
 // What a NOT verified run tells its user to do next, and --clearance, the margin it suggests.
 // The suggested commands are run here: the advice must be one that works.
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -7,6 +8,8 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_harness.h"
+#include "stsopt/io.h"
+#include "stsopt/scenario.h"
 
 namespace stsopt::testing {
 namespace {
@@ -64,18 +67,25 @@ TEST_F(NextStepsCli, AStackHitSuggestsCommandsThatVerify) {
   }
 }
 
-// A real crane at small N: megamax-load at N 40 sets its 40 t box down 0.30 m into the stack at
-// the end, where no margin reaches. The grid suggested is run and verified.
+// A real crane at small N: megamax-load as one spatial phase (the paper's discretization, no
+// lifts: the preset before its timed ends) at N 40 sets its 40 t box down 0.30 m into the stack
+// at the end, where no margin reaches. The grid suggested is run and verified.
 TEST_F(NextStepsCli, ARealCraneLandingInTheStackGetsAGridThatVerifies) {
-  const Result result =
-      Run({"solve", "megamax-load", "--intervals", "40", "--no-figures", "--out", "out"});
+  Scenario scenario;
+  std::string error;
+  ASSERT_TRUE(LoadScenario("megamax-load", &scenario, &error)) << error;
+  scenario.discretization = Discretization{};
+  scenario.start.vertical_travel = scenario.end.vertical_travel = 0.0;
+  std::ofstream(root_ / "megamax-spatial.json") << ScenarioToJson(scenario);
+  const Result result = Run(
+      {"solve", "../megamax-spatial.json", "--intervals", "40", "--no-figures", "--out", "out"});
   ASSERT_EQ(result.exit_code, kExitNotVerified) << result.err;
   EXPECT_NE(Unwrapped(result.err).find("into the stack at the rest point"), std::string::npos)
       << result.err;
   const auto commands = SuggestedCommands(result.err);
   ASSERT_EQ(commands.size(), 1u) << result.err;
   EXPECT_EQ(Joined(commands[0]),
-            "solve megamax-load --out out --intervals 100 --grid graded --grading 0.5");
+            "solve ../megamax-spatial.json --out out --intervals 100 --grid graded --grading 0.5");
   std::vector<std::string> command = commands[0];
   command.push_back("--no-figures");
   const Result next = Run(command);
