@@ -10,18 +10,10 @@
 
 namespace {
 
-void PaperSolve(benchmark::State& state, int intervals, int degree, double alpha,
-                const char* phases = stsopt::kSpatialPhases, int time_intervals = 12) {
-  stsopt::Scenario scenario = stsopt::PaperScenario();
-  scenario.discretization.phases = phases;
-  scenario.alpha = alpha;
-  scenario.discretization.intervals = intervals;
-  scenario.discretization.degree = degree;
-  scenario.discretization.time_intervals = time_intervals;
-  stsopt::SolveOptions options;
+void ScenarioSolve(benchmark::State& state, const stsopt::Scenario& scenario) {
   stsopt::SolveSummary last;
   for (auto _ : state) {
-    const stsopt::Solution solution = stsopt::Solve(scenario, options);
+    const stsopt::Solution solution = stsopt::Solve(scenario, stsopt::SolveOptions{});
     if (!solution.summary.converged()) {
       state.SkipWithError("solve did not converge");
       break;
@@ -32,6 +24,17 @@ void PaperSolve(benchmark::State& state, int intervals, int degree, double alpha
   state.counters["evaluation_s"] = last.evaluation_time;
   state.counters["solver_s"] = last.solver_time;
   state.counters["objective"] = last.objective;
+}
+
+void PaperSolve(benchmark::State& state, int intervals, int degree, double alpha,
+                const char* phases = stsopt::kSpatialPhases, int time_intervals = 12) {
+  stsopt::Scenario scenario = stsopt::PaperScenario();
+  scenario.discretization.phases = phases;
+  scenario.alpha = alpha;
+  scenario.discretization.intervals = intervals;
+  scenario.discretization.degree = degree;
+  scenario.discretization.time_intervals = time_intervals;
+  ScenarioSolve(state, scenario);
 }
 
 void BM_PaperN100D1Alpha05(benchmark::State& state) { PaperSolve(state, 100, 1, 0.5); }
@@ -88,30 +91,15 @@ stsopt::Scenario PostPanamax() {
   return scenario;
 }
 
-void PresetSolve(benchmark::State& state, const stsopt::Scenario& scenario) {
-  stsopt::SolveSummary last;
-  for (auto _ : state) {
-    const stsopt::Solution solution = stsopt::Solve(scenario, stsopt::SolveOptions{});
-    if (!solution.summary.converged()) {
-      state.SkipWithError("solve did not converge");
-      break;
-    }
-    last = solution.summary;
-  }
-  state.counters["iterations"] = last.iterations;
-  state.counters["solver_s"] = last.solver_time;
-  state.counters["objective"] = last.objective;
-}
-
 void BM_PostPanamaxSinglePhaseN100D1(benchmark::State& state) {
   stsopt::Scenario scenario = PostPanamax();
   scenario.discretization = stsopt::Discretization{};  // the default: the paper's N 100, d 1
   scenario.start.vertical_travel = scenario.end.vertical_travel = 0.0;
-  PresetSolve(state, scenario);
+  ScenarioSolve(state, scenario);
 }
 BENCHMARK(BM_PostPanamaxSinglePhaseN100D1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-void BM_PostPanamaxLifts(benchmark::State& state) { PresetSolve(state, PostPanamax()); }
+void BM_PostPanamaxLifts(benchmark::State& state) { ScenarioSolve(state, PostPanamax()); }
 BENCHMARK(BM_PostPanamaxLifts)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_PostPanamaxHoldLift10m(benchmark::State& state) {
@@ -120,7 +108,7 @@ void BM_PostPanamaxHoldLift10m(benchmark::State& state) {
   cell.height += scenario.limits.clearance - 10.0;
   scenario.start.depth = scenario.rail_height - cell.height;
   scenario.start.vertical_travel = 10.0;
-  PresetSolve(state, scenario);
+  ScenarioSolve(state, scenario);
 }
 BENCHMARK(BM_PostPanamaxHoldLift10m)->Unit(benchmark::kMillisecond)->UseRealTime();
 
