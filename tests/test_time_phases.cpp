@@ -7,6 +7,7 @@
 #include <cmath>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "model/crane_model.h"
 #include "stsopt/scenario.h"
@@ -16,6 +17,8 @@
 
 namespace stsopt {
 namespace {
+
+using Problem = transcription::CollocationProblem;
 
 Scenario TimedPaper(double alpha) {
   Scenario scenario = PaperScenario();
@@ -141,6 +144,31 @@ TEST_P(VerifyingTimedEnds, ReplaysWithinAMillimetreAndAMillimetrePerSecondClearO
 }
 
 INSTANTIATE_TEST_SUITE_P(PaperAlphas, VerifyingTimedEnds, ::testing::Values(0.01, 0.5, 0.99));
+
+// The fastest moves ride limits.min_depth; a paper sweep's warm-started alpha 0.99 broke it by
+// 0.5 mm in the drive replay. With timed ends every moving node keeps the plan margin from it
+// (1e-3 of max(travel 1 m, rail 0.75 m): 1 mm) in every phase; the single phase keeps the bound.
+TEST(TimedEnds, ThePlanKeepsItsMarginFromTheMinimumDepth) {
+  const double min_depth = PaperScenario().limits.min_depth;
+  for (const bool timed : {true, false}) {
+    Scenario scenario = VerifyingPaper(0.99);
+    if (!timed) scenario.discretization.phases = kSpatialPhases;
+    const transcription::CollocationProblem problem(scenario);
+    std::vector<double> lower(problem.num_variables()), upper(problem.num_variables());
+    problem.VariableBounds(lower.data(), upper.data());
+    const double expected = min_depth + (timed ? 1e-3 : 0.0);
+    std::vector<const transcription::VariableLayout*> layouts = {&problem.layout()};
+    for (auto phase : {Problem::kLiftOff, Problem::kSetDown})
+      if (problem.TimePhase(phase) != nullptr)
+        layouts.push_back(&problem.TimePhase(phase)->layout());
+    ASSERT_EQ(layouts.size(), timed ? 3u : 1u);
+    for (const transcription::VariableLayout* layout : layouts) {
+      for (int node = 1; node + 1 < layout->num_nodes(); ++node)
+        EXPECT_NEAR(lower[layout->state(node, model::kSpatialDepth)], expected, 1e-12)
+            << "timed " << timed << ", node " << node;
+    }
+  }
+}
 
 TEST(TimedEnds, TheSinglePhaseOptionStillGivesThePapersOptimum) {
   Scenario scenario = PaperScenario();
