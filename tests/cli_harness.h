@@ -16,6 +16,9 @@
 
 #include <gtest/gtest.h>
 
+#include "stsopt/io.h"
+#include "stsopt/scenario.h"
+
 namespace stsopt::testing {
 
 namespace fs = std::filesystem;
@@ -35,6 +38,17 @@ inline std::string ReadFile(const fs::path& path) {
 inline void WriteFile(const fs::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
   out << text;
+}
+
+// A built-in real preset as it was before its timed ends: one spatial phase (the paper's
+// N 100, d 1, which --intervals may change) and no lifts, written to `path` as a scenario file.
+inline void WriteSinglePhasePreset(const std::string& name, const fs::path& path) {
+  Scenario scenario;
+  std::string error;
+  ASSERT_TRUE(LoadScenario(name, &scenario, &error)) << error;
+  scenario.discretization = Discretization{};
+  scenario.start.vertical_travel = scenario.end.vertical_travel = 0.0;
+  WriteFile(path, ScenarioToJson(scenario));
 }
 
 // Single quotes keep the shell from interpreting anything; a quote itself becomes '\''.

@@ -1,6 +1,5 @@
 // What a NOT verified run tells its user to do next, and --clearance, the margin it suggests.
 // The suggested commands are run here: the advice must be one that works.
-#include <fstream>
 #include <string>
 #include <vector>
 
@@ -8,8 +7,6 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_harness.h"
-#include "stsopt/io.h"
-#include "stsopt/scenario.h"
 
 namespace stsopt::testing {
 namespace {
@@ -71,12 +68,7 @@ TEST_F(NextStepsCli, AStackHitSuggestsCommandsThatVerify) {
 // lifts: the preset before its timed ends) at N 40 sets its 40 t box down 0.30 m into the stack
 // at the end, where no margin reaches. The grid suggested is run and verified.
 TEST_F(NextStepsCli, ARealCraneLandingInTheStackGetsAGridThatVerifies) {
-  Scenario scenario;
-  std::string error;
-  ASSERT_TRUE(LoadScenario("megamax-load", &scenario, &error)) << error;
-  scenario.discretization = Discretization{};
-  scenario.start.vertical_travel = scenario.end.vertical_travel = 0.0;
-  std::ofstream(root_ / "megamax-spatial.json") << ScenarioToJson(scenario);
+  WriteSinglePhasePreset("megamax-load", root_ / "megamax-spatial.json");
   const Result result = Run(
       {"solve", "../megamax-spatial.json", "--intervals", "40", "--no-figures", "--out", "out"});
   ASSERT_EQ(result.exit_code, kExitNotVerified) << result.err;

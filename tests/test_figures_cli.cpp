@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <map>
 #include <string>
 #include <vector>
@@ -15,8 +14,6 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_harness.h"
-#include "stsopt/io.h"
-#include "stsopt/scenario.h"
 
 namespace stsopt::testing {
 namespace {
@@ -175,12 +172,7 @@ TEST_F(FiguresCli, RealScaleAxesAndTextsReadKilowattHoursKilowattsAndKilonewtons
   // The 65 t discharge lowers the box 30 m and regenerates: every energy is negative. As one
   // spatial phase without its lifts (the preset has timed ends), so that the inputs are drawn
   // one step per interval of the N = 30 grid below.
-  Scenario scenario;
-  std::string error;
-  ASSERT_TRUE(LoadScenario("post-panamax-discharge", &scenario, &error)) << error;
-  scenario.discretization = Discretization{};
-  scenario.start.vertical_travel = scenario.end.vertical_travel = 0.0;
-  std::ofstream(root_ / "post-panamax-spatial.json") << ScenarioToJson(scenario);
+  WriteSinglePhasePreset("post-panamax-discharge", root_ / "post-panamax-spatial.json");
   const Result result = Run({"pareto", "../post-panamax-spatial.json", "--alphas", "0.5,0.9",
                              "--intervals", "30", "--jobs", "1", "--format", "svg", "--out",
                              Out()});
