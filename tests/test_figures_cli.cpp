@@ -169,8 +169,11 @@ TEST_F(FiguresCli, ThePositiveFrontIsRelativeAFrontWithEnergiesBelowZeroAbsolute
 }
 
 TEST_F(FiguresCli, RealScaleAxesAndTextsReadKilowattHoursKilowattsAndKilonewtons) {
-  // The 65 t discharge lowers the box 30 m and regenerates: every energy is negative.
-  const Result result = Run({"pareto", "post-panamax-discharge", "--alphas", "0.5,0.9",
+  // The 65 t discharge lowers the box 30 m and regenerates: every energy is negative. As one
+  // spatial phase without its lifts (the preset has timed ends), so that the inputs are drawn
+  // one step per interval of the N = 30 grid below.
+  WriteSinglePhasePreset("post-panamax-discharge", root_ / "post-panamax-spatial.json");
+  const Result result = Run({"pareto", "../post-panamax-spatial.json", "--alphas", "0.5,0.9",
                              "--intervals", "30", "--jobs", "1", "--format", "svg", "--out",
                              Out()});
   ASSERT_TRUE(result.exit_code == 0 || result.exit_code == 4) << result.err;
