@@ -10,6 +10,20 @@ endif()
 
 option(STSOPT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(STSOPT_BUILD_BENCHMARKS "Build the Google Benchmark timings" ON)
+# `make test-sanitize` and `make fuzz` (README, "Robustness checks") build in their own folders
+# with these; every target, the library included, is instrumented alike.
+set(STSOPT_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined")
+option(STSOPT_BUILD_FUZZERS "Build the libFuzzer targets of fuzz/ (clang only)" OFF)
+if(STSOPT_SANITIZE)
+  # A UBSan report stops the test that made it, so it fails instead of scrolling past.
+  add_compile_options(-fsanitize=${STSOPT_SANITIZE} -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${STSOPT_SANITIZE})
+endif()
+if(STSOPT_BUILD_FUZZERS)
+  # Coverage for libFuzzer in the library too; the fuzzers link the fuzzer runtime itself.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
@@ -43,6 +57,7 @@ add_library(stsopt
   src/solve.cpp
   src/solve_summary.cpp
   src/solve_options.cpp
+  src/problem_size_estimate.cpp
   src/power_peaks.cpp
   src/result_report.cpp
   src/objective_advice.cpp
@@ -152,4 +167,7 @@ if(STSOPT_BUILD_TESTS)
 endif()
 if(STSOPT_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(STSOPT_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()

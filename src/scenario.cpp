@@ -156,6 +156,12 @@ bool CheckVerticalTravel(const Scenario& scenario, const RestPoint& point,
 }  // namespace
 
 bool Scenario::IsValid(std::string* error) const {
+  // Before anything that walks the stacks: a huge list is refused, not checked one by one.
+  if (stacks.size() > static_cast<size_t>(kMaxStacks)) {
+    return Fail(error, "stacks: at most " + std::to_string(kMaxStacks) +
+                           " stacks (a real bay has about 40; got " +
+                           std::to_string(stacks.size()) + ")");
+  }
   // Finiteness first: every comparison below is meaningless on NaN.
   std::vector<std::pair<std::string, double>> numbers = {
       {"crane.trolley_mass", crane.trolley_mass},
@@ -231,16 +237,17 @@ bool Scenario::IsValid(std::string* error) const {
                            Got(drives.speed_loop_bandwidth));
   }
 
-  if (discretization.intervals < 2) {
-    return Fail(error, "discretization.intervals: must be >= 2 (got " +
-                           std::to_string(discretization.intervals) + ")");
+  if (discretization.intervals < 2 || discretization.intervals > kMaxIntervals) {
+    return Fail(error, "discretization.intervals: must be in 2.." + std::to_string(kMaxIntervals) +
+                           " (got " + std::to_string(discretization.intervals) + ")");
   }
-  if (discretization.degree < 1 || discretization.degree > 5) {
-    return Fail(error, "discretization.degree: must be in 1..5 (got " +
-                           std::to_string(discretization.degree) + ")");
+  if (discretization.degree < 1 || discretization.degree > kMaxDegree) {
+    return Fail(error, "discretization.degree: must be in 1.." + std::to_string(kMaxDegree) +
+                           " (got " + std::to_string(discretization.degree) + ")");
   }
-  if (discretization.aux_degree < 0 || discretization.aux_degree > 3) {
-    return Fail(error, "discretization.aux_degree: must be in 0..3 (got " +
+  if (discretization.aux_degree < 0 || discretization.aux_degree > kMaxAuxDegree) {
+    return Fail(error, "discretization.aux_degree: must be in 0.." +
+                           std::to_string(kMaxAuxDegree) + " (got " +
                            std::to_string(discretization.aux_degree) + ")");
   }
 
@@ -257,8 +264,9 @@ bool Scenario::IsValid(std::string* error) const {
     return Fail(error, "discretization.phases: unknown phases \"" + discretization.phases +
                            "\" (expected \"timed_ends\" or \"spatial\")");
   }
-  if (discretization.time_intervals < 1 || discretization.time_intervals > 100) {
-    return Fail(error, "discretization.time_intervals: must be in 1..100 (got " +
+  if (discretization.time_intervals < 1 || discretization.time_intervals > kMaxTimeIntervals) {
+    return Fail(error, "discretization.time_intervals: must be in 1.." +
+                           std::to_string(kMaxTimeIntervals) + " (got " +
                            std::to_string(discretization.time_intervals) + ")");
   }
   if (discretization.phases == kTimedEndsPhases && discretization.intervals < 4) {

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "nlp/scaled_problem.h"
+#include "stsopt/problem_size_estimate.h"
 #include "solver/ipopt_solver.h"
 #include "transcription/collocation_problem.h"
 #include "transcription/solver_frame.h"
@@ -47,7 +48,10 @@ Solution Solve(const Scenario& scenario, const SolveOptions& options,
   SolveSummary& summary = solution.summary;
   summary.backend = options.backend;
   std::string error;
-  if (!scenario.IsValid(&error) || !options.IsValid(&error)) {
+  // The memory estimate before the transcription: a discretization too large for the machine
+  // is refused in milliseconds instead of swapping for hours.
+  if (!scenario.IsValid(&error) || !options.IsValid(&error) ||
+      !CheckMemoryEstimate(scenario, options.memory_limit, &error)) {
     summary.status = SolveStatus::kInvalidInput;
     summary.solver_status = "Invalid_Input";
     summary.message = error;

@@ -38,6 +38,10 @@ bool SolveOptions::IsValid(std::string* error) const {
     return Fail(error, "time_limit: must be a finite number >= 0 [s] (0: none; got " +
                            FormatNumber(time_limit) + ")");
   }
+  if (!std::isfinite(memory_limit) || memory_limit < 0) {
+    return Fail(error, "memory_limit: must be a finite number >= 0 [bytes] (0: the memory "
+                       "available; got " + FormatNumber(memory_limit) + ")");
+  }
   // IPOPT's own range for print_level.
   if (print_level < 0 || print_level > 12) {
     return Fail(error, "print_level: must be in 0..12 (got " + std::to_string(print_level) + ")");

@@ -318,6 +318,18 @@ const BadArguments kBadArguments[] = {
     {"AlphaNotANumber", {"solve", "paper", "--alpha", "abc", "--out", "OUT"}, {"alpha", "abc"}},
     {"OneInterval", {"solve", "paper", "--intervals", "1", "--out", "OUT"}, {"intervals"}},
     {"DegreeSix", {"solve", "paper", "--degree", "6", "--out", "OUT"}, {"degree", "6"}},
+    // Once a silent hang while a transcription of 10^8 intervals was built: now the bound.
+    {"HundredMillionIntervals",
+     {"solve", "paper", "--intervals", "100000000", "--out", "OUT"},
+     {"discretization.intervals: must be in 2..5000 (got 100000000)"}},
+    {"HundredMillionIntervalsInASweep",
+     {"pareto", "paper", "--intervals", "100000000", "--out", "OUT"},
+     {"discretization.intervals", "2..5000"}},
+    {"TooManyStacks",
+     {"solve", std::string(STSOPT_SOURCE_DIR) +
+                   "/tests/data/fuzz-regressions/scenario/stacks-five-hundred-one.json",
+      "--out", "OUT"},
+     {"stacks: at most 500 stacks"}},
     {"AuxDegreeFour",
      {"solve", "paper", "--aux-degree", "4", "--out", "OUT"},
      {"aux_degree|aux-degree", "4"}},

@@ -471,7 +471,11 @@ const std::vector<BadInput> kBadInputs = {
      "crane.gravity: must be > 0"},
     {"AlphaZero", Edited([](Json& j) { j["alpha"] = 0; }), "alpha: must be in (0, 1]"},
     {"IntervalsOne", Edited([](Json& j) { j["discretization"]["intervals"] = 1; }),
-     "discretization.intervals: must be >= 2"},
+     "discretization.intervals: must be in 2..5000 (got 1)"},
+    // A typo that once hung the solve while it built a transcription too large to hold.
+    {"IntervalsHundredMillion",
+     Edited([](Json& j) { j["discretization"]["intervals"] = 100000000; }),
+     "discretization.intervals: must be in 2..5000 (got 100000000)"},
     {"GridUnknown", Edited([](Json& j) { j["discretization"]["grid"] = "chebyshev"; }),
      "discretization.grid: unknown grid \"chebyshev\""},
     {"PhasesUnknown", Edited([](Json& j) { j["discretization"]["phases"] = "three"; }),

@@ -34,6 +34,22 @@ TEST(ScenarioValidation, AcceptsANullErrorPointer) {
   EXPECT_FALSE(scenario.IsValid(nullptr));
 }
 
+// The documented upper bounds themselves are taken (one past each is refused below).
+TEST(ScenarioValidation, UpperBoundsOfTheSizesAreValid) {
+  Scenario scenario = PaperScenario();
+  scenario.discretization.intervals = kMaxIntervals;
+  scenario.discretization.degree = kMaxDegree;
+  scenario.discretization.aux_degree = kMaxAuxDegree;
+  scenario.discretization.time_intervals = kMaxTimeIntervals;
+  // kMaxStacks side by side over the travel [0, 1], each 0.30 high (under both rest points).
+  scenario.stacks.clear();
+  for (int i = 0; i < kMaxStacks; ++i) {
+    scenario.stacks.push_back({double(i) / kMaxStacks, double(i + 1) / kMaxStacks, 0.30});
+  }
+  std::string error;
+  EXPECT_TRUE(scenario.IsValid(&error)) << error;
+}
+
 TEST(ScenarioValidation, BoundaryValuesAreValid) {
   Scenario scenario = PaperScenario();
   scenario.regeneration = {0.0, 1.0};
@@ -112,9 +128,19 @@ const std::vector<InvalidCase> kInvalidCases = {
     {"AlphaNegative", [](Scenario& s) { s.alpha = -0.5; }, "alpha", "(0, 1]"},
     {"AlphaAboveOne", [](Scenario& s) { s.alpha = 1.01; }, "alpha", "(0, 1]"},
     {"OneInterval", [](Scenario& s) { s.discretization.intervals = 1; },
-     "discretization.intervals", ">= 2 (got 1)"},
+     "discretization.intervals", "2..5000 (got 1)"},
     {"NegativeIntervals", [](Scenario& s) { s.discretization.intervals = -4; },
-     "discretization.intervals", ">= 2"},
+     "discretization.intervals", "2..5000"},
+    {"IntervalsAboveTheBound", [](Scenario& s) { s.discretization.intervals = kMaxIntervals + 1; },
+     "discretization.intervals", "must be in 2..5000 (got 5001)"},
+    {"TimeIntervalsAboveTheBound",
+     [](Scenario& s) { s.discretization.time_intervals = kMaxTimeIntervals + 1; },
+     "discretization.time_intervals", "must be in 1..100 (got 101)"},
+    // Checked before the stacks are walked: 501 copies of one stack overlap, but the count is
+    // what is reported.
+    {"TooManyStacks",
+     [](Scenario& s) { s.stacks.assign(kMaxStacks + 1, s.stacks[0]); }, "stacks",
+     "at most 500 stacks (a real bay has about 40; got 501)"},
     {"DegreeZero", [](Scenario& s) { s.discretization.degree = 0; }, "discretization.degree",
      "1..5"},
     {"DegreeSix", [](Scenario& s) { s.discretization.degree = 6; }, "discretization.degree",

@@ -85,9 +85,25 @@ inline constexpr const char* kGradedGrid = "graded";
 inline constexpr const char* kTimedEndsPhases = "timed_ends";
 inline constexpr const char* kSpatialPhases = "spatial";
 
+// Upper bounds of Scenario::IsValid (README, "Scenario files"), so that a typo fails at once
+// with exit 2 instead of building an NLP that cannot fit. Each leaves ample room for a real bay:
+// a mega-max ship's 25 rows plus the quay lanes are about 40 stacks, resolved by 10-20 intervals
+// per row, 400-800 intervals; the convergence study stops at 400. 5000 intervals of degree 5
+// are still a problem that fits in memory (~0.3 M variables); the memory estimate of Solve()
+// guards the machine below these bounds.
+inline constexpr int kMaxIntervals = 5000;
+inline constexpr int kMaxStacks = 500;
+// Gauss-Legendre points per interval: past 5 the interpolation is not better for this smooth
+// dynamics, only the blocks bigger (the paper uses 1).
+inline constexpr int kMaxDegree = 5;
+inline constexpr int kMaxAuxDegree = 3;
+// A time phase covers 5 % of the travel or a vertical lift: 100 intervals resolve it far finer
+// than the spatial phase beside it.
+inline constexpr int kMaxTimeIntervals = 100;
+
 struct Discretization {
-  int intervals = 100;  // N intervals in x_p
-  int degree = 1;       // Legendre collocation points per interval (1..5)
+  int intervals = 100;  // N intervals in x_p (2..kMaxIntervals)
+  int degree = 1;       // Legendre collocation points per interval (1..kMaxDegree)
   int aux_degree = 1;   // degree of the epigraph polynomials z_T, z_H per interval (0..3)
   std::string grid = kUniformGrid;
   // For the graded grid: 0 is uniform, 1 the full cosine x = x0 + L (1 - cos(pi u)) / 2, and in
@@ -95,7 +111,7 @@ struct Discretization {
   // so O(1/N) in time, where the motion starts and ends at rest.
   double grading = 0.5;
   std::string phases = kSpatialPhases;
-  // With "timed_ends": intervals of each time phase's own time grid (1..100).
+  // With "timed_ends": intervals of each time phase's own time grid (1..kMaxTimeIntervals).
   int time_intervals = 12;
 };
 
@@ -124,7 +140,7 @@ struct Scenario {
   RestPoint start{0.0, 0.3};
   RestPoint end{1.0, 0.3};
   // Sorted by from (increasing x, whichever way the move goes), non-overlapping, inside the
-  // travel between start.x and end.x.
+  // travel between start.x and end.x; at most kMaxStacks.
   std::vector<Stack> stacks;
   Limits limits;
   // None: the payload is a point, as in the paper.

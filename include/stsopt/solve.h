@@ -49,6 +49,10 @@ struct SolveOptions {
   // Wall-clock budget of one Solve in s, set-up and a cold retry included; 0: none. A solve
   // still running then stops after the iteration under way, with status kTimeLimit.
   double time_limit = 0.0;
+  // [bytes] Solve refuses (kInvalidInput, naming discretization.intervals) a scenario whose
+  // estimated memory (problem_size_estimate.h) exceeds this or the machine's available memory,
+  // whichever is less; 0: the available memory alone.
+  double memory_limit = 0.0;
 
   bool IsValid(std::string* error) const;
 };
