@@ -3,7 +3,7 @@ BUILD_DIR ?= build
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 STSOPT := $(BUILD_DIR)/stsopt
 
-.PHONY: deps configure build cli demo demo-real test bench figures clean
+.PHONY: deps configure build cli demo demo-real test test-sanitize fuzz bench figures clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -49,10 +49,27 @@ figures: cli
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
 
+# The unit tests under AddressSanitizer and UndefinedBehaviorSanitizer, in their own build
+# folder (README, "Robustness checks"). SANITIZE_LABEL_EXCLUDE: the ctest labels left out.
+SANITIZE_BUILD_DIR ?= build-sanitize
+SANITIZE_LABEL_EXCLUDE ?= solve-heavy
+test-sanitize: deps
+	@cmake -S . -B $(SANITIZE_BUILD_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DSTSOPT_SANITIZE=address,undefined -DSTSOPT_BUILD_BENCHMARKS=OFF >/dev/null
+	@cmake --build $(SANITIZE_BUILD_DIR) -j $(JOBS)
+	cd $(SANITIZE_BUILD_DIR) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
+	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  ctest --output-on-failure -j $(JOBS) $(if $(SANITIZE_LABEL_EXCLUDE),-LE '$(SANITIZE_LABEL_EXCLUDE)')
+
+# libFuzzer on the scenario and solution readers, FUZZ_SECONDS each (scripts/fuzz.sh).
+FUZZ_SECONDS ?= 60
+fuzz: deps
+	@FUZZ_SECONDS=$(FUZZ_SECONDS) JOBS=$(JOBS) bash scripts/fuzz.sh
+
 # All timings; e.g. make bench BENCH_FILTER=Pareto for the sweeps alone.
 BENCH_FILTER ?= .
 bench: build
 	$(BUILD_DIR)/bench/stsopt_bench --benchmark_filter='$(BENCH_FILTER)'
 
 clean:
-	rm -rf $(BUILD_DIR)
+	rm -rf $(BUILD_DIR) $(SANITIZE_BUILD_DIR) build-fuzz

@@ -1,6 +1,12 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The executables whose tests are mostly whole solves and sweeps: `make test-sanitize` leaves
+# this ctest label out (README, "Robustness checks"); the readers, the model, the
+# transcription and the linear algebra all run under the sanitizers.
+set(STSOPT_SOLVE_HEAVY_TESTS test_paper_solve test_pareto test_pareto_cli test_convergence
+    test_warm_start test_figures_cli test_cli_next_steps)
+
 # One GoogleTest executable per component; each file below tests one thing.
 function(stsopt_test name)
   add_executable(${name} ${name}.cpp ${ARGN})
@@ -9,7 +15,11 @@ function(stsopt_test name)
   target_compile_definitions(${name} PRIVATE
     STSOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" STSOPT_CLI="$<TARGET_FILE:stsopt_cli>")
   add_dependencies(${name} stsopt_cli)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  set(labels unit)
+  if(name IN_LIST STSOPT_SOLVE_HEAVY_TESTS)
+    set(labels solve-heavy)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS ${labels})
 endfunction()
 
 file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
@@ -18,8 +28,11 @@ set(test_cli_units_sources ${PROJECT_SOURCE_DIR}/app/sweep_eta.cpp
     ${PROJECT_SOURCE_DIR}/app/option_suggestion.cpp
     ${PROJECT_SOURCE_DIR}/app/not_verified_advice.cpp ${PROJECT_SOURCE_DIR}/app/cli_common.cpp
     ${PROJECT_SOURCE_DIR}/app/solve_progress.cpp)
+# The fuzzers' entry points, run on the inputs they once crashed.
+set(test_fuzz_regressions_sources ${PROJECT_SOURCE_DIR}/fuzz/reader_entry_points.cpp)
 foreach(source ${test_sources})
   get_filename_component(name ${source} NAME_WE)
   stsopt_test(${name} ${${name}_sources})
 endforeach()
 target_include_directories(test_cli_units PRIVATE ${PROJECT_SOURCE_DIR}/app)
+target_include_directories(test_fuzz_regressions PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
