@@ -5,14 +5,13 @@
 // `make test-sanitize` too, where a memory error in them is a failure as well.
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <functional>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
+#include "cli_harness.h"
 #include "reader_entry_points.h"
 
 namespace stsopt {
@@ -30,19 +29,12 @@ std::vector<fs::path> InputsOf(const std::string& reader) {
   return inputs;
 }
 
-std::string ReadBytes(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 void ExpectEachRefused(const std::string& reader,
                        const std::function<bool(const std::string&)>& read) {
   const std::vector<fs::path> inputs = InputsOf(reader);
   EXPECT_FALSE(inputs.empty()) << "no inputs in " << (kRegressions / reader);
   for (const fs::path& input : inputs) {
-    EXPECT_FALSE(read(ReadBytes(input))) << input.filename() << " was taken";
+    EXPECT_FALSE(read(testing::ReadFile(input))) << input.filename() << " was taken";
   }
 }
 
