@@ -79,6 +79,7 @@ add_library(stsopt
   src/linear_solver/symmetric_matrix.cpp
   src/linear_solver/amd_ordering.cpp
   src/linear_solver/sparse_ldlt.cpp
+  src/linear_solver/block_ldlt.cpp
   src/linear_solver/pivoting_ldlt.cpp
   src/linear_solver/ma27_api.cpp
   src/io/scenario_json.cpp

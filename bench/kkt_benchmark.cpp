@@ -40,6 +40,8 @@ void KktPaperSolve(benchmark::State& state, stsopt::Backend backend) {
   if (backend == stsopt::Backend::kIpoptLdl) {
     state.counters["factor_per_iter"] = ldl.factorizations * per_iteration / 1e3;
     state.counters["factor_ms"] = 1e3 * ldl.factor_seconds / std::max(1, ldl.factorizations);
+    state.counters["pivoting_share"] =
+        static_cast<double>(ldl.pivoting_factorizations) / std::max(1, ldl.factorizations);
     state.counters["solve_ms"] = 1e3 * ldl.solve_seconds / std::max(1, ldl.solves);
   }
   state.counters["objective"] = last.objective;

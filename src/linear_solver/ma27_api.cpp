@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "linear_solver/amd_ordering.h"
+#include "linear_solver/block_ldlt.h"
 #include "linear_solver/pivoting_ldlt.h"
 #include "linear_solver/sparse_ldlt.h"
 #include "linear_solver/symmetric_matrix.h"
@@ -23,24 +24,38 @@ using Clock = std::chrono::steady_clock;
 // delta_c is at least about 1e-8 mu^(1/4) >= 1e-11 against entries of order one, well above.
 constexpr double kZeroPivotTolerance = 1e-14;
 constexpr int kMagic = 0x53545331;  // marks IKEEP / IW as holding one of our handles
-// A diagonal this small against its row marks a constraint row at the first factorization
-// (IPOPT's delta_c is 0 there), to be ordered after the variable it is matched with.
-constexpr double kTinyDiagonal = 1e-8;
+// A diagonal this small against its row is weak (a constraint row, whose diagonal is IPOPT's
+// delta_c, or a variable without Hessian diagonal whose barrier term is small): it is paired
+// with a row it has an entry in into a 2x2 pivot fixed in the first analysis.
+constexpr double kWeakDiagonal = 1e-6;
+// The pivoting factorization whose pivots become the next fixed ones tests with at least this
+// threshold: at IPOPT's default u = 1e-8 the next matrix fails the test in 41 % of the
+// factorizations of the paper at N 100, at 1e-6 in 15 % (1e-4: 7 %, but a slower order).
+constexpr double kSequenceThreshold = 1e-6;
 // IPOPT sets CNTL(1) to ma27_pivtol (default 1e-8) and raises it toward ma27_pivtolmax when it
 // wants more accurate solves; the threshold u of the pivoting factorization, clamped to MA27's
 // range.
 constexpr double kMinThreshold = 1e-12, kMaxThreshold = 0.5;
 
-// Each factorization tries the 1x1 factorization first (fast, no pivoting) with the threshold
-// test as its growth limit; where a pivot fails it (or is zero), the threshold-pivoting one
-// factors the matrix in the same order. Both give the same factor where the first passes.
+// Each factorization tries the factorization with 1x1 and 2x2 pivots fixed in the analysis
+// first (fast, no pivoting) with the threshold test as its growth limit; where a pivot fails it
+// (or is zero), the threshold-pivoting one factors the matrix (in the first analysis's order),
+// and its pivots become the fixed ones. The fixed pivots are at first the pairs of
+// PairedAmdOrdering on the first matrix's values.
 struct Instance {
   SymmetricMatrix matrix;
   bool ordered = false;  // the order needs the first factorization's values
-  SparseLdlt ldlt;
+  BlockLdlt ldlt;
   PivotingLdlt pivoting;
   bool pivoted = false;  // the last factorization is the pivoting one
 };
+
+void Analyse(Instance* instance) {
+  std::vector<PivotGroup> groups = PairedAmdOrdering(instance->matrix, kWeakDiagonal);
+  instance->ldlt.Analyse(instance->matrix, groups);
+  instance->pivoting.Analyse(instance->matrix, Flatten(groups));
+  instance->ordered = true;
+}
 
 struct Registry {
   std::mutex mutex;
@@ -159,19 +174,19 @@ void stsopt_ma27bd(int* /*N*/, int* /*NZ*/, const int* /*IRN*/, const int* /*ICN
   }
   const Clock::time_point start = Clock::now();
   instance->matrix.SetValues(A);
-  if (!instance->ordered) {
-    std::vector<int> order = MatchedAmdOrdering(instance->matrix, kTinyDiagonal);
-    instance->ldlt.Analyse(instance->matrix, order);
-    instance->pivoting.Analyse(instance->matrix, std::move(order));
-    instance->ordered = true;
-  }
+  if (!instance->ordered) Analyse(instance);
   const double threshold = std::clamp(CNTL[0], kMinThreshold, kMaxThreshold);
   FactorResult result =
       instance->ldlt.Factor(instance->matrix, kZeroPivotTolerance, 1.0 / threshold);
   instance->pivoted = result.singular || result.unstable;
   if (instance->pivoted) {
-    result = instance->pivoting.Factor(instance->matrix, threshold, kZeroPivotTolerance);
+    const double pivoting_threshold = std::max(threshold, kSequenceThreshold);
+    result = instance->pivoting.Factor(instance->matrix, pivoting_threshold, kZeroPivotTolerance);
     ++statistics.pivoting_factorizations;
+    // The pivots that worked become the fixed pivots for the next factorizations: IPOPT's
+    // matrices change little from one to the next.
+    if (!result.singular)
+      instance->ldlt.Analyse(instance->matrix, instance->pivoting.PivotSequence());
   }
   statistics.factor_seconds += SecondsSince(start);
   ++statistics.factorizations;

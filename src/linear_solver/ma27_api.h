@@ -30,7 +30,7 @@ class Ma27InstanceScope {
 struct Ma27Statistics {
   int analyses = 0;
   int factorizations = 0;
-  int pivoting_factorizations = 0;  // of those, redone with threshold pivoting
+  int pivoting_factorizations = 0;  // of those, redone with threshold pivoting (the fixed pivots failed)
   int singular_reports = 0;
   int solves = 0;
   int refinement_steps = 0;

@@ -286,6 +286,19 @@ FactorResult PivotingLdlt::Factor(const SymmetricMatrix& matrix, double threshol
   return result;
 }
 
+std::vector<PivotGroup> PivotingLdlt::PivotSequence() const {
+  std::vector<PivotGroup> groups;
+  for (size_t s = 0; s < sequence_.size(); ++s) {
+    if (partner_step_[s] < 0) {
+      groups.push_back({sequence_[s], -1});
+    } else if (partner_step_[s] == static_cast<int>(s) + 1) {
+      groups.push_back({sequence_[s], sequence_[s + 1]});
+      ++s;
+    }
+  }
+  return groups;
+}
+
 void PivotingLdlt::SolveOnce(double* b) const {
   const int n = dimension();
   // L y = b; within a 2x2 block L(t, s) = 0, so steps in order work for both kinds.

@@ -19,6 +19,7 @@
 #include <utility>
 #include <vector>
 
+#include "linear_solver/amd_ordering.h"
 #include "linear_solver/iterative_refinement.h"
 #include "linear_solver/sparse_ldlt.h"
 #include "linear_solver/symmetric_matrix.h"
@@ -45,6 +46,10 @@ class PivotingLdlt {
   int dimension() const { return static_cast<int>(order_.size()); }
   long long factor_nonzeros() const { return static_cast<long long>(l_row_.size()); }
   const PivotingStatistics& statistics() const { return statistics_; }
+  // The pivots of the last complete factorization in the order taken (a 2x2 pivot as one
+  // group, delays included): an order in which a fixed-pivot factorization of a nearby matrix
+  // (IPOPT's next iterate) passes without pivoting.
+  std::vector<PivotGroup> PivotSequence() const;
 
  private:
   // A column of the not-yet-eliminated part of A - L D L^T, dense in `value`, its rows listed.
