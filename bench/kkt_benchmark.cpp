@@ -42,6 +42,8 @@ void KktPaperSolve(benchmark::State& state, stsopt::Backend backend) {
     state.counters["factor_ms"] = 1e3 * ldl.factor_seconds / std::max(1, ldl.factorizations);
     state.counters["pivoting_share"] =
         static_cast<double>(ldl.pivoting_factorizations) / std::max(1, ldl.factorizations);
+    state.counters["singular_share"] =
+        static_cast<double>(ldl.singular_reports) / std::max(1, ldl.factorizations);
     state.counters["solve_ms"] = 1e3 * ldl.solve_seconds / std::max(1, ldl.solves);
   }
   state.counters["objective"] = last.objective;

@@ -185,6 +185,8 @@ void stsopt_ma27bd(int* /*N*/, int* /*NZ*/, const int* /*IRN*/, const int* /*ICN
     ++statistics.pivoting_factorizations;
     // The pivots that worked become the fixed pivots for the next factorizations: IPOPT's
     // matrices change little from one to the next.
+    // (Ordering the next pivoting factorization by them too was slower: 1.26 s of CPU for the
+    // paper at N 100 against 0.95 s.)
     if (!result.singular)
       instance->ldlt.Analyse(instance->matrix, instance->pivoting.PivotSequence());
   }
