@@ -6,7 +6,9 @@
 #include <Eigen/Dense>
 
 #include <cmath>
+#include <fstream>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "linear_solver/symmetric_matrix.h"
@@ -76,6 +78,91 @@ inline Eigen::MatrixXd StageKkt(int stages, int nx, int nu, double row_scale, do
   std::uniform_real_distribution<double> exponent(-row_scale, row_scale);
   for (int i = 0; i < n; ++i) scale[i] = std::pow(10.0, exponent(*random));
   return scale.asDiagonal() * k * scale.asDiagonal();
+}
+
+// diag(2, 3) plus three [[0, b], [b, 0]] blocks (eigenvalues +-b), coupled weakly to the first
+// rows: every zero diagonal needs a 2x2 pivot, a 1x1 pivot on it is zero. 3 negative
+// eigenvalues.
+inline Eigen::MatrixXd SwapBlocksMatrix() {
+  const int n = 8;
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, n);
+  a(0, 0) = 2;
+  a(1, 1) = 3;
+  for (int k = 0; k < 3; ++k) {
+    const int i = 2 + 2 * k;
+    a(i, i + 1) = a(i + 1, i) = 1.0 + k;
+    a(i, k % 2) = a(k % 2, i) = 0.1;
+  }
+  return a;
+}
+
+// IPOPT's KKT matrix at iteration ~80 of the paper at N 20, alpha 0.99 with the ipopt-ldl
+// backend (mu 1e-11, delta_c about 1e-11): MA27 triplets "n nz" then "i j value" lines.
+// The 1x1 factorization in AMD order counts 441 negative eigenvalues, the matrix has 440.
+constexpr char kPaperKkt[] = STSOPT_SOURCE_DIR
+    "/tests/data/kkt_paper_n20_alpha099_late_iteration_wrong_inertia_without_pivoting.txt";
+
+struct StoredKkt {
+  int dimension = 0;
+  Triplets triplets;
+  // `matrix` set to these triplets with `values` (the stored ones if null); false if invalid.
+  bool Set(SymmetricMatrix* matrix, const std::vector<double>* values = nullptr) const {
+    int bad = 0;
+    if (!matrix->SetPattern(dimension, triplets.rows.size(), triplets.rows.data(),
+                            triplets.cols.data(), &bad))
+      return false;
+    matrix->SetValues((values ? *values : triplets.values).data());
+    return true;
+  }
+  Eigen::MatrixXd Dense(const std::vector<double>* values = nullptr) const {
+    const std::vector<double>& v = values ? *values : triplets.values;
+    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(dimension, dimension);
+    for (size_t t = 0; t < v.size(); ++t) {
+      const int i = triplets.rows[t] - 1, j = triplets.cols[t] - 1;
+      a(i, j) += v[t];
+      if (i != j) a(j, i) += v[t];
+    }
+    return a;
+  }
+};
+// False if the file cannot be read.
+inline bool ReadStoredKkt(const std::string& path, StoredKkt* kkt) {
+  std::ifstream in(path);
+  int nz = 0;
+  in >> kkt->dimension >> nz;
+  kkt->triplets.rows.resize(nz);
+  kkt->triplets.cols.resize(nz);
+  kkt->triplets.values.resize(nz);
+  for (int t = 0; t < nz; ++t)
+    in >> kkt->triplets.rows[t] >> kkt->triplets.cols[t] >> kkt->triplets.values[t];
+  return static_cast<bool>(in);
+}
+
+// max |x - x_dense| / max |x_dense| for A x = b with a random b, x_dense from a dense LU;
+// `ldlt` has factored `matrix`, which holds `a`.
+template <class Ldlt>
+double ErrorAgainstDenseLu(const Ldlt& ldlt, const SymmetricMatrix& matrix,
+                           const Eigen::MatrixXd& a, std::mt19937* random) {
+  std::normal_distribution<double> normal;
+  Eigen::VectorXd b(a.rows());
+  for (int i = 0; i < a.rows(); ++i) b[i] = normal(*random);
+  const Eigen::VectorXd x_dense = Eigen::FullPivLU<Eigen::MatrixXd>(a).solve(b);
+  Eigen::VectorXd x = b;
+  ldlt.Solve(matrix, x.data());
+  return (x - x_dense).lpNorm<Eigen::Infinity>() / x_dense.lpNorm<Eigen::Infinity>();
+}
+
+// |A x - b| / (|A| |x| + |b|) (infinity norms) for A x = b with a random b.
+template <class Ldlt>
+double BackwardError(const Ldlt& ldlt, const SymmetricMatrix& matrix, const Eigen::MatrixXd& a,
+                     std::mt19937* random) {
+  std::normal_distribution<double> normal;
+  Eigen::VectorXd b(a.rows());
+  for (int i = 0; i < a.rows(); ++i) b[i] = normal(*random);
+  Eigen::VectorXd x = b;
+  ldlt.Solve(matrix, x.data());
+  return (a * x - b).lpNorm<Eigen::Infinity>() /
+         (a.lpNorm<Eigen::Infinity>() * x.lpNorm<Eigen::Infinity>() + b.lpNorm<Eigen::Infinity>());
 }
 
 }  // namespace stsopt::linear_solver

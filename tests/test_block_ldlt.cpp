@@ -7,7 +7,6 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
-#include <fstream>
 #include <random>
 #include <vector>
 
@@ -36,26 +35,11 @@ void Factor(const Eigen::MatrixXd& a, Factored* f) {
   f->result = f->ldlt.Factor(f->matrix, kZeroTolerance, kGrowthLimit);
 }
 
-// max |x - x_dense| / max |x_dense| for A x = b with a random b, x_dense from a dense LU.
 double ErrorAgainstDenseLu(const Factored& f, const Eigen::MatrixXd& a, std::mt19937* random) {
-  std::normal_distribution<double> normal;
-  Eigen::VectorXd b(a.rows());
-  for (int i = 0; i < a.rows(); ++i) b[i] = normal(*random);
-  const Eigen::VectorXd x_dense = Eigen::FullPivLU<Eigen::MatrixXd>(a).solve(b);
-  Eigen::VectorXd x = b;
-  f.ldlt.Solve(f.matrix, x.data());
-  return (x - x_dense).lpNorm<Eigen::Infinity>() / x_dense.lpNorm<Eigen::Infinity>();
+  return linear_solver::ErrorAgainstDenseLu(f.ldlt, f.matrix, a, random);
 }
-
-// |A x - b| / (|A| |x| + |b|) (infinity norms) for A x = b with a random b.
 double BackwardError(const Factored& f, const Eigen::MatrixXd& a, std::mt19937* random) {
-  std::normal_distribution<double> normal;
-  Eigen::VectorXd b(a.rows());
-  for (int i = 0; i < a.rows(); ++i) b[i] = normal(*random);
-  Eigen::VectorXd x = b;
-  f.ldlt.Solve(f.matrix, x.data());
-  return (a * x - b).lpNorm<Eigen::Infinity>() /
-         (a.lpNorm<Eigen::Infinity>() * x.lpNorm<Eigen::Infinity>() + b.lpNorm<Eigen::Infinity>());
+  return linear_solver::BackwardError(f.ldlt, f.matrix, a, random);
 }
 
 void ExpectExactInertia(const Factored& f, const Eigen::MatrixXd& a) {
@@ -91,17 +75,8 @@ TEST(PairedAmdOrdering, PairsEachWeakRowAndCoversEveryRowOnce) {
 }
 
 TEST(BlockLdlt, SwapBlocksNeedTheirTwoByTwoPivots) {
-  // diag(2, 3) plus three [[0, b], [b, 0]] blocks (eigenvalues +-b): every 1x1 pivot on a zero
-  // diagonal is zero, the pairs are exact.
-  const int n = 8;
-  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, n);
-  a(0, 0) = 2;
-  a(1, 1) = 3;
-  for (int k = 0; k < 3; ++k) {
-    const int i = 2 + 2 * k;
-    a(i, i + 1) = a(i + 1, i) = 1.0 + k;
-    a(i, k % 2) = a(k % 2, i) = 0.1;
-  }
+  // Every 1x1 pivot on a zero diagonal is zero, the pairs are exact.
+  const Eigen::MatrixXd a = SwapBlocksMatrix();
   Factored f;
   Factor(a, &f);
   ExpectExactInertia(f, a);
@@ -156,42 +131,15 @@ TEST(BlockLdlt, RankDeficientMatricesAreReportedSingular) {
   EXPECT_TRUE(f.result.singular);
 }
 
-// IPOPT's KKT matrix at iteration ~80 of the paper at N 20, alpha 0.99 (mu 1e-11, delta_c about
-// 1e-11): MA27 triplets "n nz" then "i j value" lines.
-constexpr char kPaperKkt[] = STSOPT_SOURCE_DIR
-    "/tests/data/kkt_paper_n20_alpha099_late_iteration_wrong_inertia_without_pivoting.txt";
-
-void ReadPaperKkt(SymmetricMatrix* matrix, Eigen::MatrixXd* dense, std::vector<int>* rows,
-                  std::vector<int>* cols, std::vector<double>* values) {
-  std::ifstream in(kPaperKkt);
-  ASSERT_TRUE(in) << kPaperKkt;
-  int n = 0, nz = 0;
-  in >> n >> nz;
-  rows->resize(nz);
-  cols->resize(nz);
-  values->resize(nz);
-  for (int t = 0; t < nz; ++t) in >> (*rows)[t] >> (*cols)[t] >> (*values)[t];
-  ASSERT_TRUE(in);
-  int bad = 0;
-  ASSERT_TRUE(matrix->SetPattern(n, nz, rows->data(), cols->data(), &bad));
-  matrix->SetValues(values->data());
-  *dense = Eigen::MatrixXd::Zero(n, n);
-  for (int t = 0; t < nz; ++t) {
-    (*dense)((*rows)[t] - 1, (*cols)[t] - 1) += (*values)[t];
-    if ((*rows)[t] != (*cols)[t]) (*dense)((*cols)[t] - 1, (*rows)[t] - 1) += (*values)[t];
-  }
-}
-
 TEST(BlockLdlt, PivotSequenceOfThePivotingFactorizationPassesOnANearbyMatrix) {
   // ipopt-ldl's fall-back: the pivots the threshold-pivoting factorization took become the
   // fixed pivots of the next factorizations. On the paper's stored KKT matrix and on a copy
   // with every value moved by up to 1e-3 (relative), they pass the test at u = 1e-8 with the
   // dense inertia and a backward error at rounding level (the matrix's condition is ~1e20).
+  StoredKkt kkt;
+  ASSERT_TRUE(ReadStoredKkt(kPaperKkt, &kkt)) << kPaperKkt;
   SymmetricMatrix matrix;
-  Eigen::MatrixXd dense;
-  std::vector<int> rows, cols;
-  std::vector<double> values;
-  ReadPaperKkt(&matrix, &dense, &rows, &cols, &values);
+  ASSERT_TRUE(kkt.Set(&matrix));
   PivotingLdlt pivoting;
   pivoting.Analyse(matrix, Flatten(PairedAmdOrdering(matrix, kWeakDiagonal)));
   const FactorResult pivoted = pivoting.Factor(matrix, 1e-6, kZeroTolerance);
@@ -202,18 +150,11 @@ TEST(BlockLdlt, PivotSequenceOfThePivotingFactorizationPassesOnANearbyMatrix) {
   std::uniform_real_distribution<double> change(-1e-3, 1e-3);
   for (bool perturbed : {false, true}) {
     Factored f;
-    std::vector<double> v = values;
+    std::vector<double> v = kkt.triplets.values;
     if (perturbed)
       for (double& x : v) x *= 1.0 + change(random);
-    int bad = 0;
-    ASSERT_TRUE(f.matrix.SetPattern(matrix.dimension(), static_cast<int>(v.size()), rows.data(),
-                                    cols.data(), &bad));
-    f.matrix.SetValues(v.data());
-    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(matrix.dimension(), matrix.dimension());
-    for (size_t t = 0; t < v.size(); ++t) {
-      a(rows[t] - 1, cols[t] - 1) += v[t];
-      if (rows[t] != cols[t]) a(cols[t] - 1, rows[t] - 1) += v[t];
-    }
+    ASSERT_TRUE(kkt.Set(&f.matrix, &v));
+    const Eigen::MatrixXd a = kkt.Dense(&v);
     f.ldlt.Analyse(f.matrix, sequence);
     f.result = f.ldlt.Factor(f.matrix, kZeroTolerance, kGrowthLimit);
     ExpectExactInertia(f, a);
@@ -223,11 +164,11 @@ TEST(BlockLdlt, PivotSequenceOfThePivotingFactorizationPassesOnANearbyMatrix) {
 }
 
 TEST(BlockLdlt, PaperKktPassesTheThresholdTestWhereOneByOnePivotsDoNot) {
+  StoredKkt kkt;
+  ASSERT_TRUE(ReadStoredKkt(kPaperKkt, &kkt)) << kPaperKkt;
   Factored f;
-  Eigen::MatrixXd dense;
-  std::vector<int> rows, cols;
-  std::vector<double> values;
-  ReadPaperKkt(&f.matrix, &dense, &rows, &cols, &values);
+  ASSERT_TRUE(kkt.Set(&f.matrix));
+  const Eigen::MatrixXd dense = kkt.Dense();
   // What ipopt-ldl's fast path did before: 1x1 pivots in the matched order meet a multiplier
   // above 1e8 and every factorization fell back to pivoting.
   SparseLdlt one_by_one;

@@ -6,7 +6,6 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
-#include <fstream>
 #include <random>
 #include <string>
 #include <vector>
@@ -44,15 +43,8 @@ FactorResult FactorWithoutPivoting(const Eigen::MatrixXd& a) {
   return ldlt.Factor(matrix, kZeroTolerance);
 }
 
-// max |x - x_dense| / max |x_dense| for A x = b with a random b, x_dense from a dense LU.
 double ErrorAgainstDenseLu(const Factored& f, const Eigen::MatrixXd& a, std::mt19937* random) {
-  std::normal_distribution<double> normal;
-  Eigen::VectorXd b(a.rows());
-  for (int i = 0; i < a.rows(); ++i) b[i] = normal(*random);
-  const Eigen::VectorXd x_dense = Eigen::FullPivLU<Eigen::MatrixXd>(a).solve(b);
-  Eigen::VectorXd x = b;
-  f.ldlt.Solve(f.matrix, x.data());
-  return (x - x_dense).lpNorm<Eigen::Infinity>() / x_dense.lpNorm<Eigen::Infinity>();
+  return linear_solver::ErrorAgainstDenseLu(f.ldlt, f.matrix, a, random);
 }
 
 void ExpectExactInertia(const Factored& f, const Eigen::MatrixXd& a) {
@@ -63,17 +55,7 @@ void ExpectExactInertia(const Factored& f, const Eigen::MatrixXd& a) {
 }
 
 TEST(PivotingLdlt, SwapBlocksEmbeddedInAKktMatrixGetExactInertia) {
-  // diag(2, 3) plus three [[0, b], [b, 0]] blocks (eigenvalues +-b), coupled weakly to the
-  // first rows: every zero diagonal needs a 2x2 pivot, a 1x1 pivot on it is zero.
-  const int n = 8;
-  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, n);
-  a(0, 0) = 2;
-  a(1, 1) = 3;
-  for (int k = 0; k < 3; ++k) {
-    const int i = 2 + 2 * k;
-    a(i, i + 1) = a(i + 1, i) = 1.0 + k;
-    a(i, k % 2) = a(k % 2, i) = 0.1;
-  }
+  const Eigen::MatrixXd a = SwapBlocksMatrix();
   EXPECT_TRUE(FactorWithoutPivoting(a).singular);  // what the 1x1 factorization reports
   Factored f;
   Factor(a, &f);
@@ -187,29 +169,11 @@ TEST(PivotingLdlt, RankDeficientMatricesAreReportedSingular) {
   EXPECT_TRUE(f.result.singular);
 }
 
-// IPOPT's KKT matrix at iteration ~80 of the paper at N 20, alpha 0.99 with the ipopt-ldl
-// backend (mu 1e-11, delta_c about 1e-11): MA27 triplets "n nz" then "i j value" lines.
-// The 1x1 factorization in AMD order counts 441 negative eigenvalues, the matrix has 440.
-constexpr char kPaperKkt[] = STSOPT_SOURCE_DIR
-    "/tests/data/kkt_paper_n20_alpha099_late_iteration_wrong_inertia_without_pivoting.txt";
-
 void ReadPaperKkt(SymmetricMatrix* matrix, Eigen::MatrixXd* dense) {
-  std::ifstream in(kPaperKkt);
-  ASSERT_TRUE(in) << kPaperKkt;
-  int n = 0, nz = 0;
-  in >> n >> nz;
-  std::vector<int> rows(nz), cols(nz);
-  std::vector<double> values(nz);
-  for (int t = 0; t < nz; ++t) in >> rows[t] >> cols[t] >> values[t];
-  ASSERT_TRUE(in);
-  int bad = 0;
-  ASSERT_TRUE(matrix->SetPattern(n, nz, rows.data(), cols.data(), &bad));
-  matrix->SetValues(values.data());
-  *dense = Eigen::MatrixXd::Zero(n, n);
-  for (int t = 0; t < nz; ++t) {
-    (*dense)(rows[t] - 1, cols[t] - 1) += values[t];
-    if (rows[t] != cols[t]) (*dense)(cols[t] - 1, rows[t] - 1) += values[t];
-  }
+  StoredKkt kkt;
+  ASSERT_TRUE(ReadStoredKkt(kPaperKkt, &kkt)) << kPaperKkt;
+  ASSERT_TRUE(kkt.Set(matrix));
+  *dense = kkt.Dense();
 }
 
 TEST(PivotingLdlt, PaperKktGetsExactInertiaWithFillNearTheOneByOneFactorization) {
@@ -242,16 +206,8 @@ TEST(PivotingLdlt, PaperKktGetsExactInertiaWithFillNearTheOneByOneFactorization)
         << c.matched_order << " " << c.threshold;
     // The normwise backward error of a solve, against the dense matrix.
     std::mt19937 random(2);
-    std::normal_distribution<double> normal;
-    Eigen::VectorXd b(dense.rows());
-    for (int i = 0; i < b.size(); ++i) b[i] = normal(random);
-    Eigen::VectorXd x = b;
-    ldlt.Solve(matrix, x.data());
-    const double backward_error =
-        (dense * x - b).lpNorm<Eigen::Infinity>() /
-        (dense.lpNorm<Eigen::Infinity>() * x.lpNorm<Eigen::Infinity>() +
-         b.lpNorm<Eigen::Infinity>());
-    EXPECT_LT(backward_error, 1e-14) << c.matched_order << " " << c.threshold;
+    EXPECT_LT(BackwardError(ldlt, matrix, dense, &random), 1e-14)
+        << c.matched_order << " " << c.threshold;
   }
 }
 
