@@ -11,7 +11,6 @@
 #include "linear_solver/amd_ordering.h"
 #include "linear_solver/block_ldlt.h"
 #include "linear_solver/pivoting_ldlt.h"
-#include "linear_solver/sparse_ldlt.h"
 #include "linear_solver/symmetric_matrix.h"
 
 namespace stsopt::linear_solver {

@@ -1,8 +1,9 @@
 // Our sparse LDL^T behind IPOPT's MA27 interface: IPOPT's HSL loader takes the four MA27 entry
-// points from us (LSL_setMA27), so `linear_solver=ma27` factors with SparseLdlt. No HSL library
-// is involved. Each ma27ad_ call (IPOPT's main system, the restoration phase's) creates an
-// instance; its handle travels in IKEEP (to ma27bd_) and IW (to ma27cd_), the arrays IPOPT keeps
-// per linear solver, so several instances coexist.
+// points from us (LSL_setMA27), so `linear_solver=ma27` factors with BlockLdlt (fixed 1x1 and
+// 2x2 pivots), falling back to PivotingLdlt. No HSL library is involved. Each ma27ad_ call
+// (IPOPT's main system, the restoration phase's) creates an instance; its handle travels in
+// IKEEP (to ma27bd_) and IW (to ma27cd_), the arrays IPOPT keeps per linear solver, so several
+// instances coexist.
 #pragma once
 
 #include <vector>
@@ -30,7 +31,8 @@ class Ma27InstanceScope {
 struct Ma27Statistics {
   int analyses = 0;
   int factorizations = 0;
-  int pivoting_factorizations = 0;  // of those, redone with threshold pivoting (the fixed pivots failed)
+  // Of those, redone with threshold pivoting (a fixed pivot failed the test).
+  int pivoting_factorizations = 0;
   int singular_reports = 0;
   int solves = 0;
   int refinement_steps = 0;
