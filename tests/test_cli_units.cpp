@@ -39,12 +39,15 @@ TEST(SweepEta, IsFedTheChainsAsTheSweepCutsThem) {
     EXPECT_EQ(options.PlannedColdStarts(), chains) << alphas << " alphas";
     EXPECT_EQ(options.PlannedWorkers(), std::min(2, chains)) << alphas << " alphas";
   }
-  options.continuation = false;  // --cold: every alpha cold, still one chain per worker
+  options.continuation = false;  // --cold: every alpha cold and its own chain
   EXPECT_EQ(options.PlannedColdStarts(), 1);
+  options.alphas.assign(9, 0.5);  // fewer than a chain_length, and still both workers busy
+  EXPECT_EQ(options.PlannedChains(), 9);
+  EXPECT_EQ(options.PlannedWorkers(), 2);
   options.alphas.assign(99, 0.5);
   EXPECT_EQ(options.PlannedColdStarts(), 99);
   options.jobs = 8;
-  EXPECT_EQ(options.PlannedWorkers(), 4);
+  EXPECT_EQ(options.PlannedWorkers(), 8);
 }
 
 // The README's default sweep: 99 alphas in 4 chains on 2 workers, a cold start ~90 iterations,

@@ -75,7 +75,8 @@ struct ParetoOptions {
   int warm_max_iterations = 200;
   // The sorted alphas are cut into chains of at most this many; each chain starts cold at its
   // middle alpha and continues outward in both directions. The cut depends on the alphas only,
-  // never on `jobs`, so that every job count gives the same front.
+  // never on `jobs`, so that every job count gives the same front. Without continuation every
+  // alpha is its own chain: nothing passes between alphas, and every worker can take one.
   int chain_length = 25;
   SolveOptions solve;
   // Replay the highlighted solutions in the time domain (Verify), as `stsopt solve` does.
@@ -89,6 +90,7 @@ struct ParetoOptions {
   // starts cold (one per chain, or every alpha without continuation) and the workers busy
   // (no more than there are chains; each runs whole chains).
   int PlannedChains() const;
+  int PlannedChainLength() const;  // chain_length, or 1 without continuation
   int PlannedColdStarts() const;
   int PlannedWorkers() const;
 };

@@ -59,8 +59,11 @@ bool ParetoOptions::IsValid(std::string* error) const {
 }
 
 int ParetoOptions::PlannedChains() const {
-  return static_cast<int>(pareto::PlanChains(static_cast<int>(alphas.size()), chain_length).size());
+  return static_cast<int>(
+      pareto::PlanChains(static_cast<int>(alphas.size()), PlannedChainLength()).size());
 }
+
+int ParetoOptions::PlannedChainLength() const { return continuation ? chain_length : 1; }
 
 int ParetoOptions::PlannedColdStarts() const {
   return continuation ? PlannedChains() : static_cast<int>(alphas.size());
@@ -86,7 +89,7 @@ ParetoFront SweepParetoFront(const Scenario& scenario, const ParetoOptions& opti
   std::set<int> highlighted;
   for (double alpha : options.highlight) highlighted.insert(IndexOf(alphas, alpha));
 
-  const std::vector<pareto::Chain> chains = pareto::PlanChains(count, options.chain_length);
+  const std::vector<pareto::Chain> chains = pareto::PlanChains(count, options.PlannedChainLength());
   front.chains = static_cast<int>(chains.size());
   front.jobs = options.PlannedWorkers();
 
