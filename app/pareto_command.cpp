@@ -1,6 +1,5 @@
 #include "pareto_command.h"
 
-#include <algorithm>
 #include <cstdio>
 
 #include "list_arguments.h"
@@ -131,19 +130,10 @@ int RunPareto(const ParetoArguments& args) {
                 std::to_string(failed) + " of " + std::to_string(front.points.size()) +
                     " alphas did not converge (see pareto.csv)");
   }
-  // Every highlighted solution that is NOT verified is named; the next step follows the one
-  // that goes deepest into a stack, so that the margin it suggests covers the others too.
-  std::vector<size_t> failing;
-  for (size_t i = 0; i < front.highlighted.size(); ++i) {
-    const Verification* v = front.verification_of(i);
-    if (v != nullptr && !v->verified()) failing.push_back(i);
-  }
+  // Every highlighted solution that is NOT verified is named; the next step follows the deepest.
+  const std::vector<size_t> failing = front.NotVerifiedDeepestLast();
   if (!failing.empty()) {
-    const auto deepest = std::min_element(failing.begin(), failing.end(), [&](size_t a, size_t b) {
-      return front.verifications[a].drive.measures.clearance <
-             front.verifications[b].drive.measures.clearance;
-    });
-    const size_t worst = *deepest;
+    const size_t worst = failing.back();
     for (size_t i : failing) {
       if (i == worst) continue;
       std::fprintf(stderr, "stsopt: the solution at alpha %s is NOT verified: %s\n",

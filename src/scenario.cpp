@@ -28,7 +28,7 @@ std::string ComputedNumber(double value, double compared_with) {
   const bool reads_alike = short_text == util::Format("%.10g", compared_with);
   return reads_alike && value != compared_with ? util::ExactNumber(value) : short_text;
 }
-std::string ComputedNumber(double value) { return ComputedNumber(value, value); }
+std::string ComputedNumber(double value) { return util::Format("%.10g", value); }
 
 bool Fail(std::string* error, const std::string& message) {
   if (error != nullptr) *error = message;

@@ -153,8 +153,9 @@ TEST(DriveReplay, VerifyHandsOutTheSamplesOfTheReplayThatDecided) {
               v.drive.measures.end_position_error, 1e-12);
   EXPECT_NEAR(last.state[kDepth] - solution.scenario.end.depth, v.drive.measures.end_depth_error,
               1e-12);
-  // The same as a replay run on its own.
-  const Replay again = DriveReplayOf(solution);
+  // The same as a replay run again.
+  Replay again;
+  Verify(solution, {}, &again);
   ASSERT_EQ(again.samples.size(), driven.samples.size());
   EXPECT_EQ(again.samples.back().state[kPosition], last.state[kPosition]);
   // A solution Verify cannot replay says why, in the replay too.

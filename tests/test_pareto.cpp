@@ -117,6 +117,14 @@ TEST(Tradeoffs, TheNumbersOfANotVerifiedSolutionAreMarked) {
   front.tradeoffs = ComputeTradeoffs(front.points, {0.01, 0.5, 0.99});
   EXPECT_TRUE(front.not_verified_at(0.5));
   EXPECT_FALSE(front.not_verified_at(0.99));
+  ASSERT_EQ(front.NotVerifiedDeepestLast(), std::vector<size_t>{1});
+  // Two unverified, the first (alpha 0.01) the deeper: it comes last, for the next step.
+  front.verifications[0].drive.measures.clearance = -2e-3;
+  front.verifications[1].drive.measures.clearance = -1e-3;
+  front.verifications[0].drive.measures.hits_stack = true;
+  EXPECT_EQ(front.NotVerifiedDeepestLast(), (std::vector<size_t>{1, 0}));
+  front.verifications[0].drive.measures.hits_stack = false;  // verified again, as below
+  front.verifications[0].drive.measures.clearance = 0.0;
 
   const std::string md = TradeoffToMarkdown(front);
   EXPECT_NE(md.find("| 0.50 | 3.0000 * | 0.15 * | 0.0375 * | 0.1125 * | **NOT verified** |"),

@@ -41,7 +41,8 @@ TEST(Presets, RealCranesSolveColdWithinTheIterationBudgetAndSmallScaledDefects) 
     // A real move: tens of seconds, kWh, not the laboratory's seconds and joules.
     EXPECT_GT(solution.final_time, 15.0) << name;
     EXPECT_LT(solution.final_time, 120.0) << name;
-    const Verification verification = Verify(solution);
+    Replay replay;  // the drive replay that decides, for the clearance check below
+    const Verification verification = Verify(solution, {}, &replay);
     const transcription::CharacteristicScales units = transcription::CharacteristicScalesOf(
         scenario, transcription::EstimatedTransferTime(scenario));
     for (int i = 0; i < model::kNumSpatialStates; ++i)
@@ -59,7 +60,6 @@ TEST(Presets, RealCranesSolveColdWithinTheIterationBudgetAndSmallScaledDefects) 
     EXPECT_LT(std::fabs(scenario.end.depth * drive.end_sway_rate_error), 0.01) << name;
     // Away from the vertical lift-off and set-down (trolley still over a rest point, on or just
     // above the stack it rests on) every sample keeps the clearance, less 1 cm of tracking.
-    const Replay replay = DriveReplayOf(solution);
     ASSERT_TRUE(replay.completed) << name << ": " << replay.failure;
     const Scenario profile = scenario.PointPayload();
     double worst = std::numeric_limits<double>::infinity();

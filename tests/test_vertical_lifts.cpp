@@ -125,7 +125,8 @@ TEST_F(VerticalLiftSolve, HoldLiftRisesTenMetresWithTheTrolleyStillThenMoves) {
   EXPECT_GT(lift_end, 10.0 / *scenario.limits.hoist_speed - 1e-6);  // 10 m at most 1.5 m/s
 
   // The drive-level replay holds the trolley just as still over the lift's time.
-  const Replay driven = DriveReplayOf(solution);
+  Replay driven;
+  Verify(solution, {}, &driven);
   ASSERT_TRUE(driven.completed) << driven.failure;
   int lift_samples = 0;
   for (const ReplaySample& sample : driven.samples) {

@@ -117,6 +117,9 @@ struct ParetoFront {
   // plan's, which the crane does not carry out as planned. False when not highlighted or not
   // replayed (--no-verify).
   bool not_verified_at(double alpha) const;
+  // The highlighted solutions that were replayed and are NOT verified, the one whose drive
+  // replay goes deepest into a stack last (the next step should cover it, and so the others).
+  std::vector<size_t> NotVerifiedDeepestLast() const;
   // " (alpha 0.50 NOT verified)" for a trade-off involving such solutions, else "".
   std::string NotVerifiedNote(const Tradeoff& tradeoff) const;
   std::string Report() const;  // a few lines for people

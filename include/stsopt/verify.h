@@ -100,10 +100,6 @@ Replay ReplayDrivesFrom(const CraneParameters& crane,
                         const SpeedReferenceAt& reference, const SpeedLoops& loops,
                         const ReplayOptions& options = {});
 
-// The drive-level replay of a solution with its samples, for a caller that wants the path alone:
-// Verify() with `drive_replay` (below), the verdict dropped. Needs what Verify() needs;
-// otherwise completed is false and failure says why.
-Replay DriveReplayOf(const Solution& solution, const ReplayOptions& options = {});
 
 struct VerifyOptions {
   ReplayOptions replay;

@@ -153,6 +153,19 @@ const Verification* ParetoFront::verification_of(size_t i) const {
   return &verifications[i];
 }
 
+std::vector<size_t> ParetoFront::NotVerifiedDeepestLast() const {
+  std::vector<size_t> failing;
+  for (size_t i = 0; i < highlighted.size(); ++i) {
+    const Verification* v = verification_of(i);
+    if (v != nullptr && !v->verified()) failing.push_back(i);
+  }
+  const auto deepest = std::min_element(failing.begin(), failing.end(), [&](size_t a, size_t b) {
+    return verifications[a].drive.measures.clearance < verifications[b].drive.measures.clearance;
+  });
+  if (deepest != failing.end()) std::rotate(deepest, deepest + 1, failing.end());
+  return failing;
+}
+
 bool ParetoFront::not_verified_at(double alpha) const {
   for (size_t i = 0; i < highlighted.size(); ++i) {
     const Verification* v = verification_of(i);

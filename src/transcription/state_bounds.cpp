@@ -116,9 +116,10 @@ void InterpolatedBoundRows::AddRows(int interval, double tau, TermAssembly* rows
   const std::vector<double>& upper = variable_upper_;
   const std::vector<double>& grid = stages_.grid();
   const double max_depth = InterpolatedMaxDepth(interval, tau);
+  const Limits limits = PlanLimits(scenario_);
   for (int i = 0; i < kNumSpatialStates; ++i) {
     double lo, hi;
-    StateBounds(PlanLimits(scenario_), max_depth, i, &lo, &hi);
+    StateBounds(limits, max_depth, i, &lo, &hi);
     if (lo == -kInf && hi == kInf) continue;
     // What the nodes' own bounds allow at tau: the row is implied when that lies within it,
     // and can never be met when the two do not meet (this row is the only one on the state's

@@ -119,9 +119,10 @@ void EqualDurationRows::AddRows(int interval, double, TermAssembly* rows) {
 }
 
 void TimeBoundRows::AddRows(int interval, double tau, TermAssembly* rows) {
+  const Limits limits = PlanLimits(scenario_);
   for (int i = 0; i < kNumTimePhaseStates; ++i) {
     double lo, hi;
-    TimeStateBounds(PlanLimits(scenario_), stages_.window(), i, &lo, &hi);
+    TimeStateBounds(limits, stages_.window(), i, &lo, &hi);
     if (lo == -kInf && hi == kInf) continue;
     const LinearCombination c = stages_.StateCombination(interval, tau, i);
     double implied_lo, implied_hi;

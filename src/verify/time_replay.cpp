@@ -279,12 +279,4 @@ Verification Verify(const Solution& solution, const VerifyOptions& options,
   return v;
 }
 
-Replay DriveReplayOf(const Solution& solution, const ReplayOptions& options) {
-  VerifyOptions verify_options;
-  verify_options.replay = options;
-  Replay replay;
-  Verify(solution, verify_options, &replay);
-  return replay;
-}
-
 }  // namespace stsopt
