@@ -19,16 +19,12 @@ build: configure
 cli: configure
 	@cmake --build $(BUILD_DIR) -j $(JOBS) --target stsopt_cli
 
-# The paper's whole study: the alpha sweep, the trade-offs and the figures.
-# Exit 4 is the honest outcome on the paper's own grid (N = 100, uniform): the highlighted
-# solutions converge but their time-domain replay dips into a stack (README, Verification).
-# The demo notes it and succeeds; any other failure still fails the make.
+# The paper's whole study: the alpha sweep, the trade-offs and the figures. Its default
+# discretization (timed ends, N 30, degree 2) verifies every highlighted solution, so any
+# non-zero exit fails the make (README, First run).
 demo: cli
 	@echo "$(STSOPT) pareto paper --out results/paper"
-	@$(STSOPT) pareto paper --out results/paper; code=$$?; \
-	if [ $$code -eq 4 ]; then \
-	  echo "make demo: exit 4 is expected: the paper's discretization converges but is NOT verified (its replay hits a stack; README, Verification)"; \
-	elif [ $$code -ne 0 ]; then exit $$code; fi
+	@$(STSOPT) pareto paper --out results/paper
 	@echo "figures: results/paper/*.png (and .svg); trade-offs: results/paper/tradeoff.md"
 
 # A real crane's front: the mega-max load move (README, Real cranes), nine alphas.

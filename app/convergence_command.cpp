@@ -22,6 +22,9 @@ CLI::App* AddConvergenceCommand(CLI::App* app, ConvergenceArguments* args) {
                       "Scenario JSON file, or a built-in scenario: paper, post-panamax-discharge, megamax-load")
       ->required();
   command->add_option("--alpha", args->alpha, "Weight of time, in (0, 1] (default the scenario's)");
+  command->add_option("--phases", args->phases,
+                      "timed_ends or spatial, for every case (default the scenario's, else "
+                      "timed_ends)");
   command->add_option("--intervals", args->intervals, "Comma list of N (default 25,50,100,200,400)");
   command->add_option("--degree", args->degrees, "Comma list of collocation degrees (default 1,2,3)");
   command->add_option("--aux-degree", args->aux_degrees,
@@ -45,6 +48,8 @@ int RunConvergence(const ConvergenceArguments& args) {
   Scenario scenario;
   std::string error;
   if (!LoadScenario(args.scenario, &scenario, &error)) return Fail(kExitBadInput, error);
+  if (args.phases && *args.phases != scenario.discretization.phases)
+    scenario.discretization = DefaultDiscretization(*args.phases);
   if (args.grading) scenario.discretization.grading = *args.grading;
   if (!scenario.IsValid(&error)) return Fail(kExitBadInput, error);
 

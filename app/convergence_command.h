@@ -18,6 +18,7 @@ struct ConvergenceArguments {
   std::string aux_degrees = "0,1";
   std::string grids = "uniform,graded";
   std::optional<double> grading;
+  std::optional<std::string> phases;
   std::optional<int> jobs;  // default: the number of cores
   std::optional<int> max_iterations;
   std::string out;

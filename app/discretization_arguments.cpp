@@ -6,12 +6,21 @@ namespace stsopt::cli {
 // the paper's setting: the help says so, since "default 100" would be wrong for a scenario
 // that sets its own N.
 void DiscretizationArguments::AddTo(CLI::App* command) {
+  command->add_option("--phases", phases,
+                      "timed_ends (time-domain phases at both rest points around the spatial "
+                      "phase) or spatial (the paper's single phase in x_p). Switching kind "
+                      "starts from that kind's defaults (timed_ends: N 30, degree 2, 8 time "
+                      "intervals; spatial: N 100, degree 1), which the options beside it "
+                      "override (default: the scenario's, else timed_ends)");
   command->add_option("--intervals", intervals,
                       "Number N of grid intervals in x_p, >= 2 (default: the scenario's "
-                      "discretization.intervals, 100 where it has none)");
+                      "discretization.intervals, else 30 with timed_ends and 100 with spatial)");
   command->add_option("--degree", degree,
                       "Legendre collocation points per interval, 1..5 (default: the scenario's, "
-                      "else 1)");
+                      "else 2 with timed_ends and 1 with spatial)");
+  command->add_option("--time-intervals", time_intervals,
+                      "With timed_ends: intervals of each end's time grid, 1..100 (default: the "
+                      "scenario's, else 8)");
   command->add_option("--aux-degree", aux_degree,
                       "Degree of the epigraph polynomials z_T, z_H per interval, 0..3 "
                       "(default: the scenario's, else 1, the paper's linear z; 0 is piecewise "
@@ -26,15 +35,22 @@ void DiscretizationArguments::AddTo(CLI::App* command) {
 
 bool DiscretizationArguments::ApplyTo(Scenario* scenario, std::string* error) const {
   Discretization& d = scenario->discretization;
+  if (phases && *phases != d.phases) d = DefaultDiscretization(*phases);
   if (intervals) d.intervals = *intervals;
   if (degree) d.degree = *degree;
   if (aux_degree) d.aux_degree = *aux_degree;
   if (grid) d.grid = *grid;
   if (grading) d.grading = *grading;
+  if (time_intervals) d.time_intervals = *time_intervals;
   if (!scenario->IsValid(error)) return false;
   // A grading the grid ignores is a mistake, not a no-op.
   if (grading && d.grid != kGradedGrid) {
     *error = "--grading: applies to the graded grid only; add --grid graded";
+    return false;
+  }
+  if (time_intervals && d.phases != kTimedEndsPhases) {
+    *error = "--time-intervals: applies to \"phases\": \"timed_ends\" only; add --phases "
+             "timed_ends";
     return false;
   }
   return true;

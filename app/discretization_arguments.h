@@ -1,5 +1,5 @@
-// The discretization overrides every solving command takes: --intervals, --degree,
-// --aux-degree, --grid, --grading.
+// The discretization overrides every solving command takes: --phases, --intervals, --degree,
+// --time-intervals, --aux-degree, --grid, --grading.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -12,8 +12,8 @@
 namespace stsopt::cli {
 
 struct DiscretizationArguments {
-  std::optional<int> intervals, degree, aux_degree;
-  std::optional<std::string> grid;
+  std::optional<int> intervals, degree, aux_degree, time_intervals;
+  std::optional<std::string> grid, phases;
   std::optional<double> grading;
 
   // Declares the options on `command`, bound to this.

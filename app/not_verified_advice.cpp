@@ -63,8 +63,10 @@ bool MarginFits(const Scenario& scenario, double clearance) {
 // scenario file or the earlier options said; `grid` replaces the grid when given.
 std::string DiscretizationOptions(const Discretization& d, int intervals,
                                   const std::string& grid = "") {
-  std::string options = " --intervals " + std::to_string(intervals);
-  if (d.degree != 1) options += " --degree " + std::to_string(d.degree);
+  std::string options = " --phases " + d.phases + " --intervals " + std::to_string(intervals) +
+                        " --degree " + std::to_string(d.degree);
+  if (d.phases == kTimedEndsPhases)
+    options += " --time-intervals " + std::to_string(d.time_intervals);
   if (d.aux_degree != 1) options += " --aux-degree " + std::to_string(d.aux_degree);
   if (!grid.empty()) return options + " " + grid;
   options += " --grid " + d.grid;

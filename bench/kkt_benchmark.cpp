@@ -11,7 +11,7 @@
 namespace {
 
 void KktPaperSolve(benchmark::State& state, stsopt::Backend backend) {
-  stsopt::Scenario scenario = stsopt::PaperScenario();
+  stsopt::Scenario scenario = stsopt::PaperScenario(stsopt::kSpatialPhases);
   scenario.alpha = 0.5;
   scenario.discretization.intervals = static_cast<int>(state.range(0));
   scenario.discretization.degree = 1;

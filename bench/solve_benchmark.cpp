@@ -28,8 +28,7 @@ void ScenarioSolve(benchmark::State& state, const stsopt::Scenario& scenario) {
 
 void PaperSolve(benchmark::State& state, int intervals, int degree, double alpha,
                 const char* phases = stsopt::kSpatialPhases, int time_intervals = 12) {
-  stsopt::Scenario scenario = stsopt::PaperScenario();
-  scenario.discretization.phases = phases;
+  stsopt::Scenario scenario = stsopt::PaperScenario(phases);
   scenario.alpha = alpha;
   scenario.discretization.intervals = intervals;
   scenario.discretization.degree = degree;
@@ -93,7 +92,7 @@ stsopt::Scenario PostPanamax() {
 
 void BM_PostPanamaxSinglePhaseN100D1(benchmark::State& state) {
   stsopt::Scenario scenario = PostPanamax();
-  scenario.discretization = stsopt::Discretization{};  // the default: the paper's N 100, d 1
+  scenario.discretization = stsopt::DefaultDiscretization(stsopt::kSpatialPhases);  // N 100, d 1
   scenario.start.vertical_travel = scenario.end.vertical_travel = 0.0;
   ScenarioSolve(state, scenario);
 }

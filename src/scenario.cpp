@@ -445,9 +445,20 @@ double AlphaForPrices(const ObjectiveScales& scales, double price_per_second,
   return time_weight / (time_weight + price_per_joule * scales.energy_scale);
 }
 
-Scenario PaperScenario() {
+Discretization DefaultDiscretization(const std::string& phases) {
+  Discretization discretization;
+  discretization.phases = phases;
+  if (phases == kSpatialPhases) {
+    discretization.intervals = 100;
+    discretization.degree = 1;
+  }
+  return discretization;
+}
+
+Scenario PaperScenario(const std::string& phases) {
   Scenario s;
   s.name = "paper";
+  s.discretization = DefaultDiscretization(phases);
   s.stacks = {{0.0, 0.1, 0.30}, {0.1, 0.3, 0.35}, {0.3, 0.5, 0.40},
               {0.5, 0.7, 0.50}, {0.7, 0.9, 0.55}, {0.9, 1.0, 0.30}};
   return s;

@@ -46,7 +46,7 @@ inline void WriteSinglePhasePreset(const std::string& name, const fs::path& path
   Scenario scenario;
   std::string error;
   ASSERT_TRUE(LoadScenario(name, &scenario, &error)) << error;
-  scenario.discretization = Discretization{};
+  scenario.discretization = DefaultDiscretization(kSpatialPhases);
   scenario.start.vertical_travel = scenario.end.vertical_travel = 0.0;
   WriteFile(path, ScenarioToJson(scenario));
 }

@@ -32,7 +32,7 @@ TEST(Backends, NamesReadBack) {
 // ipopt-ldl meets tol there too (README, Backends).
 TEST(Backends, SameOptimumOnThePaperAtBothEndsAndTheMiddleOfTheFront) {
   for (double alpha : {0.01, 0.5, 0.99}) {
-    Scenario scenario = PaperScenario();
+    Scenario scenario = PaperScenario(kSpatialPhases);
     scenario.alpha = alpha;
     SolveOptions mumps, ldl;
     mumps.backend = Backend::kIpoptMumps;

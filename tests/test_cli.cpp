@@ -37,7 +37,7 @@ const std::vector<std::string> kColumns = {
     "trolley_speed", "P_grid", "phase"};
 
 const std::vector<std::string> kSolveOptions = {
-    "--alpha", "--intervals",    "--degree", "--aux-degree",  "--grid",
+    "--alpha", "--phases", "spatial", "--intervals",    "--degree", "--aux-degree",  "--grid",
     "--grading", "--out",        "--ipopt-option", "--quiet", "--print-level", "--no-verify",
     "--no-figures", "--format", "--clearance"};
 const std::vector<std::string> kVerifyOptions = {"--write", "--quiet"};
@@ -109,7 +109,7 @@ TEST_F(CliTest, QuietSolveWritesSolutionAndTrajectory) {
   // The paper at N = 20 converges, but its replay dips into the stack before x = 0.9 (see
   // PaperSolveHitsTheStackExitsFourAndStillWrites): exit 4, with both files written whole.
   const Result result =
-      Run({"solve", "--no-figures", "paper", "--intervals", std::to_string(kIntervals), "--out",
+      Run({"solve", "--no-figures", "paper", "--phases", "spatial", "--intervals", std::to_string(kIntervals), "--out",
            Out(), "--quiet"});
   ASSERT_EQ(result.exit_code, kExitNotVerified) << result.err;
   EXPECT_EQ(result.out, "") << "--quiet printed something";
@@ -180,7 +180,7 @@ TEST_F(CliTest, QuietSolveWritesSolutionAndTrajectory) {
 TEST_F(CliTest, SolvePrintsSummaryWithObjectiveAndFinalTime) {
   // Exit 4: the paper at N = 20 is not verified (the replay hits a stack), as tested below.
   const Result result =
-      Run({"solve", "--no-figures", "paper", "--intervals", std::to_string(kIntervals), "--out",
+      Run({"solve", "--no-figures", "paper", "--phases", "spatial", "--intervals", std::to_string(kIntervals), "--out",
            Out()});
   ASSERT_EQ(result.exit_code, kExitNotVerified) << result.err;
   const Json solution = Json::parse(ReadFile(work_ / "out" / "solution.json"));
@@ -213,7 +213,8 @@ TEST_F(CliTest, SolvePrintsSummaryWithObjectiveAndFinalTime) {
 TEST_F(CliTest, ScenarioFileWithItsOwnAlpha) {
   Json scenario = Json::parse(ReadFile(fs::path(STSOPT_SOURCE_DIR) / "scenarios" / "paper.json"));
   scenario["alpha"] = 0.8;
-  scenario["discretization"]["intervals"] = kIntervals;
+  // Naming the single phase brings its degree 1 with it (the rows below count on it).
+  scenario["discretization"] = {{"phases", "spatial"}, {"intervals", kIntervals}};
   const fs::path file = root_ / "faster.json";
   WriteFile(file, scenario.dump(2));
 
@@ -235,7 +236,7 @@ TEST_F(CliTest, AlphaOptionOverridesTheScenarioFile) {
   WriteFile(file, scenario.dump(2));
 
   const Result result = Run({"solve", "--no-figures", file.string(), "--alpha", "0.3",
-                             "--intervals", std::to_string(kIntervals), "--out", Out(), "--quiet",
+                             "--phases", "spatial", "--intervals", std::to_string(kIntervals), "--out", Out(), "--quiet",
                              "--no-verify"});
   ASSERT_EQ(result.exit_code, 0) << result.err;
   const Json solution = Json::parse(ReadFile(work_ / "out" / "solution.json"));
@@ -244,7 +245,7 @@ TEST_F(CliTest, AlphaOptionOverridesTheScenarioFile) {
 }
 
 TEST_F(CliTest, GradedGridFromTheCommandLineIsWrittenAndReadsBack) {
-  const Result result = Run({"solve", "--no-figures", "paper", "--intervals",
+  const Result result = Run({"solve", "--no-figures", "paper", "--phases", "spatial", "--intervals",
                              std::to_string(kIntervals), "--grid", "graded", "--grading", "0.75",
                              "--out", Out()});
   ASSERT_EQ(result.exit_code, 0) << result.err;
@@ -316,14 +317,14 @@ const BadArguments kBadArguments[] = {
     {"AlphaZero", {"solve", "paper", "--alpha", "0", "--out", "OUT"}, {"alpha", "optimum"}},
     {"AlphaAboveOne", {"solve", "paper", "--alpha", "1.5", "--out", "OUT"}, {"alpha", "1.5"}},
     {"AlphaNotANumber", {"solve", "paper", "--alpha", "abc", "--out", "OUT"}, {"alpha", "abc"}},
-    {"OneInterval", {"solve", "paper", "--intervals", "1", "--out", "OUT"}, {"intervals"}},
+    {"OneInterval", {"solve", "paper", "--phases", "spatial", "--intervals", "1", "--out", "OUT"}, {"intervals"}},
     {"DegreeSix", {"solve", "paper", "--degree", "6", "--out", "OUT"}, {"degree", "6"}},
     // Once a silent hang while a transcription of 10^8 intervals was built: now the bound.
     {"HundredMillionIntervals",
-     {"solve", "paper", "--intervals", "100000000", "--out", "OUT"},
+     {"solve", "paper", "--phases", "spatial", "--intervals", "100000000", "--out", "OUT"},
      {"discretization.intervals: must be in 2..5000 (got 100000000)"}},
     {"HundredMillionIntervalsInASweep",
-     {"pareto", "paper", "--intervals", "100000000", "--out", "OUT"},
+     {"pareto", "paper", "--phases", "spatial", "--intervals", "100000000", "--out", "OUT"},
      {"discretization.intervals", "2..5000"}},
     {"TooManyStacks",
      {"solve", std::string(STSOPT_SOURCE_DIR) +
@@ -344,13 +345,13 @@ const BadArguments kBadArguments[] = {
      {"solve", "paper", "--print-level", "13", "--out", "OUT"},
      {"print_level|print-level", "13"}},
     {"IpoptOptionWithoutEquals",
-     {"solve", "paper", "--intervals", "20", "--ipopt-option", "max_iter", "--out", "OUT"},
+     {"solve", "paper", "--phases", "spatial", "--intervals", "20", "--ipopt-option", "max_iter", "--out", "OUT"},
      {"--ipopt-option", "max_iter"}},
     {"IpoptOptionUnknown",
-     {"solve", "paper", "--intervals", "20", "--ipopt-option", "no_such_option=1", "--out", "OUT"},
+     {"solve", "paper", "--phases", "spatial", "--intervals", "20", "--ipopt-option", "no_such_option=1", "--out", "OUT"},
      {"no_such_option"}},
     {"IpoptOptionBadValue",
-     {"solve", "paper", "--intervals", "20", "--ipopt-option", "max_iter=abc", "--out", "OUT"},
+     {"solve", "paper", "--phases", "spatial", "--intervals", "20", "--ipopt-option", "max_iter=abc", "--out", "OUT"},
      {"max_iter", "abc"}},
     {"UnknownSolveFlag", {"solve", "paper", "--bogus", "--out", "OUT"}, {"--bogus"}},
     {"UnknownTopLevelFlag", {"--bogus"}, {"--bogus"}},
@@ -369,7 +370,7 @@ INSTANTIATE_TEST_SUITE_P(Cli, CliBadArguments, ::testing::ValuesIn(kBadArguments
                          });
 
 TEST_F(CliTest, IterationLimitExitsThreeAndWritesNoSolution) {
-  const Result result = Run({"solve", "--no-figures", "paper", "--intervals",
+  const Result result = Run({"solve", "--no-figures", "paper", "--phases", "spatial", "--intervals",
                              std::to_string(kIntervals), "--ipopt-option", "max_iter=2", "--out",
                              Out()});
   EXPECT_EQ(result.exit_code, 3) << result.err;
@@ -384,7 +385,7 @@ TEST_F(CliTest, IterationLimitExitsThreeAndWritesNoSolution) {
 // A budget that the set-up alone uses up: IPOPT stops at its first iteration and nothing that
 // could pass for a result is written.
 TEST_F(CliTest, TimeLimitExitsThreeAndWritesNoSolution) {
-  const Result result = Run({"solve", "--no-figures", "paper", "--intervals",
+  const Result result = Run({"solve", "--no-figures", "paper", "--phases", "spatial", "--intervals",
                              std::to_string(kIntervals), "--time-limit", "1e-6", "--out", Out()});
   EXPECT_EQ(result.exit_code, 3) << result.err;
   EXPECT_NE(result.err.find("time_limit"), std::string::npos) << result.err;
@@ -421,7 +422,7 @@ fs::path WriteStacklessScenario(const fs::path& folder) {
   Json scenario = Json::parse(ReadFile(fs::path(STSOPT_SOURCE_DIR) / "scenarios" / "paper.json"));
   scenario["name"] = "stackless";
   scenario["stacks"] = Json::array();
-  scenario["discretization"]["intervals"] = kIntervals;
+  scenario["discretization"] = {{"phases", "spatial"}, {"intervals", kIntervals}};
   const fs::path file = folder / "stackless.json";
   WriteFile(file, scenario.dump(2));
   return file;
@@ -432,7 +433,7 @@ TEST_F(CliTest, PaperSolveHitsTheStackExitsFourAndStillWrites) {
   // in time, carry the payload about 4 cm into the stack just before x = 0.9 (at N = 100 it
   // is 13 mm, issue 4's independent check).
   const Result result =
-      Run({"solve", "--no-figures", "paper", "--intervals", std::to_string(kIntervals), "--out",
+      Run({"solve", "--no-figures", "paper", "--phases", "spatial", "--intervals", std::to_string(kIntervals), "--out",
            Out()});
   ASSERT_EQ(result.exit_code, kExitNotVerified) << result.err;
   EXPECT_NE(result.err.find("NOT verified"), std::string::npos) << result.err;
@@ -477,7 +478,7 @@ TEST_F(CliTest, SolveThatClearsEveryStackIsVerifiedAndExitsZero) {
 
 TEST_F(CliTest, NoVerifySkipsTheReplayAndWritesANullVerification) {
   // The same solve as above that exits 4; without the replay nothing can say so.
-  const Result result = Run({"solve", "--no-figures", "paper", "--intervals",
+  const Result result = Run({"solve", "--no-figures", "paper", "--phases", "spatial", "--intervals",
                              std::to_string(kIntervals), "--out", Out(), "--no-verify"});
   ASSERT_EQ(result.exit_code, kExitSolved) << result.err;
   EXPECT_EQ(result.err, "");
@@ -488,7 +489,7 @@ TEST_F(CliTest, NoVerifySkipsTheReplayAndWritesANullVerification) {
 }
 
 TEST_F(CliTest, VerifyReproducesTheNumbersTheSolveWrote) {
-  ASSERT_EQ(Run({"solve", "--no-figures", "paper", "--intervals", std::to_string(kIntervals),
+  ASSERT_EQ(Run({"solve", "--no-figures", "paper", "--phases", "spatial", "--intervals", std::to_string(kIntervals),
                  "--out", Out(), "--quiet"}).exit_code,
             kExitNotVerified);
   const fs::path json_path = work_ / "out" / "solution.json";
@@ -560,7 +561,7 @@ TEST_F(CliTest, VerifyWriteAddsTheVerificationToANoVerifySolve) {
 }
 
 TEST_F(CliTest, VerifyRefusesABadSolutionFileNamingTheField) {
-  ASSERT_EQ(Run({"solve", "--no-figures", "paper", "--intervals", "10", "--out", Out(), "--quiet",
+  ASSERT_EQ(Run({"solve", "--no-figures", "paper", "--phases", "spatial", "--intervals", "10", "--out", Out(), "--quiet",
                  "--no-verify"})
                 .exit_code,
             kExitSolved);
@@ -605,7 +606,7 @@ TEST_F(CliTest, VerifyOfASolutionThatCannotBeReplayedExitsFour) {
   // Made by hand: a solved folder whose second switch time is moved before the first, so the
   // inputs cannot be replayed. It reads fine (its trajectory is rebuilt to match), and must not
   // pass for verified.
-  ASSERT_EQ(Run({"solve", "--no-figures", "paper", "--intervals", "10", "--out", Out(), "--quiet",
+  ASSERT_EQ(Run({"solve", "--no-figures", "paper", "--phases", "spatial", "--intervals", "10", "--out", Out(), "--quiet",
                  "--no-verify"})
                 .exit_code,
             kExitSolved);

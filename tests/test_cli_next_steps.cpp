@@ -48,15 +48,15 @@ class NextStepsCli : public CliTest {};
 // The paper's uniform grid at N = 20 replays 7.8 mm into the stack before x = 0.9. Both
 // suggestions, a margin and a graded grid with a smaller one, are run and verified.
 TEST_F(NextStepsCli, AStackHitSuggestsCommandsThatVerify) {
-  const Result result = Run({"solve", "paper", "--intervals", "20", "--no-figures", "--out", "out"});
+  const Result result = Run({"solve", "paper", "--phases", "spatial", "--intervals", "20", "--no-figures", "--out", "out"});
   ASSERT_EQ(result.exit_code, kExitNotVerified) << result.err;
   EXPECT_NE(result.err.find("next step"), std::string::npos) << result.err;
   const auto commands = SuggestedCommands(result.err);
   ASSERT_EQ(commands.size(), 2u) << result.err;
   EXPECT_EQ(Joined(commands[0]),
-            "solve paper --out out --intervals 20 --grid uniform --clearance 0.02");
+            "solve paper --out out --phases spatial --intervals 20 --degree 1 --grid uniform --clearance 0.02");
   EXPECT_EQ(Joined(commands[1]),
-            "solve paper --out out --intervals 20 --grid graded --grading 1 --clearance 0.002");
+            "solve paper --out out --phases spatial --intervals 20 --degree 1 --grid graded --grading 1 --clearance 0.002");
   for (std::vector<std::string> command : commands) {
     command.push_back("--no-figures");
     const Result next = Run(command);
@@ -70,14 +70,15 @@ TEST_F(NextStepsCli, AStackHitSuggestsCommandsThatVerify) {
 TEST_F(NextStepsCli, ARealCraneLandingInTheStackGetsAGridThatVerifies) {
   WriteSinglePhasePreset("megamax-load", root_ / "megamax-spatial.json");
   const Result result = Run(
-      {"solve", "../megamax-spatial.json", "--intervals", "40", "--no-figures", "--out", "out"});
+      {"solve", "../megamax-spatial.json", "--phases", "spatial", "--intervals", "40", "--no-figures", "--out", "out"});
   ASSERT_EQ(result.exit_code, kExitNotVerified) << result.err;
   EXPECT_NE(Unwrapped(result.err).find("into the stack at the rest point"), std::string::npos)
       << result.err;
   const auto commands = SuggestedCommands(result.err);
   ASSERT_EQ(commands.size(), 1u) << result.err;
   EXPECT_EQ(Joined(commands[0]),
-            "solve ../megamax-spatial.json --out out --intervals 100 --grid graded --grading 0.5");
+            "solve ../megamax-spatial.json --out out --phases spatial --intervals 100 --degree 1 --grid "
+            "graded --grading 0.5");
   std::vector<std::string> command = commands[0];
   command.push_back("--no-figures");
   const Result next = Run(command);
@@ -90,7 +91,7 @@ TEST_F(NextStepsCli, ARealCraneLandingInTheStackGetsAGridThatVerifies) {
 // warned about before the solve and reported NOT verified as under-resolved, with the block.
 TEST_F(NextStepsCli, AGamedPlanWithoutObjectiveScalesIsNotVerified) {
   const Result result = Run({"solve", STSOPT_SOURCE_DIR "/tests/data/real40t-unit.json",
-                             "--alpha", "0.1", "--intervals", "20", "--no-figures", "--out",
+                             "--alpha", "0.1", "--phases", "spatial", "--intervals", "20", "--no-figures", "--out",
                              "out"});
   ASSERT_EQ(result.exit_code, kExitNotVerified) << result.err;
   const std::string err = Unwrapped(result.err);
@@ -110,7 +111,7 @@ TEST_F(NextStepsCli, AGamedPlanWithoutObjectiveScalesIsNotVerified) {
 
 // verify knows the scenario only from the file; a built-in one is named, with its alpha.
 TEST_F(NextStepsCli, VerifySuggestsTheSolveToRunAgain) {
-  ASSERT_EQ(Run({"solve", "paper", "--intervals", "20", "--no-figures", "--quiet", "--out", "out"})
+  ASSERT_EQ(Run({"solve", "paper", "--phases", "spatial", "--intervals", "20", "--no-figures", "--quiet", "--out", "out"})
                 .exit_code,
             kExitNotVerified);
   const Result result = Run({"verify", "out", "--quiet"});
@@ -118,28 +119,29 @@ TEST_F(NextStepsCli, VerifySuggestsTheSolveToRunAgain) {
   const auto commands = SuggestedCommands(result.err);
   ASSERT_FALSE(commands.empty()) << result.err;
   EXPECT_EQ(Joined(commands[0]),
-            "solve paper --alpha 0.50 --intervals 20 --grid uniform --clearance 0.02");
+            "solve paper --alpha 0.50 --phases spatial --intervals 20 --degree 1 --grid uniform "
+            "--clearance 0.02");
 }
 
 TEST_F(NextStepsCli, ParetoSuggestsTheSweepToRunAgain) {
-  const Result result = Run({"pareto", "paper", "--alphas", "0.5", "--intervals", "20", "--jobs",
+  const Result result = Run({"pareto", "paper", "--alphas", "0.5", "--phases", "spatial", "--intervals", "20", "--jobs",
                              "1", "--no-figures", "--quiet", "--out", "out"});
   ASSERT_EQ(result.exit_code, kExitNotVerified) << result.err;
   const auto commands = SuggestedCommands(result.err);
   ASSERT_FALSE(commands.empty()) << result.err;
   EXPECT_EQ(Joined(commands[0]),
-            "pareto paper --alphas 0.5 --out out --intervals 20 --grid uniform --clearance 0.02");
+            "pareto paper --alphas 0.5 --out out --phases spatial --intervals 20 --degree 1 --grid uniform --clearance 0.02");
 }
 
 // --clearance overrides limits.clearance, in the solution written and in the sweep's.
 TEST_F(NextStepsCli, ClearanceOverridesTheScenariosMargin) {
-  ASSERT_EQ(Run({"solve", "paper", "--intervals", "10", "--clearance", "0.002", "--no-verify",
+  ASSERT_EQ(Run({"solve", "paper", "--phases", "spatial", "--intervals", "10", "--clearance", "0.002", "--no-verify",
                  "--no-figures", "--quiet", "--out", "solve"})
                 .exit_code,
             kExitSolved);
   const Json solved = Json::parse(ReadFile(work_ / "solve" / "solution.json"));
   EXPECT_EQ(solved.at("scenario").at("limits").at("clearance").get<double>(), 0.002);
-  ASSERT_EQ(Run({"pareto", "paper", "--alphas", "0.5", "--intervals", "10", "--clearance",
+  ASSERT_EQ(Run({"pareto", "paper", "--alphas", "0.5", "--phases", "spatial", "--intervals", "10", "--clearance",
                  "0.003", "--jobs", "1", "--no-verify", "--no-figures", "--quiet", "--out",
                  "sweep"})
                 .exit_code,

@@ -68,7 +68,7 @@ TEST_F(OutputFolderTest, SolveUnderAPlainFileExitsFiveBeforeSolving) {
 TEST_F(OutputFolderTest, ParetoUnderAPlainFileExitsFiveBeforeTheSweep) {
   WriteFile(work_ / "plain", "not a folder\n");
   const Result result = Run({"pareto", "paper", "--alphas", "0.5,0.9", "--highlight", "0.5",
-                             "--intervals", "20", "--jobs", "1", "--no-figures", "--out",
+                             "--phases", "spatial", "--intervals", "20", "--jobs", "1", "--no-figures", "--out",
                              "plain/deeper/out"});
   ExpectRefusedBeforeSolving(result, {"\"plain/deeper/out\"", "\"plain\"", "Not a directory"});
   EXPECT_EQ(FilesWritten(), std::vector<std::string>{"plain"});
@@ -76,7 +76,7 @@ TEST_F(OutputFolderTest, ParetoUnderAPlainFileExitsFiveBeforeTheSweep) {
 
 TEST_F(OutputFolderTest, ConvergenceIntoAPlainFileExitsFiveBeforeTheStudy) {
   WriteFile(work_ / "plain", "not a folder\n");
-  const Result result = Run({"convergence", "paper", "--intervals", "20", "--degree", "1",
+  const Result result = Run({"convergence", "paper", "--phases", "spatial", "--intervals", "20", "--degree", "1",
                              "--aux-degree", "1", "--grid", "uniform", "--jobs", "1",
                              "--no-figures", "--out", "plain"});
   ExpectRefusedBeforeSolving(result, {"\"plain\"", "Not a directory"});
@@ -100,7 +100,7 @@ TEST_F(OutputFolderTest, AnUnwritableFolderExitsFiveBeforeSolving) {
     ExpectRefusedBeforeSolving(result, {"\"" + std::string(out) + "\"", "Permission denied"});
   }
   const Result sweep = Run({"pareto", "paper", "--alphas", "0.5", "--highlight", "0.5",
-                            "--intervals", "20", "--jobs", "1", "--no-figures", "--out",
+                            "--phases", "spatial", "--intervals", "20", "--jobs", "1", "--no-figures", "--out",
                             "locked/sweep"},
                            launcher);
   ExpectRefusedBeforeSolving(sweep, {"\"locked/sweep\"", "\"locked\"", "Permission denied"});
@@ -109,7 +109,7 @@ TEST_F(OutputFolderTest, AnUnwritableFolderExitsFiveBeforeSolving) {
 }
 
 TEST_F(OutputFolderTest, VerifyWriteIntoAnUnwritableFolderExitsFive) {
-  ASSERT_EQ(Run({"solve", "--no-figures", "paper", "--intervals", "10", "--out", "out", "--quiet",
+  ASSERT_EQ(Run({"solve", "--no-figures", "paper", "--phases", "spatial", "--intervals", "10", "--out", "out", "--quiet",
                  "--no-verify"})
                 .exit_code,
             0);
@@ -127,7 +127,7 @@ TEST_F(OutputFolderTest, VerifyWriteIntoAnUnwritableFolderExitsFive) {
 
 TEST_F(OutputFolderTest, VerifyRefusesAPairFromTwoRuns) {
   for (const char* alpha : {"0.5", "0.9"}) {
-    ASSERT_EQ(Run({"solve", "--no-figures", "paper", "--intervals", "10", "--alpha", alpha, "--out",
+    ASSERT_EQ(Run({"solve", "--no-figures", "paper", "--phases", "spatial", "--intervals", "10", "--alpha", alpha, "--out",
                    std::string("alpha-") + alpha, "--quiet", "--no-verify"})
                   .exit_code,
               0);
@@ -152,12 +152,12 @@ TEST_F(OutputFolderTest, VerifyRefusesAPairFromTwoRuns) {
 
 // A quick sweep of the paper at N 10, without replay or figures.
 std::vector<std::string> QuickSweep(const std::string& alphas, const std::string& out) {
-  return {"pareto", "paper", "--alphas", alphas, "--intervals", "10", "--jobs", "1",
+  return {"pareto", "paper", "--alphas", alphas, "--phases", "spatial", "--intervals", "10", "--jobs", "1",
           "--no-verify", "--no-figures", "--quiet", "--out", out};
 }
 
 std::vector<std::string> QuickSolve(const std::string& out) {
-  std::vector<std::string> args{"solve", "paper", "--intervals", "10", "--no-verify",
+  std::vector<std::string> args{"solve", "paper", "--phases", "spatial", "--intervals", "10", "--no-verify",
                                 "--no-figures", "--quiet"};
   if (!out.empty()) args.insert(args.end(), {"--out", out});
   return args;

@@ -21,14 +21,14 @@ class CliParsing : public CliTest {};
 
 TEST_F(CliParsing, AnIpoptOptionBeforeTheScenarioTakesOneValue) {
   // Five iterations cannot solve the paper: the scenario was read, and the solve ran out.
-  const Result result = Run({"solve", "--ipopt-option", "max_iter=5", "paper", "--intervals",
+  const Result result = Run({"solve", "--ipopt-option", "max_iter=5", "paper", "--phases", "spatial", "--intervals",
                              "20", "--out", Out()});
   EXPECT_EQ(result.exit_code, kExitNotConverged) << result.err;
   EXPECT_EQ(result.err.find("scenario is required"), std::string::npos) << result.err;
   EXPECT_NE(result.err.find("after 5 iterations"), std::string::npos) << result.err;
   // Repeated, each occurrence still counts.
   const Result twice = Run({"solve", "--ipopt-option", "max_iter=5", "--ipopt-option",
-                            "tol=1e-6", "paper", "--intervals", "20", "--out", Out()});
+                            "tol=1e-6", "paper", "--phases", "spatial", "--intervals", "20", "--out", Out()});
   EXPECT_EQ(twice.exit_code, kExitNotConverged) << twice.err;
 }
 
@@ -51,7 +51,7 @@ TEST_F(CliParsing, AMistypedOptionGetsItsLikelySpelling) {
 
 TEST_F(CliParsing, VerifyTakesTheSolutionFileAndAParetoFolder) {
   const Result front = Run({"pareto", "paper", "--alphas", "0.3,0.5,0.7", "--highlight",
-                            "0.3,0.7", "--intervals", "20", "--jobs", "1", "--no-figures",
+                            "0.3,0.7", "--phases", "spatial", "--intervals", "20", "--jobs", "1", "--no-figures",
                             "--out", Out(), "--quiet"});
   ASSERT_TRUE(front.exit_code == kExitSolved || front.exit_code == kExitNotVerified)
       << front.err;
@@ -79,7 +79,8 @@ TEST_F(CliParsing, DiscretizationHelpSaysTheScenarioDecides) {
   const Result help = Run({"solve", "--help"});
   EXPECT_EQ(help.exit_code, kExitSolved);
   EXPECT_EQ(help.out.find("default 100)"), std::string::npos) << help.out;
-  EXPECT_NE(help.out.find("discretization.intervals, 100 where it has none"), std::string::npos)
+  EXPECT_NE(help.out.find("discretization.intervals, else 30 with timed_ends and 100 with"),
+            std::string::npos)
       << help.out;
 }
 

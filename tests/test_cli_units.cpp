@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <sstream>
 #include <string>
 #include <utility>
 
@@ -90,31 +91,36 @@ TEST(OptionSuggestion, EditDistanceCountsSingleEdits) {
 // x = 59.77 of 60 without a margin, 0.35 m with 1.5 m; verified on the half-graded grid at
 // N 100, which the test below runs).
 TEST(NotVerifiedAdvice, AHitAtTheRestPointSuggestsTheGradedGridNotAMargin) {
-  stsopt::Scenario scenario = stsopt::PaperScenario();
+  stsopt::Scenario scenario = stsopt::PaperScenario(stsopt::kSpatialPhases);
   stsopt::Verification v;
   v.drive.measures.replayed = true;
   v.drive.measures.hits_stack = true;
   v.drive.measures.clearance = -0.003;
   v.drive.measures.clearance_x = 0.995;  // in the last of 100 intervals
   const std::string advice = stsopt::cli::NotVerifiedAdvice(scenario, v, "stsopt solve paper");
-  EXPECT_NE(advice.find("stsopt:   stsopt solve paper --intervals 100 --grid graded --grading 0.5\n"),
+  EXPECT_NE(advice.find("stsopt:   stsopt solve paper --phases spatial --intervals 100 --degree 1 --grid graded "
+                        "--grading 0.5\n"),
             std::string::npos) << advice;
   EXPECT_EQ(advice.find("--clearance"), std::string::npos) << advice;
   // Mid-travel the margin comes first, twice the depth made round (6 mm -> 1 cm).
   v.drive.measures.clearance_x = 0.9;
   const std::string mid = stsopt::cli::NotVerifiedAdvice(scenario, v, "stsopt solve paper");
-  EXPECT_NE(mid.find("stsopt:   stsopt solve paper --intervals 100 --grid uniform --clearance 0.01\n"),
+  EXPECT_NE(mid.find("stsopt:   stsopt solve paper --phases spatial --intervals 100 --degree 1 --grid uniform "
+                     "--clearance 0.01\n"),
             std::string::npos) << mid;
-  for (const std::string& line : {advice, mid})
-    for (size_t begin = 0, end; (end = line.find('\n', begin)) != std::string::npos; begin = end + 1)
-      EXPECT_LE(end - begin, 100u) << line.substr(begin, end - begin);
+  // The prose is wrapped; a command is printed whole, so that it can be copied.
+  for (const std::string& text : {advice, mid}) {
+    std::istringstream lines(text);
+    for (std::string line; std::getline(lines, line);)
+      if (line.rfind("stsopt:   stsopt ", 0) != 0) EXPECT_LE(line.size(), 100u) << line;
+  }
 }
 
 TEST(NotVerifiedAdvice, AReplayThatDidNotRunSaysSoAndSuggestsNoTuning) {
   stsopt::Verification v;
   v.reason = "the drive replay failed: the state became non-finite at t = 1 s";
   const std::string advice =
-      stsopt::cli::NotVerifiedAdvice(stsopt::PaperScenario(), v, "stsopt solve paper");
+      stsopt::cli::NotVerifiedAdvice(stsopt::PaperScenario(stsopt::kSpatialPhases), v, "stsopt solve paper");
   EXPECT_NE(advice.find("could not be run"), std::string::npos) << advice;
   EXPECT_EQ(advice.find("stsopt:   stsopt"), std::string::npos) << advice;
 }

@@ -31,7 +31,7 @@ TEST(ConvergenceStudy, SolvesAndVerifiesEveryCaseInOrder) {
     EXPECT_EQ(total, 4);
   };
   std::string error;
-  const ConvergenceStudy study = RunConvergenceStudy(PaperScenario(), options, &error);
+  const ConvergenceStudy study = RunConvergenceStudy(PaperScenario(kSpatialPhases), options, &error);
   ASSERT_EQ(study.cases.size(), 4u) << error;
   EXPECT_EQ(calls, 4);
   const int expected[][2] = {{0, 10}, {0, 20}, {1, 10}, {1, 20}};  // aux_degree, intervals
@@ -54,7 +54,7 @@ TEST(ConvergenceStudy, SolvesAndVerifiesEveryCaseInOrder) {
 // whole interval, a linear one follows it. Measured here rather than assumed: on the paper
 // problem it holds at every N we tried (N 20..80, d 1 and 2, both grids: 11 of 11 pairs).
 TEST(ConvergenceStudy, LinearZOverestimatesTheEnergyLessThanConstantZ) {
-  const ConvergenceStudy study = RunConvergenceStudy(PaperScenario(), SmallStudy());
+  const ConvergenceStudy study = RunConvergenceStudy(PaperScenario(kSpatialPhases), SmallStudy());
   ASSERT_EQ(study.cases.size(), 4u);
   for (int n = 0; n < 2; ++n) {
     const ConvergenceCase& constant = study.cases[n];
@@ -68,8 +68,8 @@ TEST(ConvergenceStudy, LinearZOverestimatesTheEnergyLessThanConstantZ) {
 TEST(ConvergenceStudy, WorkerProcessesGiveTheSameNumbers) {
   ConvergenceOptions two = SmallStudy();
   two.jobs = 2;
-  const ConvergenceStudy a = RunConvergenceStudy(PaperScenario(), SmallStudy());
-  const ConvergenceStudy b = RunConvergenceStudy(PaperScenario(), two);
+  const ConvergenceStudy a = RunConvergenceStudy(PaperScenario(kSpatialPhases), SmallStudy());
+  const ConvergenceStudy b = RunConvergenceStudy(PaperScenario(kSpatialPhases), two);
   ASSERT_EQ(a.cases.size(), b.cases.size());
   for (size_t i = 0; i < a.cases.size(); ++i) {
     EXPECT_EQ(a.cases[i].objective, b.cases[i].objective) << i;
@@ -91,7 +91,7 @@ TEST(ConvergenceStudy, WorkerProcessesGiveTheSameNumbers) {
 }
 
 TEST(ConvergenceTables, OneRowPerCaseAndTheAnswers) {
-  const ConvergenceStudy study = RunConvergenceStudy(PaperScenario(), SmallStudy());
+  const ConvergenceStudy study = RunConvergenceStudy(PaperScenario(kSpatialPhases), SmallStudy());
   const std::vector<std::string> lines = testing::SplitLines(ConvergenceToCsv(study));
   ASSERT_EQ(lines.size(), 5u);
   const size_t columns = testing::SplitFields(lines[0]).size();
@@ -133,7 +133,7 @@ TEST(ConvergenceOptionsValidation, NamesTheField) {
   ConvergenceOptions options = SmallStudy();
   options.degrees = {9};
   std::string error;
-  EXPECT_TRUE(RunConvergenceStudy(PaperScenario(), options, &error).cases.empty());
+  EXPECT_TRUE(RunConvergenceStudy(PaperScenario(kSpatialPhases), options, &error).cases.empty());
   EXPECT_NE(error.find("degree"), std::string::npos) << error;
 }
 
@@ -143,7 +143,7 @@ class ConvergenceCli : public testing::CliTest {};
 
 TEST_F(ConvergenceCli, WritesTablesAndFigure) {
   const testing::Result result =
-      Run({"convergence", "paper", "--intervals", "10,20", "--degree", "1", "--aux-degree", "1",
+      Run({"convergence", "paper", "--phases", "spatial", "--intervals", "10,20", "--degree", "1", "--aux-degree", "1",
            "--grid", "uniform,graded", "--jobs", "2", "--format", "png", "--out", Out()});
   ASSERT_EQ(result.exit_code, 0) << result.err;
   const testing::fs::path out = Out();

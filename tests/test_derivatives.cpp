@@ -133,7 +133,7 @@ void CheckPointFunction(const transcription::PointFunction& function, unsigned s
 }
 
 TEST(PointFunctionDerivatives, SpatialRightSide) {
-  const auto function = transcription::MakePointFunction(RightSideFunction{PaperScenario().crane});
+  const auto function = transcription::MakePointFunction(RightSideFunction{PaperScenario(kSpatialPhases).crane});
   // The sway equation couples rope, rates, sway and both forces: the Hessian is not empty.
   EXPECT_FALSE(function->hessian_nonzeros().empty());
   // f_time = 1 is constant: no Jacobian entry in its row.
@@ -225,8 +225,8 @@ class CollocationDerivatives : public testing::TestWithParam<Case> {
  protected:
   void SetUp() override {
     const Case& c = GetParam();
-    Scenario scenario = PaperScenario();
-    scenario.discretization = {c.intervals, c.degree, c.aux_degree};
+    Scenario scenario = PaperScenario(kSpatialPhases);
+    scenario.discretization = {c.intervals, c.degree, c.aux_degree, kUniformGrid, 0.5, kSpatialPhases};
     if (c.timed_ends) {
       scenario.discretization.phases = kTimedEndsPhases;
       scenario.discretization.time_intervals = 3;

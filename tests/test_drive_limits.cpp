@@ -101,7 +101,7 @@ Peaks PeaksOf(const Solution& solution, Limit limit) {
 }
 
 Scenario Paper() {
-  Scenario scenario = PaperScenario();
+  Scenario scenario = PaperScenario(kSpatialPhases);
   scenario.discretization.intervals = 40;  // small, so that each solve takes about a second
   return scenario;
 }
@@ -212,7 +212,7 @@ GuessPeaks PeaksOf(const transcription::InitialGuess& guess, const Scenario& sce
 
 // The guess the solver starts from keeps the speed limits, however tight.
 TEST(DriveLimits, TheInitialGuessKeepsTheSpeedLimits) {
-  const Scenario free = PaperScenario();
+  const Scenario free = PaperScenario(kSpatialPhases);
   const transcription::InitialGuess unlimited(free);
   const GuessPeaks before = PeaksOf(unlimited, free);
   for (const auto& [trolley, hoist] : {std::pair{0.3, 0.05}, std::pair{0.05, 0.3},
@@ -234,7 +234,7 @@ TEST(DriveLimits, TheInitialGuessKeepsTheSpeedLimits) {
 TEST(DriveLimits, PowerLimitsDoNotSlowTheGuess) {
   // Its steep lift overstates the power the optimum needs by far: slowed for it, the guess
   // (and with it the NLP's time scale) would be several times slower than the solution.
-  Scenario scenario = PaperScenario();
+  Scenario scenario = PaperScenario(kSpatialPhases);
   const double unlimited = transcription::EstimatedTransferTime(scenario);
   scenario.limits.trolley_power = 1e-3, scenario.limits.hoist_power = 1e-3;
   scenario.limits.grid_power = 1e-3;
@@ -243,7 +243,7 @@ TEST(DriveLimits, PowerLimitsDoNotSlowTheGuess) {
 
 TEST(DriveLimits, WithoutLimitsTheGuessTakesTheForceLimitedTime) {
   // pi sqrt(L / (2 a)), a = 0.8 min |F_T limit| / (m1 + m2): the paper's time scale, unchanged.
-  const Scenario paper = PaperScenario();
+  const Scenario paper = PaperScenario(kSpatialPhases);
   const double a = 0.8 * 1.0 / (1.2 + 0.6);
   EXPECT_NEAR(transcription::EstimatedTransferTime(paper), M_PI * std::sqrt(1.0 / (2.0 * a)),
               1e-12);

@@ -27,7 +27,7 @@ std::array<double, kReplayStates> HangingAt(const Scenario& scenario) {
 // (F_H - m2 g) / m2. With Kp = m2 w and Ki = m2 w^2 / 4 the loop's characteristic polynomial
 // is (s + w/2)^2.
 TEST(DriveSpeedLoop, FollowsAHoistingSpeedStepAsTheCriticallyDampedClosedForm) {
-  Scenario scenario = PaperScenario();
+  Scenario scenario = PaperScenario(kSpatialPhases);
   const double m2 = scenario.crane.payload_mass, g = scenario.crane.gravity;
   const SpeedLoops loops = SpeedLoopsFor(scenario);
   const double w = scenario.drives.speed_loop_bandwidth, a = 0.5 * w;
@@ -57,7 +57,7 @@ TEST(DriveSpeedLoop, FollowsAHoistingSpeedStepAsTheCriticallyDampedClosedForm) {
 TEST(DriveSpeedLoop, RejectsAWrongFeedforwardWithNoSteadyStateError) {
   // The planned hoist force is D too strong. The loop sees a step disturbance:
   // V = D / (m2 (s + a)^2), so v(t) = (D / m2) t e^-at, and the integrator ends at -D / Ki.
-  Scenario scenario = PaperScenario();
+  Scenario scenario = PaperScenario(kSpatialPhases);
   const double m2 = scenario.crane.payload_mass, g = scenario.crane.gravity, D = 0.3;
   const SpeedLoops loops = SpeedLoopsFor(scenario);
   const double a = 0.5 * scenario.drives.speed_loop_bandwidth;
@@ -81,7 +81,7 @@ TEST(DriveSpeedLoop, RejectsAWrongFeedforwardWithNoSteadyStateError) {
 
 TEST(DriveSpeedLoop, ClipsTheForceAtItsLimitAndStillReachesTheSpeed) {
   // A 1 m/s hoisting step asks for m2 g + Kp * 1 = 8.9 N, above the 8 N hoist limit.
-  Scenario scenario = PaperScenario();
+  Scenario scenario = PaperScenario(kSpatialPhases);
   const double m2 = scenario.crane.payload_mass, g = scenario.crane.gravity;
   const SpeedLoops loops = SpeedLoopsFor(scenario);
   const SpeedReferenceAt reference = [](int, double) { return SpeedReference{0.0, -1.0}; };
@@ -100,7 +100,7 @@ TEST(DriveSpeedLoop, ClipsTheForceAtItsLimitAndStillReachesTheSpeed) {
 
 // The paper at a small N: quick, and its replays are far enough off the plan to tell apart.
 Solution SolvedPaper(int intervals) {
-  Scenario scenario = PaperScenario();
+  Scenario scenario = PaperScenario(kSpatialPhases);
   scenario.discretization.intervals = intervals;
   return Solve(scenario, SolveOptions{});
 }

@@ -51,7 +51,7 @@ class FiguresCli : public CliTest {
 TEST_F(FiguresCli, SolveDrawsItsSolutionAndTheDriveReplayBesideThePlan) {
   // The paper at N = 20: converged, not verified (the drive replay dips into a stack): exit 4,
   // and the figures are drawn all the same.
-  const Result result = Run({"solve", "paper", "--intervals", "20", "--format", "svg", "--out",
+  const Result result = Run({"solve", "paper", "--phases", "spatial", "--intervals", "20", "--format", "svg", "--out",
                              Out()});
   ASSERT_EQ(result.exit_code, 4) << result.err;
   for (const std::string& name : kSolutionFigures) {
@@ -93,7 +93,7 @@ TEST_F(FiguresCli, SolveDrawsItsSolutionAndTheDriveReplayBesideThePlan) {
 
 TEST_F(FiguresCli, SolveWithoutReplayOrWithoutFigures) {
   // --no-verify: the plan alone.
-  ASSERT_EQ(Run({"solve", "paper", "--intervals", "20", "--no-verify", "--format", "png",
+  ASSERT_EQ(Run({"solve", "paper", "--phases", "spatial", "--intervals", "20", "--no-verify", "--format", "png",
                  "--out", Out(), "--quiet"}).exit_code, 0);
   EXPECT_TRUE(fs::exists(fs::path(Out()) / "trajectories.png"));
   EXPECT_FALSE(Contains(Script("trajectories"), "drive replay"));
@@ -101,7 +101,7 @@ TEST_F(FiguresCli, SolveWithoutReplayOrWithoutFigures) {
 
   // --no-figures: the solution only.
   fs::remove_all(Out());
-  ASSERT_EQ(Run({"solve", "paper", "--intervals", "20", "--no-figures", "--out", Out(),
+  ASSERT_EQ(Run({"solve", "paper", "--phases", "spatial", "--intervals", "20", "--no-figures", "--out", Out(),
                  "--quiet"}).exit_code, 4);
   EXPECT_EQ(FilesWritten(), (std::vector<std::string>{"out/solution.json", "out/trajectory.csv"}));
 }
@@ -116,7 +116,7 @@ TEST_F(FiguresCli, SolveRefusesAnUnknownFormatBeforeSolving) {
 TEST_F(FiguresCli, AOnePointFrontDrawsEveryFigure) {
   // Used to exit 5: gnuplot warned "empty x range" on the front of a single point.
   const Result result = Run({"pareto", "paper", "--alphas", "0.3", "--highlight", "0.3",
-                             "--intervals", "20", "--no-verify", "--format", "svg", "--out",
+                             "--phases", "spatial", "--intervals", "20", "--no-verify", "--format", "svg", "--out",
                              Out()});
   ASSERT_EQ(result.exit_code, 0) << result.err;
   for (const char* name : {"pareto", "trajectories", "inputs", "energy", "hoist_sway", "power",
@@ -140,7 +140,7 @@ void ExpectFront(const std::string& script, const fs::path& csv, double t_scale,
 }
 
 TEST_F(FiguresCli, ThePositiveFrontIsRelativeAFrontWithEnergiesBelowZeroAbsolute) {
-  const std::vector<std::string> sweep = {"--alphas", "0.3,0.9", "--intervals", "20",
+  const std::vector<std::string> sweep = {"--alphas", "0.3,0.9", "--phases", "spatial", "--intervals", "20",
                                           "--no-verify", "--format", "svg", "--quiet"};
   std::vector<std::string> args = {"pareto", "paper", "--out", Out()};
   args.insert(args.end(), sweep.begin(), sweep.end());
@@ -174,7 +174,7 @@ TEST_F(FiguresCli, RealScaleAxesAndTextsReadKilowattHoursKilowattsAndKilonewtons
   // one step per interval of the N = 30 grid below.
   WriteSinglePhasePreset("post-panamax-discharge", root_ / "post-panamax-spatial.json");
   const Result result = Run({"pareto", "../post-panamax-spatial.json", "--alphas", "0.5,0.9",
-                             "--intervals", "30", "--jobs", "1", "--format", "svg", "--out",
+                             "--phases", "spatial", "--intervals", "30", "--jobs", "1", "--format", "svg", "--out",
                              Out()});
   ASSERT_TRUE(result.exit_code == 0 || result.exit_code == 4) << result.err;
   const fs::path out = Out();

@@ -44,7 +44,7 @@ double HighestUnderFootprint(const Scenario& s, double x) {
 }
 
 TEST(FootprintStacks, WithoutAContainerAreTheStacksThemselves) {
-  const Scenario paper = PaperScenario();
+  const Scenario paper = PaperScenario(kSpatialPhases);
   ExpectStacks(paper.FootprintStacks(), paper.stacks);
   EXPECT_FALSE(paper.PointPayload().container.has_value());
 }
@@ -87,7 +87,7 @@ TEST(FootprintStacks, GiveTheHighestStackUnderTheFootprintEverywhere) {
   // every edge (where closed stacks make the higher one count).
   for (double width : {0.03, 0.1, 0.25, 0.45}) {
     SCOPED_TRACE(::testing::Message() << "width " << width);
-    Scenario s = PaperScenario();
+    Scenario s = PaperScenario(kSpatialPhases);
     s.container = Container{width, 0.1};
     const Scenario point = s.PointPayload();
     std::vector<double> xs;
@@ -112,8 +112,8 @@ struct FootprintSolves {
 const FootprintSolves& PaperWithAndWithoutContainer() {
   static const FootprintSolves solves = [] {
     FootprintSolves s;
-    s.point = Solve(PaperScenario(), SolveOptions{});
-    Scenario boxed = PaperScenario();
+    s.point = Solve(PaperScenario(kSpatialPhases), SolveOptions{});
+    Scenario boxed = PaperScenario(kSpatialPhases);
     boxed.container = Container{0.1, 0.1};
     s.box = Solve(boxed, SolveOptions{});
     return s;

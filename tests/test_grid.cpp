@@ -75,7 +75,7 @@ TEST(GradedGrid, GradingZeroIsTheUniformGrid) {
 }
 
 TEST(GridOf, FollowsTheScenarioDiscretization) {
-  Scenario scenario = PaperScenario();
+  Scenario scenario = PaperScenario(kSpatialPhases);
   scenario.discretization.intervals = 40;
   EXPECT_EQ(GridOf(scenario), UniformGrid(0.0, 1.0, 40));
   scenario.discretization.grid = kGradedGrid;
@@ -88,19 +88,19 @@ TEST(GridOf, FollowsTheScenarioDiscretization) {
 
 // ---------------------------------------------------------------------------------------------
 TEST(HighestStackWithin, CountsStacksReachingIntoTheOpenInterval) {
-  const Scenario paper = PaperScenario();  // 0.30 | 0.35 | 0.40 | 0.50 | 0.55 | 0.30, edges 0.1 ..
+  const Scenario paper = PaperScenario(kSpatialPhases);  // 0.30 | 0.35 | 0.40 | 0.50 | 0.55 | 0.30, edges 0.1 ..
   EXPECT_EQ(HighestStackWithin(paper, 0.0, 0.1), 0.30);     // touches 0.35 at 0.1 only
   EXPECT_EQ(HighestStackWithin(paper, 0.05, 0.15), 0.35);
   EXPECT_EQ(HighestStackWithin(paper, 0.85, 0.95), 0.55);
   EXPECT_EQ(HighestStackWithin(paper, 0.25, 0.65), 0.50);   // reaches into three stacks
-  Scenario gap = PaperScenario();
+  Scenario gap = PaperScenario(kSpatialPhases);
   gap.stacks = {{0.0, 0.4, 0.3}, {0.6, 1.0, 0.2}};
   EXPECT_EQ(HighestStackWithin(gap, 0.45, 0.55), 0.0);      // bare ground
   EXPECT_EQ(HighestStackWithin(gap, 0.45, 0.65), 0.2);
 }
 
 TEST(ObstaclesOn, AreTheStepProfileWhereEveryEdgeIsAGridPoint) {
-  const Scenario paper = PaperScenario();
+  const Scenario paper = PaperScenario(kSpatialPhases);
   const std::vector<double> grid = UniformGrid(0.0, 1.0, 100);
   const GridObstacles obstacles = ObstaclesOn(paper, grid);
   for (int k = 0; k <= 100; ++k)
@@ -110,7 +110,7 @@ TEST(ObstaclesOn, AreTheStepProfileWhereEveryEdgeIsAGridPoint) {
 }
 
 TEST(ObstaclesOn, GridPointsBesideAnEdgeClearTheHigherStack) {
-  const Scenario paper = PaperScenario();
+  const Scenario paper = PaperScenario(kSpatialPhases);
   const std::vector<double> grid = GradedGrid(0.0, 1.0, 100, 0.5);
   const GridObstacles obstacles = ObstaclesOn(paper, grid);
   // The interval holding the edge at 0.9 (0.55 before, 0.30 after): both of its ends and the
@@ -152,7 +152,7 @@ std::vector<NodeBound> DepthBoundsOf(const Scenario& scenario) {
 }
 
 TEST(NodeDepthBounds, KeepTheClearanceOverStacksButNotOverBareGround) {
-  Scenario scenario = PaperScenario();
+  Scenario scenario = PaperScenario(kSpatialPhases);
   scenario.stacks = {{0.0, 0.4, 0.3}, {0.6, 1.0, 0.2}};  // bare ground on (0.4, 0.6)
   scenario.limits.clearance = 0.05;
   scenario.discretization.intervals = 20;
@@ -176,8 +176,8 @@ TEST(NodeDepthBounds, KeepTheClearanceOverStacksButNotOverBareGround) {
 }
 
 TEST(NodeDepthBounds, OnAGradedGridEveryNodeClearsTheStacksAroundIt) {
-  Scenario scenario = PaperScenario();
-  scenario.discretization = {30, 2, 1, kGradedGrid, 0.6};
+  Scenario scenario = PaperScenario(kSpatialPhases);
+  scenario.discretization = {30, 2, 1, kGradedGrid, 0.6, kSpatialPhases};
   const std::vector<NodeBound> bounds = DepthBoundsOf(scenario);
   // Independently of GridObstacles: a node may hang no deeper than the top of any stack that
   // reaches into the span between its neighbouring nodes.
@@ -196,10 +196,10 @@ TEST(GradedSolve, TheLinesBetweenGridPointsClearTheCornersOfAStackBetweenThem) {
   // grid point hits: the optimum hugs both corners, and with d = 1 the depth is a straight line
   // between grid points, which must not pass through them. Checked at the corners themselves,
   // from the step profile written here, not through the library's bounds.
-  Scenario scenario = PaperScenario();
+  Scenario scenario = PaperScenario(kSpatialPhases);
   scenario.start.depth = scenario.end.depth = 0.5;
   scenario.stacks = {{0.4, 0.6, 0.45}};
-  scenario.discretization = {30, 1, 1, kGradedGrid, 0.5};
+  scenario.discretization = {30, 1, 1, kGradedGrid, 0.5, kSpatialPhases};
   const Solution solution = Solve(scenario, SolveOptions{});
   ASSERT_TRUE(solution.summary.converged()) << solution.summary.FullReport();
   const std::vector<double> grid = CollocationProblem(scenario).grid();
@@ -229,7 +229,7 @@ TEST(RestPoints, DeeperThanAStackInTheirFirstIntervalAreRefused) {
   // Start at depth 0.42 on the 0.30 stack at x = 0; the 0.35 stack from 0.1 leaves only 0.40.
   // With 4 intervals the first one, [0, 0.25], reaches over it: the straight line from the start
   // to the next grid point would cut through it.
-  Scenario scenario = PaperScenario();
+  Scenario scenario = PaperScenario(kSpatialPhases);
   scenario.start.depth = 0.42;
   scenario.discretization.intervals = 4;
   std::string error;
@@ -251,7 +251,7 @@ TEST(RestPoints, DeeperThanAStackInTheirFirstIntervalAreRefused) {
 
 // Start on top of a 0.5 stack over [0, 0.5] (h - s = 0.25), end on top of a 0.45 one.
 Scenario StartOnTheStackTop(double clearance, int degree) {
-  Scenario scenario = PaperScenario();
+  Scenario scenario = PaperScenario(kSpatialPhases);
   scenario.stacks = {{0.0, 0.5, 0.5}, {0.5, 1.0, 0.45}};
   scenario.start.depth = 0.25;
   scenario.end.depth = 0.30;

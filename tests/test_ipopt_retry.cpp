@@ -17,7 +17,7 @@ namespace {
 class ColdRetry : public ::testing::Test {
  protected:
   static Scenario TwoCentimetreClearance() {
-    Scenario scenario = PaperScenario();
+    Scenario scenario = PaperScenario(kSpatialPhases);
     scenario.limits.clearance = 0.02;
     return scenario;
   }

@@ -17,7 +17,7 @@ namespace {
 // The paper's stacks, but the move ends on the top of the last one (0.75 - 0.30 = 0.45 deep);
 // the 0.55 m stack on [0.7, 0.9] leaves 0.2 m.
 Scenario SetDownOnAStack() {
-  Scenario scenario = PaperScenario();
+  Scenario scenario = PaperScenario(kSpatialPhases);
   scenario.end.depth = scenario.rail_height - scenario.stacks.back().height;
   return scenario;
 }
@@ -57,7 +57,7 @@ TEST(LandingClearance, DeeperThanTheAllowanceOrIntoAnotherStackIsAHit) {
   clearance = ReplayClearance(scenario, {At(0.0, 0.8, over_the_high_stack + 0.5 * allowance)});
   EXPECT_NEAR(clearance.value, -0.5 * allowance, 1e-15);
   // The paper's own end rests 0.15 m above its stack: no landing there to allow for.
-  Scenario paper = PaperScenario();
+  Scenario paper = PaperScenario(kSpatialPhases);
   clearance = ReplayClearance(paper, {At(0.0, 0.998, 0.45 + 0.5 * allowance)});
   EXPECT_NEAR(clearance.value, -0.5 * allowance, 1e-15);
 }

@@ -21,12 +21,12 @@ namespace {
 
 // x -> 1 - x: from the ship side at 1 to the quay at 0, over the same stacks.
 Scenario PaperLoading() {
-  Scenario s = PaperScenario();
+  Scenario s = PaperScenario(kSpatialPhases);
   s.name = "paper_loading";
   s.start.x = 1.0;
   s.end.x = 0.0;
   s.stacks.clear();
-  const std::vector<Stack> paper = PaperScenario().stacks;
+  const std::vector<Stack> paper = PaperScenario(kSpatialPhases).stacks;
   for (auto stack = paper.rbegin(); stack != paper.rend(); ++stack)
     s.stacks.push_back({1.0 - stack->to, 1.0 - stack->from, stack->height});
   return s;
@@ -37,7 +37,7 @@ struct Pair {
 };
 
 const Pair& Solved() {
-  static const Pair pair{Solve(PaperScenario(), SolveOptions{}),
+  static const Pair pair{Solve(PaperScenario(kSpatialPhases), SolveOptions{}),
                          Solve(PaperLoading(), SolveOptions{})};
   return pair;
 }
@@ -74,7 +74,7 @@ TEST(MirroredMove, TheSolverFrameOfALoadingMoveWithABoxIsTheMirroredFootprint) {
     EXPECT_EQ(frame.scenario().stacks[i].from, expected[i].from);
     EXPECT_EQ(frame.scenario().stacks[i].to, expected[i].to);
   }
-  EXPECT_FALSE(transcription::SolverFrame(PaperScenario()).mirrored());
+  EXPECT_FALSE(transcription::SolverFrame(PaperScenario(kSpatialPhases)).mirrored());
 }
 
 TEST(MirroredMove, ThePaperReflectedGivesTheSameOptimumAndTheReflectedTrajectory) {

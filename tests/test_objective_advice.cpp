@@ -31,7 +31,7 @@ double GuessTime(double travel, double trolley_force, double total_mass) {
 }
 
 TEST(ObjectiveAdvice, ThePapersOwnScalesDoNotWarn) {
-  const Scenario paper = PaperScenario();
+  const Scenario paper = PaperScenario(kSpatialPhases);
   const CharacteristicObjective c = CharacteristicObjectiveOf(paper);
   // Up 0.1 m from 0.3 m deep over the 0.55 m stack (0.2 m deep) and down 0.1 m again.
   EXPECT_NEAR(c.vertical_travel, 0.2, 1e-12);

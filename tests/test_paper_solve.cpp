@@ -23,7 +23,7 @@ class PaperSolve : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     for (double alpha : {0.99, 0.5, 0.01}) {
-      Scenario scenario = PaperScenario();
+      Scenario scenario = PaperScenario(kSpatialPhases);
       scenario.alpha = alpha;
       solutions_[alpha] = Solve(scenario, SolveOptions{});
     }
@@ -287,7 +287,7 @@ LineClearance ClearanceOfTheLinesOverStacks(const Solution& solution) {
 }
 
 Solution SolvePaper(const std::function<void(Scenario&)>& change) {
-  Scenario scenario = PaperScenario();
+  Scenario scenario = PaperScenario(kSpatialPhases);
   change(scenario);
   return Solve(scenario, SolveOptions{});
 }
@@ -330,7 +330,7 @@ TEST(ClearancePaperSolve, KeepsEveryPointTheMarginBelowTheStackTops) {
 }
 
 TEST(Solve, InvalidScenarioIsReportedNotSolved) {
-  Scenario scenario = PaperScenario();
+  Scenario scenario = PaperScenario(kSpatialPhases);
   scenario.alpha = 0.0;
   const Solution solution = Solve(scenario, SolveOptions{});
   EXPECT_EQ(solution.summary.status, SolveStatus::kInvalidInput);
@@ -339,7 +339,7 @@ TEST(Solve, InvalidScenarioIsReportedNotSolved) {
 }
 
 TEST(Solve, IterationLimitIsReportedAsSuch) {
-  Scenario scenario = PaperScenario();
+  Scenario scenario = PaperScenario(kSpatialPhases);
   scenario.discretization.intervals = 20;
   SolveOptions options;
   options.max_iterations = 3;

@@ -96,7 +96,7 @@ TEST(Tradeoffs, PercentLessEnergyAndMoreTimeAgainstTheFasterOne) {
 // tradeoff.md and the summary mark every number that rests on a NOT verified solution.
 TEST(Tradeoffs, TheNumbersOfANotVerifiedSolutionAreMarked) {
   ParetoFront front;
-  front.scenario = PaperScenario();
+  front.scenario = PaperScenario(kSpatialPhases);
   front.points = {Point(0.01, 4.0, 0.10), Point(0.5, 3.0, 0.15), Point(0.99, 2.5, 0.30)};
   for (const ParetoPoint& p : front.points) {
     Solution s;
@@ -256,7 +256,7 @@ ParetoOptions ShortSweep() {
 }
 
 Scenario CoarsePaper() {
-  Scenario scenario = PaperScenario();
+  Scenario scenario = PaperScenario(kSpatialPhases);
   scenario.discretization.intervals = 40;
   return scenario;
 }

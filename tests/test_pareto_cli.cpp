@@ -25,7 +25,7 @@ const std::vector<std::string> kFigures = {"pareto", "trajectories", "inputs",  
 // A short sweep: nine alphas on a coarse grid in three chains.
 std::vector<std::string> ShortSweep(const std::string& out, int jobs, bool verify = false) {
   std::vector<std::string> args = {
-      "pareto", "paper", "--alphas", "0.1:0.1:0.9", "--highlight", "0.1,0.5,0.9", "--intervals",
+      "pareto", "paper", "--alphas", "0.1:0.1:0.9", "--highlight", "0.1,0.5,0.9", "--phases", "spatial", "--intervals",
       "40", "--chain-length", "3", "--jobs", std::to_string(jobs), "--out", out};
   if (!verify) args.push_back("--no-verify");
   return args;
@@ -37,7 +37,7 @@ TEST_F(ParetoCli, HelpExplainsEveryOption) {
   const Result result = Run({"pareto", "--help"});
   EXPECT_EQ(result.exit_code, 0) << result.err;
   for (const char* option : {"--alphas", "--highlight", "--jobs", "--out", "--format", "--quiet",
-                             "--intervals", "--degree", "--aux-degree", "--chain-length", "--cold",
+                             "--phases", "spatial", "--intervals", "--degree", "--aux-degree", "--chain-length", "--cold",
                              "--no-figures", "--no-verify", "--clearance"})
     EXPECT_NE(result.out.find(option), std::string::npos) << "pareto --help lacks " << option;
   const Result top = Run({"--help"});
@@ -209,7 +209,7 @@ TEST_F(ParetoCli, ALoadingMoveSweepsLikeItsMirrorImageInItsOwnCoordinates) {
   WriteFile(root_ / "loading.json", loading.dump(2));
   auto sweep = [&](const std::string& scenario, const std::string& out) {
     return Run({"pareto", scenario, "--alphas", "0.3,0.6,0.9", "--highlight", "0.3,0.9",
-                "--intervals", "30", "--jobs", "2", "--chain-length", "2", "--no-verify",
+                "--phases", "spatial", "--intervals", "30", "--jobs", "2", "--chain-length", "2", "--no-verify",
                 "--format", "svg", "--out", out});
   };
   const Result mirrored = sweep((root_ / "loading.json").string(), Out());
@@ -243,7 +243,7 @@ TEST_F(ParetoCli, ALoadingMoveSweepsLikeItsMirrorImageInItsOwnCoordinates) {
 
 TEST_F(ParetoCli, PlainProgressLinesWhenNotATerminal) {
   const Result result = Run({"pareto", "paper", "--alphas", "0.4,0.5", "--highlight", "0.5",
-                             "--intervals", "20", "--jobs", "1", "--no-figures", "--no-verify",
+                             "--phases", "spatial", "--intervals", "20", "--jobs", "1", "--no-figures", "--no-verify",
                              "--out", Out()});
   ASSERT_EQ(result.exit_code, 0) << result.err;
   EXPECT_NE(result.err.find("1/2 alpha 0.40 converged, cold"), std::string::npos) << result.err;
@@ -252,7 +252,7 @@ TEST_F(ParetoCli, PlainProgressLinesWhenNotATerminal) {
   EXPECT_FALSE(fs::exists(work_ / "out" / "pareto.png"));
 
   const Result quiet = Run({"pareto", "paper", "--alphas", "0.5", "--highlight", "0.5",
-                            "--intervals", "20", "--no-figures", "--no-verify", "--quiet",
+                            "--phases", "spatial", "--intervals", "20", "--no-figures", "--no-verify", "--quiet",
                             "--out", Out()});
   EXPECT_EQ(quiet.exit_code, 0) << quiet.err;
   EXPECT_EQ(quiet.err, "");
@@ -265,7 +265,7 @@ TEST_F(ParetoCli, DefaultHighlightsAreTheEndsAndTheMiddleOfTheAlphasGiven) {
       {"0.3,0.5", {0.3, 0.5}}, {"0.5,0.2,0.4,0.3", {0.2, 0.3, 0.5}}};
   for (const auto& [alphas, expected] : cases) {
     fs::remove_all(Out());
-    const Result result = Run({"pareto", "paper", "--alphas", alphas, "--intervals", "20",
+    const Result result = Run({"pareto", "paper", "--alphas", alphas, "--phases", "spatial", "--intervals", "20",
                                "--jobs", "1", "--no-figures", "--no-verify", "--quiet", "--out",
                                Out()});
     ASSERT_EQ(result.exit_code, 0) << alphas << ": " << result.err;
@@ -286,7 +286,7 @@ TEST_F(ParetoCli, TradeoffsOfNegativeEnergiesFollowThePointsEnergies) {
   const fs::path file = root_ / "lowering.json";
   WriteFile(file, scenario.dump(2));
   const Result result = Run({"pareto", file.string(), "--alphas", "0.2,0.5,0.9", "--highlight",
-                             "0.2,0.5,0.9", "--intervals", "20", "--jobs", "1", "--no-figures",
+                             "0.2,0.5,0.9", "--phases", "spatial", "--intervals", "20", "--jobs", "1", "--no-figures",
                              "--no-verify", "--quiet", "--out", Out()});
   ASSERT_EQ(result.exit_code, 0) << result.err;
   std::map<double, double> energy;  // alpha -> energy_total, from pareto.csv
@@ -330,7 +330,7 @@ const BadArguments kBadArguments[] = {
     {{"--jobs", "0"}, {"jobs", ">= 1"}},
     {{"--chain-length", "0"}, {"chain_length", ">= 1"}},
     {{"--format", "jpg"}, {"--format:", "jpg"}},
-    {{"--intervals", "1"}, {"intervals"}},
+    {{"--phases", "spatial", "--intervals", "1"}, {"intervals"}},
 };
 
 class ParetoCliBadArguments : public CliTest,

@@ -86,7 +86,7 @@ class SimulatedMotion : public testing::Test {
   static constexpr int kSteps = 20000;  // 2 s
 
   void SetUp() override {
-    crane_ = PaperScenario().crane;
+    crane_ = PaperScenario(kSpatialPhases).crane;
     const double weight = crane_.payload_mass * crane_.gravity;
     // Time-varying inputs around holding the payload, from a moving, swinging, hoisting state.
     input_ = [weight](double t, double* u) {
@@ -164,7 +164,7 @@ TEST_F(SimulatedMotion, WorkOfTheDrivesIsTheChangeOfMechanicalEnergy) {
 
 // ---------------------------------------------------------------------------------------------
 TEST(SpatialModel, IsTheTimeModelDividedBySpeed) {
-  const CraneParameters crane = PaperScenario().crane;
+  const CraneParameters crane = PaperScenario(kSpatialPhases).crane;
   std::mt19937 random(7);
   std::uniform_real_distribution<double> draw(-1.0, 1.0);
   for (int trial = 0; trial < 20; ++trial) {
@@ -224,7 +224,7 @@ TEST(SpatialModel, IsTheTimeModelDividedBySpeed) {
 // work of the drives, which is the change of mechanical energy: zero kinetic at both rests, and
 // -m2 g (y_end - y_start) potential. The end is lifted so that this is not zero.
 Solution SolveFullRegeneration(int intervals) {
-  Scenario scenario = PaperScenario();
+  Scenario scenario = PaperScenario(kSpatialPhases);
   scenario.regeneration = {1.0, 1.0};
   scenario.end.depth = 0.25;
   scenario.alpha = 0.5;

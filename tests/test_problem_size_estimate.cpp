@@ -45,18 +45,18 @@ std::vector<EstimateCase> Cases(int intervals) {
     scenario.discretization.aux_degree = aux_degree;
     cases.push_back({label, scenario});
   };
-  add("paper d1", PaperScenario(), 1, 1);
-  add("paper d3 aux0", PaperScenario(), 3, 0);
-  Scenario graded = PaperScenario();
+  add("paper d1", PaperScenario(kSpatialPhases), 1, 1);
+  add("paper d3 aux0", PaperScenario(kSpatialPhases), 3, 0);
+  Scenario graded = PaperScenario(kSpatialPhases);
   graded.discretization.grid = kGradedGrid;
   add("paper graded d2 aux2", graded, 2, 2);
-  Scenario timed = PaperScenario();
+  Scenario timed = PaperScenario(kSpatialPhases);
   timed.discretization.phases = kTimedEndsPhases;
   add("paper timed ends d2", timed, 2, 1);
   // Crane scale: container footprint, drive limits, a loading move (mirrored).
   add("megamax-load", Preset("megamax-load"), 1, 1);
   // The vertical time phases before A and after C.
-  Scenario lifted = PaperScenario();
+  Scenario lifted = PaperScenario(kSpatialPhases);
   lifted.discretization.phases = kTimedEndsPhases;
   lifted.start.vertical_travel = 0.02;
   lifted.end.vertical_travel = 0.02;
@@ -99,7 +99,7 @@ TEST(ProblemSizeEstimate, ExtrapolatesToTheSizesOfLargeTranscriptions) {
 
 // The bytes follow the sizes: twice the intervals, about twice the memory.
 TEST(ProblemSizeEstimate, BytesGrowInProportionToTheIntervals) {
-  Scenario scenario = PaperScenario();
+  Scenario scenario = PaperScenario(kSpatialPhases);
   scenario.discretization.intervals = 1000;
   const double thousand = EstimateProblemSize(scenario).bytes;
   scenario.discretization.intervals = 2000;
@@ -108,7 +108,7 @@ TEST(ProblemSizeEstimate, BytesGrowInProportionToTheIntervals) {
 }
 
 TEST(ProblemSizeEstimate, TheLargestDiscretizationIsEstimatedInMilliseconds) {
-  Scenario scenario = PaperScenario();
+  Scenario scenario = PaperScenario(kSpatialPhases);
   scenario.discretization.intervals = kMaxIntervals;
   scenario.discretization.degree = kMaxDegree;
   scenario.discretization.aux_degree = kMaxAuxDegree;
@@ -123,7 +123,7 @@ TEST(ProblemSizeEstimate, TheLargestDiscretizationIsEstimatedInMilliseconds) {
 }
 
 TEST(MemoryEstimate, AboveTheLimitIsRefusedNamingTheIntervalsAndTheGiB) {
-  Scenario scenario = PaperScenario();
+  Scenario scenario = PaperScenario(kSpatialPhases);
   scenario.discretization.intervals = 2000;
   const double bytes = EstimateProblemSize(scenario).bytes;
   std::string error;
@@ -135,7 +135,7 @@ TEST(MemoryEstimate, AboveTheLimitIsRefusedNamingTheIntervalsAndTheGiB) {
 }
 
 TEST(MemoryEstimate, SolveRefusesBeforeBuildingAnything) {
-  Scenario scenario = PaperScenario();
+  Scenario scenario = PaperScenario(kSpatialPhases);
   scenario.discretization.intervals = kMaxIntervals;
   SolveOptions options;
   options.memory_limit = 1024.0 * 1024.0;  // 1 MiB: less than any transcription

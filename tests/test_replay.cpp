@@ -36,7 +36,7 @@ std::array<double, kReplayStates> AtRest(double x_p, double depth) {
 
 TEST(Replay, HangingStillStaysAtRest) {
   // No trolley force and a rope tension equal to the payload's weight: nothing moves.
-  const Scenario scenario = PaperScenario();
+  const Scenario scenario = PaperScenario(kSpatialPhases);
   const double weight = scenario.crane.payload_mass * scenario.crane.gravity;
   const std::vector<double> switch_times = {0.0, 0.4, 0.45, 1.7};
   const Replay replay =
@@ -57,7 +57,7 @@ TEST(Replay, HangingStillStaysAtRest) {
 TEST(Replay, VerticalHoistingFollowsTheParabolaOfEachInterval) {
   // Hanging straight down with F_T = 0 the payload only moves vertically, with the constant
   // acceleration g - F_H / m2 of each interval: an exact reference for the input switching.
-  const Scenario scenario = PaperScenario();
+  const Scenario scenario = PaperScenario(kSpatialPhases);
   const double m2 = scenario.crane.payload_mass, g = scenario.crane.gravity;
   const std::vector<double> switch_times = {0.0, 0.3, 0.35, 1.0};
   const std::vector<std::array<double, 2>> inputs = {
@@ -193,7 +193,7 @@ TEST(ReplaySampling, RejectedStepsRetryShorterAndUnderflowIsReported) {
 }
 
 TEST(Replay, RejectsSwitchTimesThatDoNotFitTheInputs) {
-  const Scenario scenario = PaperScenario();
+  const Scenario scenario = PaperScenario(kSpatialPhases);
   EXPECT_FALSE(ReplayInputs(scenario, {0.0, 1.0}, {{0.0, 1.0}, {0.0, 1.0}}).completed);
   const Replay backwards = ReplayInputs(scenario, {0.0, 1.0, 0.5}, {{0.0, 1.0}, {0.0, 1.0}});
   EXPECT_FALSE(backwards.completed);
@@ -211,7 +211,7 @@ const Verified& PaperAt(int intervals) {
   static std::map<int, Verified> cache;
   auto found = cache.find(intervals);
   if (found != cache.end()) return found->second;
-  Scenario scenario = PaperScenario();
+  Scenario scenario = PaperScenario(kSpatialPhases);
   scenario.discretization.intervals = intervals;
   Verified& v = cache[intervals];
   v.solution = Solve(scenario, SolveOptions{});
@@ -317,7 +317,7 @@ TEST(PolynomialClearance, CatchesAStackCornerCutBetweenGridPoints) {
   // 0.25 (0.70, clear of the ground) and on the stack top at 0.5 (0.45). Every grid and
   // collocation point is clear, yet the line passes the edge at 0.4 at depth 0.55: 0.1 m into
   // the stack.
-  Scenario scenario = PaperScenario();
+  Scenario scenario = PaperScenario(kSpatialPhases);
   scenario.name = "corner";
   scenario.stacks = {{0.4, 1.0, 0.30}};
   scenario.discretization.intervals = 4;
@@ -364,7 +364,7 @@ TEST(PolynomialClearance, CatchesAStackCornerCutBetweenGridPoints) {
 
 TEST(Verify, ReportsASolutionWithoutIterate) {
   Solution solution;
-  solution.scenario = PaperScenario();
+  solution.scenario = PaperScenario(kSpatialPhases);
   const Verification v = Verify(solution);
   EXPECT_FALSE(v.open_loop.replayed);
   EXPECT_FALSE(v.verified());

@@ -115,7 +115,7 @@ void ExpectSameScaledProblem(const Scenario& a, const Scenario& b) {
 }
 
 TEST(ScaledProblem, JacobianAndGradientMatchFiniteDifferencesOfTheScaledFunctions) {
-  const Scenario scenario = Small(Restated(PaperScenario(), 0.02, 1e-3, 1.0));  // 50x, in g
+  const Scenario scenario = Small(Restated(PaperScenario(kSpatialPhases), 0.02, 1e-3, 1.0));  // 50x, in g
   const transcription::CollocationProblem problem(scenario);
   const nlp::ScaledProblem scaled(problem, problem.scaling());
   const int n = scaled.num_variables(), m = scaled.num_constraints();
@@ -145,7 +145,7 @@ TEST(ScaledProblem, JacobianAndGradientMatchFiniteDifferencesOfTheScaledFunction
 }
 
 TEST(ScaledProblem, IteratesMapBackAndForthExactly) {
-  const Scenario scenario = Small(PaperScenario());
+  const Scenario scenario = Small(PaperScenario(kSpatialPhases));
   const transcription::CollocationProblem problem(scenario);
   const nlp::ScaledProblem scaled(problem, problem.scaling());
   NlpIterate iterate;
@@ -169,12 +169,12 @@ TEST(ScaledProblem, IteratesMapBackAndForthExactly) {
 }
 
 TEST(Scaling, TheSolverSeesThePaperInMillimetresAndGramsAsInMetresAndKilograms) {
-  ExpectSameScaledProblem(Small(PaperScenario()), Small(Restated(PaperScenario(), 1e-3, 1e-3, 1)));
+  ExpectSameScaledProblem(Small(PaperScenario(kSpatialPhases)), Small(Restated(PaperScenario(kSpatialPhases), 1e-3, 1e-3, 1)));
 }
 
 TEST(Scaling, ALoadingMoveWithAContainerInMillimetresIsTheSameProblem) {
   // Through the solver's frame: the footprint and the mirror image, both made from lengths.
-  Scenario s = PaperScenario();
+  Scenario s = PaperScenario(kSpatialPhases);
   s.container = Container{0.1, 0.1};
   s.start.x = 1.0, s.end.x = 0.0;
   for (Stack& stack : s.stacks) stack = {1.0 - stack.to, 1.0 - stack.from, stack.height};
@@ -187,14 +187,14 @@ TEST(Scaling, ALoadingMoveWithAContainerInMillimetresIsTheSameProblem) {
 }
 
 TEST(Scaling, TheSolverSeesThePaperInMinutesAsInSeconds) {
-  ExpectSameScaledProblem(Small(PaperScenario()), Small(Restated(PaperScenario(), 1, 1, 60)));
+  ExpectSameScaledProblem(Small(PaperScenario(kSpatialPhases)), Small(Restated(PaperScenario(kSpatialPhases), 1, 1, 60)));
 }
 
 TEST(Scaling, DriveLimitsAreTheSameToTheSolverInEveryUnit) {
-  const Scenario limited = Small(DriveLimited(PaperScenario()));
+  const Scenario limited = Small(DriveLimited(PaperScenario(kSpatialPhases)));
   // The limits must be there: each adds rows (and the hoist's bounds).
   EXPECT_GT(transcription::CollocationProblem(limited).num_constraints(),
-            transcription::CollocationProblem(Small(PaperScenario())).num_constraints());
+            transcription::CollocationProblem(Small(PaperScenario(kSpatialPhases))).num_constraints());
   ExpectSameScaledProblem(limited, Restated(limited, 1e-3, 1e-3, 1));
   ExpectSameScaledProblem(limited, Restated(limited, 1, 1, 60));
   ExpectSameScaledProblem(limited, Restated(limited, 0.02, 1e3, 7));

@@ -123,10 +123,10 @@ TEST(ScenarioJson, ShippedRecommendedFileIsThePaperWithTheRecommendedDiscretizat
   ASSERT_TRUE(LoadScenario(STSOPT_SOURCE_DIR "/scenarios/paper_recommended.json", &scenario,
                            &error))
       << error;
-  Scenario expected = PaperScenario();
+  Scenario expected = PaperScenario(kSpatialPhases);
   expected.name = "paper_recommended";
   expected.limits.clearance = 0.001;
-  expected.discretization = {150, 1, 1, kGradedGrid, 1.0};
+  expected.discretization = {150, 1, 1, kGradedGrid, 1.0, kSpatialPhases};
   ExpectScenariosEqual(scenario, expected);
 }
 
@@ -139,7 +139,7 @@ TEST(ScenarioJson, PaperNameGivesTheBuiltInScenarioWithoutAFile) {
 }
 
 TEST(ScenarioJson, RoundTripsThroughScenarioToJson) {
-  Scenario original = PaperScenario();
+  Scenario original = PaperScenario(kSpatialPhases);
   original.name = "round \"trip\" \xc3\xa9";
   original.crane = {2.5, 0.1 + 0.2, 9.80665};  // 0.30000000000000004 must survive
   original.regeneration = {0.0, 1.0};
@@ -166,7 +166,7 @@ TEST(ScenarioJson, RoundTripsThroughScenarioToJson) {
 }
 
 TEST(ScenarioJson, ALoadingMoveWithAContainerRoundTrips) {
-  Scenario original = PaperScenario();
+  Scenario original = PaperScenario(kSpatialPhases);
   original.start = {1.0, 0.3};
   original.end = {0.0, 0.3};
   original.container = Container{0.1 / 3.0, 0.1 + 0.02};
@@ -180,20 +180,20 @@ TEST(ScenarioJson, ALoadingMoveWithAContainerRoundTrips) {
 }
 
 TEST(ScenarioJson, WritesTheSchemaFieldsInOrder) {
-  const Json json = Json::parse(ScenarioToJson(PaperScenario()));
+  const Json json = Json::parse(ScenarioToJson(PaperScenario(kSpatialPhases)));
   EXPECT_EQ(json.at("limits").at("rope_length"), Json::array({0.05, 0.75}));
   EXPECT_EQ(json.at("discretization").at("intervals"), 100);
   EXPECT_TRUE(json.at("discretization").at("degree").is_number_integer());
   EXPECT_EQ(json.at("discretization").at("grid"), "uniform");
   EXPECT_EQ(json.at("discretization").at("grading"), 0.5);
   EXPECT_EQ(json.at("limits").at("clearance"), 0.0);
-  const std::string text = ScenarioToJson(PaperScenario(), -1);
+  const std::string text = ScenarioToJson(PaperScenario(kSpatialPhases), -1);
   EXPECT_LT(text.find("\"name\""), text.find("\"crane\""));
   EXPECT_LT(text.find("\"stacks\""), text.find("\"limits\""));
   EXPECT_LT(text.find("\"limits\""), text.find("\"alpha\""));
 }
 
-Json PaperJson() { return Json::parse(ScenarioToJson(PaperScenario())); }
+Json PaperJson() { return Json::parse(ScenarioToJson(PaperScenario(kSpatialPhases))); }
 
 TEST(ScenarioJson, TheContainerIsOptionalAndAPointPayloadWithoutIt) {
   EXPECT_FALSE(PaperJson().contains("container"));
@@ -308,6 +308,33 @@ TEST(ScenarioJson, EachDiscretizationKeyIsOptional) {
   json["discretization"] = Json::object();
   ASSERT_TRUE(ParseScenario(json.dump(), &scenario, &error)) << error;
   EXPECT_EQ(scenario.discretization.degree, Discretization().degree);
+}
+
+// The phase kind brings its own defaults: {"phases": "spatial"} alone is the paper's exact
+// setting, N 100 of degree 1; without `phases` the rest keeps the timed ends' N 30, d 2, 8.
+TEST(ScenarioJson, TheKeysLeftOutTakeTheDefaultsOfTheNamedPhases) {
+  Json json = PaperJson();
+  json["discretization"] = {{"phases", "spatial"}};
+  Scenario scenario;
+  std::string error;
+  ASSERT_TRUE(ParseScenario(json.dump(), &scenario, &error)) << error;
+  EXPECT_EQ(scenario.discretization.phases, kSpatialPhases);
+  EXPECT_EQ(scenario.discretization.intervals, 100);
+  EXPECT_EQ(scenario.discretization.degree, 1);
+  json["discretization"] = {{"intervals", 40}};
+  ASSERT_TRUE(ParseScenario(json.dump(), &scenario, &error)) << error;
+  EXPECT_EQ(scenario.discretization.phases, kTimedEndsPhases);
+  EXPECT_EQ(scenario.discretization.intervals, 40);
+  EXPECT_EQ(scenario.discretization.degree, 2);
+  EXPECT_EQ(scenario.discretization.time_intervals, 8);
+  json["discretization"] = {{"phases", "spatial"}, {"degree", 3}};
+  ASSERT_TRUE(ParseScenario(json.dump(), &scenario, &error)) << error;
+  EXPECT_EQ(scenario.discretization.intervals, 100);
+  EXPECT_EQ(scenario.discretization.degree, 3);
+  // An unknown kind is named, not silently given defaults.
+  json["discretization"] = {{"phases", "three"}};
+  EXPECT_FALSE(ParseScenario(json.dump(), &scenario, &error));
+  EXPECT_EQ(error.rfind("discretization.phases: unknown phases \"three\"", 0), 0u) << error;
 }
 
 TEST(ScenarioJson, IntegralFloatsCountAsIntegersAndIntegersAsNumbers) {
@@ -558,7 +585,7 @@ TEST_F(LoadScenarioFile, ErrorsInAFileStartWithItsPath) {
 
 TEST_F(LoadScenarioFile, ReadsAValidFile) {
   const fs::path path = directory_ / "flat.json";
-  Scenario flat = PaperScenario();
+  Scenario flat = PaperScenario(kSpatialPhases);
   flat.name = "flat";
   flat.stacks.clear();
   std::ofstream(path) << ScenarioToJson(flat);
@@ -605,7 +632,7 @@ TEST_F(AtomicFile, RenameOntoADirectoryFailsAndRemovesTheTemporaryFile) {
 
 Solution DummySolution() {
   Solution solution;
-  solution.scenario = PaperScenario();
+  solution.scenario = PaperScenario(kSpatialPhases);
   solution.scenario.discretization.intervals = 2;
   solution.summary.status = SolveStatus::kConverged;
   solution.summary.solver_status = "Solve_Succeeded";

@@ -20,7 +20,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 TEST(ScenarioValidation, PaperScenarioIsValid) {
   std::string error;
-  EXPECT_TRUE(PaperScenario().IsValid(&error)) << error;
+  EXPECT_TRUE(PaperScenario(kSpatialPhases).IsValid(&error)) << error;
 }
 
 TEST(ScenarioValidation, DefaultScenarioWithoutStacksIsValid) {
@@ -29,14 +29,14 @@ TEST(ScenarioValidation, DefaultScenarioWithoutStacksIsValid) {
 }
 
 TEST(ScenarioValidation, AcceptsANullErrorPointer) {
-  Scenario scenario = PaperScenario();
+  Scenario scenario = PaperScenario(kSpatialPhases);
   scenario.crane.gravity = -1;
   EXPECT_FALSE(scenario.IsValid(nullptr));
 }
 
 // The documented upper bounds themselves are taken (one past each is refused below).
 TEST(ScenarioValidation, UpperBoundsOfTheSizesAreValid) {
-  Scenario scenario = PaperScenario();
+  Scenario scenario = PaperScenario(kSpatialPhases);
   scenario.discretization.intervals = kMaxIntervals;
   scenario.discretization.degree = kMaxDegree;
   scenario.discretization.aux_degree = kMaxAuxDegree;
@@ -51,17 +51,17 @@ TEST(ScenarioValidation, UpperBoundsOfTheSizesAreValid) {
 }
 
 TEST(ScenarioValidation, BoundaryValuesAreValid) {
-  Scenario scenario = PaperScenario();
+  Scenario scenario = PaperScenario(kSpatialPhases);
   scenario.regeneration = {0.0, 1.0};
   scenario.alpha = 1.0;
-  scenario.discretization = {2, 5, 0};
+  scenario.discretization = {2, 5, 0, kUniformGrid, 0.5, kSpatialPhases};
   scenario.limits.min_depth = 0.0;
   std::string error;
   EXPECT_TRUE(scenario.IsValid(&error)) << error;
-  scenario.discretization = {2, 1, 3};
+  scenario.discretization = {2, 1, 3, kUniformGrid, 0.5, kSpatialPhases};
   EXPECT_TRUE(scenario.IsValid(&error)) << error;
   for (double grading : {0.0, 1.0}) {
-    scenario.discretization = {2, 1, 1, kGradedGrid, grading};
+    scenario.discretization = {2, 1, 1, kGradedGrid, grading, kSpatialPhases};
     EXPECT_TRUE(scenario.IsValid(&error)) << error;
   }
   scenario.limits.clearance = 0.0;
@@ -89,7 +89,7 @@ class InvalidScenario : public testing::TestWithParam<InvalidCase> {};
 
 TEST_P(InvalidScenario, IsRejectedNamingTheField) {
   const InvalidCase& c = GetParam();
-  Scenario scenario = PaperScenario();
+  Scenario scenario = PaperScenario(kSpatialPhases);
   c.break_it(scenario);
   std::string error;
   ASSERT_FALSE(scenario.IsValid(&error));
@@ -333,17 +333,17 @@ INSTANTIATE_TEST_SUITE_P(EachBadField, InvalidScenario, testing::ValuesIn(kInval
                          });
 
 TEST(ScenarioValidation, ALoadingMoveIsValid) {
-  Scenario scenario = PaperScenario();
+  Scenario scenario = PaperScenario(kSpatialPhases);
   scenario.start = {1.0, 0.3};
   scenario.end = {0.0, 0.3};
   std::string error;
   EXPECT_TRUE(scenario.IsValid(&error)) << error;
   EXPECT_TRUE(scenario.IsLoadingMove());
-  EXPECT_FALSE(PaperScenario().IsLoadingMove());
+  EXPECT_FALSE(PaperScenario(kSpatialPhases).IsLoadingMove());
 }
 
 TEST(ScenarioValidation, AContainerThatFitsItsRestPointsIsValid) {
-  Scenario scenario = PaperScenario();
+  Scenario scenario = PaperScenario(kSpatialPhases);
   // Over [-0.0625, 0.0625] at the start and [0.9375, 1.0625] at the end only the 0.30 stacks;
   // the height may reach min_depth exactly.
   scenario.container = Container{0.125, 0.15};
@@ -363,7 +363,7 @@ TEST(ScenarioValidation, AContainerThatFitsItsRestPointsIsValid) {
 }
 
 TEST(ScenarioValidation, TouchingStacksAreValid) {
-  Scenario scenario = PaperScenario();
+  Scenario scenario = PaperScenario(kSpatialPhases);
   for (size_t i = 1; i < scenario.stacks.size(); ++i) {
     ASSERT_EQ(scenario.stacks[i].from, scenario.stacks[i - 1].to);
   }
@@ -372,7 +372,7 @@ TEST(ScenarioValidation, TouchingStacksAreValid) {
 }
 
 TEST(ScenarioValidation, StartDepthUnderATallStackNamesThePlace) {
-  Scenario scenario = PaperScenario();
+  Scenario scenario = PaperScenario(kSpatialPhases);
   scenario.start.depth = 0.46;  // rail 0.75 - stack 0.30 = 0.45 at x = 0
   std::string error;
   ASSERT_FALSE(scenario.IsValid(&error));
@@ -381,7 +381,7 @@ TEST(ScenarioValidation, StartDepthUnderATallStackNamesThePlace) {
 }
 
 TEST(ScenarioValidation, DriveLimitsAreOptionalAndAnyPositiveValueIsValid) {
-  Scenario scenario = PaperScenario();
+  Scenario scenario = PaperScenario(kSpatialPhases);
   EXPECT_FALSE(scenario.limits.trolley_speed || scenario.limits.hoist_speed ||
                scenario.limits.trolley_power || scenario.limits.hoist_power ||
                scenario.limits.grid_power);
@@ -394,21 +394,21 @@ TEST(ScenarioValidation, DriveLimitsAreOptionalAndAnyPositiveValueIsValid) {
 }
 
 TEST(ScenarioValidation, ClearanceJustInsideTheCorridorIsValid) {
-  Scenario scenario = PaperScenario();
+  Scenario scenario = PaperScenario(kSpatialPhases);
   scenario.limits.clearance = 0.04;  // 0.20 - 0.04 = 0.16 > min_depth 0.15 over the 0.55 stack
   std::string error;
   EXPECT_TRUE(scenario.IsValid(&error)) << error;
 }
 
 TEST(SafeDepthOver, KeepsTheMarginOverStacksOnly) {
-  Scenario scenario = PaperScenario();
+  Scenario scenario = PaperScenario(kSpatialPhases);
   scenario.limits.clearance = 0.0625;
   EXPECT_EQ(scenario.SafeDepthOver(0.25), 0.75 - 0.25 - 0.0625);
   EXPECT_EQ(scenario.SafeDepthOver(0.0), 0.75);  // bare ground
 }
 
 TEST(StackHeightAt, OnAnEdgeBetweenStacksTakesTheHigher) {
-  const Scenario scenario = PaperScenario();
+  const Scenario scenario = PaperScenario(kSpatialPhases);
   EXPECT_EQ(scenario.StackHeightAt(0.1), 0.35);  // 0.30 | 0.35
   EXPECT_EQ(scenario.StackHeightAt(0.5), 0.50);  // 0.40 | 0.50
   EXPECT_EQ(scenario.StackHeightAt(0.9), 0.55);  // 0.55 | 0.30

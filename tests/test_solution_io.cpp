@@ -30,7 +30,7 @@ using Json = nlohmann::json;
 // The paper at N = 10 (a tenth of a second), solved once for every test here.
 const Solution& PaperSolution() {
   static const Solution solution = [] {
-    Scenario scenario = PaperScenario();
+    Scenario scenario = PaperScenario(kSpatialPhases);
     scenario.discretization.intervals = 10;
     return Solve(scenario, SolveOptions{});
   }();
@@ -40,7 +40,7 @@ const Solution& PaperSolution() {
 // Another solution of the same grid, as a second run into the same folder would write.
 const Solution& FasterSolution() {
   static const Solution solution = [] {
-    Scenario scenario = PaperScenario();
+    Scenario scenario = PaperScenario(kSpatialPhases);
     scenario.discretization.intervals = 10;
     scenario.alpha = 0.9;
     return Solve(scenario, SolveOptions{});

@@ -25,7 +25,7 @@ std::map<std::string, std::string> StopAtAcceptableLevel() {
 }
 
 Scenario SmallPaper() {
-  Scenario scenario = PaperScenario();
+  Scenario scenario = PaperScenario(kSpatialPhases);
   scenario.discretization.intervals = 10;
   return scenario;
 }
@@ -180,7 +180,7 @@ class AcceptableCli : public testing::CliTest {};
 
 TEST_F(AcceptableCli, SolveExitsThreeAndWritesNothing) {
   const testing::Result result =
-      Run({"solve", "paper", "--intervals", "10", "--no-verify", "--out", Out(), "--ipopt-option",
+      Run({"solve", "paper", "--phases", "spatial", "--intervals", "10", "--no-verify", "--out", Out(), "--ipopt-option",
            "tol=1e-20", "--ipopt-option", "acceptable_iter=1"});
   EXPECT_EQ(result.exit_code, 3) << result.err;
   EXPECT_NE(result.err.find("Solved_To_Acceptable_Level"), std::string::npos) << result.err;

@@ -59,15 +59,15 @@ void ExpectTrueStructure(const nlp::Problem& problem, int intervals, const std::
 }
 
 TEST(StageStructure, HoldsForThePaperProblem) {
-  const Scenario scenario = PaperScenario();
+  const Scenario scenario = PaperScenario(kSpatialPhases);
   const transcription::CollocationProblem problem(scenario);
   ExpectTrueStructure(problem, scenario.discretization.intervals, "paper");
 }
 
 TEST(StageStructure, HoldsOnAGradedDegreeTwoGridWithEveryDriveLimit) {
   // Every row family: degree 2 collocation, a quadratic z, and all the drive limits' rows.
-  Scenario scenario = PaperScenario();
-  scenario.discretization = {30, 2, 2, kGradedGrid, 0.6};
+  Scenario scenario = PaperScenario(kSpatialPhases);
+  scenario.discretization = {30, 2, 2, kGradedGrid, 0.6, kSpatialPhases};
   scenario.limits.trolley_speed = 0.6;
   scenario.limits.hoist_speed = 0.5;
   scenario.limits.trolley_power = 0.5;
@@ -104,14 +104,14 @@ void ExpectTimedStructure(const Scenario& scenario, const std::string& name) {
 }
 
 TEST(StageStructure, HoldsForThePaperProblemWithTimedEnds) {
-  Scenario scenario = PaperScenario();
+  Scenario scenario = PaperScenario(kSpatialPhases);
   scenario.discretization.phases = kTimedEndsPhases;
   ExpectTimedStructure(scenario, "paper, timed ends");
 }
 
 TEST(StageStructure, HoldsWithTimedEndsOnAGradedDegreeTwoGridWithEveryDriveLimit) {
-  Scenario scenario = PaperScenario();
-  scenario.discretization = {30, 2, 2, kGradedGrid, 0.6};
+  Scenario scenario = PaperScenario(kSpatialPhases);
+  scenario.discretization = {30, 2, 2, kGradedGrid, 0.6, kSpatialPhases};
   scenario.discretization.phases = kTimedEndsPhases;
   scenario.discretization.time_intervals = 5;
   scenario.limits.trolley_speed = 0.6;
@@ -123,11 +123,11 @@ TEST(StageStructure, HoldsWithTimedEndsOnAGradedDegreeTwoGridWithEveryDriveLimit
 }
 
 TEST(StageStructure, TheScaledProblemHasTheSameStages) {
-  const transcription::CollocationProblem problem(PaperScenario());
+  const transcription::CollocationProblem problem(PaperScenario(kSpatialPhases));
   const nlp::ScaledProblem scaled(problem, problem.scaling());
   EXPECT_EQ(scaled.Stages().variable_begin, problem.Stages().variable_begin);
   EXPECT_EQ(scaled.Stages().row_begin, problem.Stages().row_begin);
-  ExpectTrueStructure(scaled, PaperScenario().discretization.intervals, "scaled paper");
+  ExpectTrueStructure(scaled, PaperScenario(kSpatialPhases).discretization.intervals, "scaled paper");
 }
 
 // A problem that declares nothing.
@@ -162,7 +162,7 @@ TEST(StageStructure, AProblemThatDeclaresNoneHasNone) {
 // The vertical phases (start.lift, end.lower) are two more time phases: the lift's stages come
 // first, its end node opening A's first stage; C's end node opens the lowering's first stage.
 TEST(StageStructure, HoldsWithALiftAndALowering) {
-  Scenario scenario = PaperScenario();
+  Scenario scenario = PaperScenario(kSpatialPhases);
   scenario.discretization.phases = kTimedEndsPhases;
   scenario.discretization.time_intervals = 4;
   scenario.limits.trolley_speed = 0.6;

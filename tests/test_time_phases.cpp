@@ -20,9 +20,12 @@ namespace {
 
 using Problem = transcription::CollocationProblem;
 
+// The paper's N 100, d 1 with timed ends of 12 time intervals (the setting these numbers were
+// measured with; the default is N 30, d 2, 8: VerifyingPaper below).
 Scenario TimedPaper(double alpha) {
-  Scenario scenario = PaperScenario();
+  Scenario scenario = PaperScenario(kSpatialPhases);
   scenario.discretization.phases = kTimedEndsPhases;
+  scenario.discretization.time_intervals = 12;
   scenario.alpha = alpha;
   return scenario;
 }
@@ -108,19 +111,33 @@ TEST_F(TimedEndsSolve, TheTrajectoryRunsThroughThePhasesInOrderOfTime) {
   EXPECT_NEAR(points.back().dx_p, 0.0, 1e-12);
 }
 
-// The setting that meets issue 9's bound on paper (README, Timed ends): d = 2 on 30 spatial
-// intervals, 8 time intervals per end phase. Before the time phases' x_p could leave their window
-// by a hair and dx_p could dip below 0 it found a lift-first local optimum (1.560 at alpha 0.5).
+// The default discretization, the setting that meets issue 9's bound on paper (README, Timed
+// ends): d = 2 on 30 spatial intervals, 8 time intervals per end phase. Before the time phases'
+// x_p could leave their window by a hair and dx_p could dip below 0 it found a lift-first local
+// optimum (1.560 at alpha 0.5).
 Scenario VerifyingPaper(double alpha) {
-  Scenario scenario = TimedPaper(alpha);
-  scenario.discretization.intervals = 30;
-  scenario.discretization.degree = 2;
-  scenario.discretization.time_intervals = 8;
+  Scenario scenario = PaperScenario();
+  scenario.alpha = alpha;
   return scenario;
+}
+
+TEST(DefaultDiscretization, IsTimedEndsOnThirtyIntervalsOfDegreeTwo) {
+  const Discretization d = PaperScenario().discretization;
+  EXPECT_EQ(d.phases, kTimedEndsPhases);
+  EXPECT_EQ(d.intervals, 30);
+  EXPECT_EQ(d.degree, 2);
+  EXPECT_EQ(d.time_intervals, 8);
+  EXPECT_EQ(d.grid, kUniformGrid);
+  // The paper's own setting is one name away.
+  const Discretization paper = PaperScenario(kSpatialPhases).discretization;
+  EXPECT_EQ(paper.phases, kSpatialPhases);
+  EXPECT_EQ(paper.intervals, 100);
+  EXPECT_EQ(paper.degree, 1);
 }
 
 class VerifyingTimedEnds : public ::testing::TestWithParam<double> {};
 
+// `stsopt solve paper` as it is: the replay bound of issue 9 at alpha 0.01, 0.5 and 0.99.
 TEST_P(VerifyingTimedEnds, ReplaysWithinAMillimetreAndAMillimetrePerSecondClearOfEveryStack) {
   const double alpha = GetParam();
   const Solution solution = Solve(VerifyingPaper(alpha), SolveOptions{});
@@ -149,7 +166,7 @@ INSTANTIATE_TEST_SUITE_P(PaperAlphas, VerifyingTimedEnds, ::testing::Values(0.01
 // 0.5 mm in the drive replay. With timed ends every moving node keeps the plan margin from it
 // (1e-3 of max(travel 1 m, rail 0.75 m): 1 mm) in every phase; the single phase keeps the bound.
 TEST(TimedEnds, ThePlanKeepsItsMarginFromTheMinimumDepth) {
-  const double min_depth = PaperScenario().limits.min_depth;
+  const double min_depth = PaperScenario(kSpatialPhases).limits.min_depth;
   for (const bool timed : {true, false}) {
     Scenario scenario = VerifyingPaper(0.99);
     if (!timed) scenario.discretization.phases = kSpatialPhases;
@@ -171,7 +188,7 @@ TEST(TimedEnds, ThePlanKeepsItsMarginFromTheMinimumDepth) {
 }
 
 TEST(TimedEnds, TheSinglePhaseOptionStillGivesThePapersOptimum) {
-  Scenario scenario = PaperScenario();
+  Scenario scenario = PaperScenario(kSpatialPhases);
   scenario.discretization.phases = kSpatialPhases;
   const Solution solution = Solve(scenario, SolveOptions{});
   ASSERT_TRUE(solution.summary.converged());
@@ -197,8 +214,31 @@ TEST(TimedEnds, AWindowThatWouldCutAHigherStackIsRefused) {
   EXPECT_EQ(transcription::CollocationProblem(scenario).grid_conflict(), "");
 }
 
+// The box stands on its stack (the start 0.45 m deep on the 0.30 m stack, level with its top)
+// with a 10 mm clearance: the lift-off phase holds it 10 mm above that stack, so it cannot move
+// off without rising first. Before, only the bare top was compared, and IPOPT toiled for hundreds
+// of iterations to call such a move infeasible; now it is exit 2 asking for the lift, and the
+// lift it asks for is enough.
+TEST(TimedEnds, ARestPointLevelWithItsStackTopNeedsALiftOfTheClearance) {
+  Scenario scenario = TimedPaper(0.5);
+  scenario.limits.clearance = 0.01;
+  scenario.start.depth = scenario.rail_height - scenario.stacks.front().height;
+  std::string error;
+  ASSERT_TRUE(scenario.IsValid(&error)) << error;
+  const std::string conflict = transcription::CollocationProblem(scenario).grid_conflict();
+  EXPECT_EQ(conflict.rfind("discretization: the start depth 0.45 is below the top of a stack "
+                           "(height 0.3) less limits.clearance 0.01 (depth 0.44)", 0),
+            0u)
+      << conflict;
+  EXPECT_NE(conflict.find("a start.lift of 0.01 m or more"), std::string::npos) << conflict;
+  EXPECT_EQ(Solve(scenario, SolveOptions{}).summary.status, SolveStatus::kInvalidInput);
+  scenario.start.vertical_travel = 0.01;
+  ASSERT_TRUE(scenario.IsValid(&error)) << error;
+  EXPECT_EQ(transcription::CollocationProblem(scenario).grid_conflict(), "");
+}
+
 TEST(TimedEnds, BadPhaseSettingsNameTheirField) {
-  Scenario scenario = PaperScenario();
+  Scenario scenario = PaperScenario(kSpatialPhases);
   std::string error;
   scenario.discretization.phases = "three";
   EXPECT_FALSE(scenario.IsValid(&error));

@@ -221,7 +221,7 @@ TEST(VerticalLiftInput, ScenarioFilesReadAndWriteLiftAndLowerStrictly) {
   EXPECT_NE(error.find("end"), std::string::npos) << error;
   EXPECT_NE(error.find("lift"), std::string::npos) << error;
   // Without them the file has neither key, as before.
-  EXPECT_EQ(ScenarioToJson(PaperScenario()).find("\"lift\""), std::string::npos);
+  EXPECT_EQ(ScenarioToJson(PaperScenario(kSpatialPhases)).find("\"lift\""), std::string::npos);
 }
 
 }  // namespace

@@ -11,7 +11,7 @@ namespace stsopt {
 namespace {
 
 Scenario PaperAt(double alpha) {
-  Scenario scenario = PaperScenario();
+  Scenario scenario = PaperScenario(kSpatialPhases);
   scenario.alpha = alpha;
   return scenario;
 }

@@ -101,19 +101,28 @@ inline constexpr int kMaxAuxDegree = 3;
 // than the spatial phase beside it.
 inline constexpr int kMaxTimeIntervals = 100;
 
+// The default is "timed_ends" with N = 30 intervals of degree 2 and 8 time intervals per end:
+// on the paper it verifies (replay within 1 mm and 1 mm/s of rest, 1 mm clear of every stack)
+// at about twice the paper's own single-phase cost. DefaultDiscretization(kSpatialPhases) is
+// the paper's own setting, N = 100 of degree 1.
 struct Discretization {
-  int intervals = 100;  // N intervals in x_p (2..kMaxIntervals)
-  int degree = 1;       // Legendre collocation points per interval (1..kMaxDegree)
+  int intervals = 30;   // N intervals in x_p (2..kMaxIntervals)
+  int degree = 2;       // Legendre collocation points per interval (1..kMaxDegree)
   int aux_degree = 1;   // degree of the epigraph polynomials z_T, z_H per interval (0..3)
   std::string grid = kUniformGrid;
   // For the graded grid: 0 is uniform, 1 the full cosine x = x0 + L (1 - cos(pi u)) / 2, and in
   // between the two blended. Only the full cosine makes the end intervals O(1/N^2) long in x_p,
   // so O(1/N) in time, where the motion starts and ends at rest.
   double grading = 0.5;
-  std::string phases = kSpatialPhases;
+  std::string phases = kTimedEndsPhases;
   // With "timed_ends": intervals of each time phase's own time grid (1..kMaxTimeIntervals).
-  int time_intervals = 12;
+  int time_intervals = 8;
 };
+
+// The defaults that go with a phase kind: what a scenario file or the command line gets for the
+// fields it leaves out once it names `phases`. An unknown kind gets the timed-ends defaults, with
+// `phases` kept so that validation names it.
+Discretization DefaultDiscretization(const std::string& phases);
 
 // What a second and a joule are worth against each other: the cost is
 // alpha * t_f / time_scale + (1 - alpha) * E / energy_scale. With a price per second of crane
@@ -186,7 +195,8 @@ struct Scenario {
 double AlphaForPrices(const ObjectiveScales& scales, double price_per_second,
                       double price_per_joule);
 
-// The paper's scenario, as reconstructed in the README.
-Scenario PaperScenario();
+// The paper's scenario, as reconstructed in the README, with the default discretization of
+// `phases`: kSpatialPhases is the paper's own single spatial phase (N = 100, degree 1).
+Scenario PaperScenario(const std::string& phases = kTimedEndsPhases);
 
 }  // namespace stsopt

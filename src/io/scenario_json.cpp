@@ -147,7 +147,7 @@ bool ReadScenario(const Json& root, Scenario* scenario, std::string* error) {
     scenario->container = box;
   }
 
-  // Optional; each of its keys is optional too and keeps the struct's default.
+  // Optional; each of its keys is optional too and keeps the default of its phase kind.
   const Json* discretization = nullptr;
   Discretization& settings = scenario->discretization;
   if (!ReadObject(root, "discretization",
@@ -157,6 +157,15 @@ bool ReadScenario(const Json& root, Scenario* scenario, std::string* error) {
                   &discretization, error)) {
     return false;
   }
+  // The phase kind first: the fields left out take its defaults.
+  if (discretization != nullptr) {
+    std::string phases = settings.phases;
+    if (!ReadString(*discretization, "discretization", "phases", &phases, error,
+                    /*required=*/false)) {
+      return false;
+    }
+    settings = DefaultDiscretization(phases);
+  }
   if (discretization != nullptr &&
       (!ReadInteger(*discretization, "discretization", "intervals", &settings.intervals, error) ||
        !ReadInteger(*discretization, "discretization", "degree", &settings.degree, error) ||
@@ -164,8 +173,6 @@ bool ReadScenario(const Json& root, Scenario* scenario, std::string* error) {
        !ReadString(*discretization, "discretization", "grid", &settings.grid, error,
                    /*required=*/false) ||
        !ReadNumber(*discretization, "discretization", "grading", &settings.grading, error,
-                   /*required=*/false) ||
-       !ReadString(*discretization, "discretization", "phases", &settings.phases, error,
                    /*required=*/false) ||
        !ReadInteger(*discretization, "discretization", "time_intervals", &settings.time_intervals,
                     error))) {

@@ -49,11 +49,17 @@ bool ReadNumbers(const Json& object, const std::string& path, const char* key,
 }
 
 // The embedded scenario, through the scenario file reader, so it is checked exactly as a file.
+// A solution always records its discretization; one without `phases` was written before time
+// phases existed, so it is the single spatial phase, whatever today's default.
 bool ReadEmbeddedScenario(const Json& root, Scenario* scenario, std::string* error) {
   const Json* field = nullptr;
   if (!FindField(root, "", "scenario", true, &field, error)) return false;
+  Json recorded = *field;
+  if (recorded.is_object() && recorded.contains("discretization") &&
+      recorded["discretization"].is_object() && !recorded["discretization"].contains("phases"))
+    recorded["discretization"]["phases"] = kSpatialPhases;
   std::string scenario_error;
-  if (!ParseScenario(field->dump(), scenario, &scenario_error))
+  if (!ParseScenario(recorded.dump(), scenario, &scenario_error))
     return Fail(error, "scenario: " + scenario_error);
   return true;
 }

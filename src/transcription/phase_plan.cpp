@@ -18,32 +18,41 @@ double HighestStackOn(const Scenario& scenario, double from, double to) {
 }
 
 // `name` is "start" or "end"; the depth is where the horizontal move begins or ends (below a
-// lift's top, a lowering's start).
+// lift's top, a lowering's start). The phase holds its payload limits.clearance above the highest
+// stack in its window, so a move that begins deeper than that would have to jump up or cut the
+// stack: IPOPT then toils for hundreds of iterations to call it infeasible (a rest point level
+// with equal neighbours, clearance 0.5 m: 721 iterations). Exactly at that depth is fine (a lift
+// sized to the clearance); rounding aside, hence the 1e-9 of the rail height.
 std::string WindowConflict(const Scenario& scenario, const char* name, const RestPoint& point,
                            const TimeWindow& window, double height, int intervals) {
-  const double top = scenario.rail_height - height;
-  if (point.MoveDepth() <= top) return "";
+  const double safe = scenario.SafeDepthOver(height);
+  if (point.MoveDepth() <= safe + 1e-9 * scenario.rail_height) return "";
   const bool start = std::string(name) == "start";
-  char message[700];
+  const double clearance = height > 0.0 ? scenario.limits.clearance : 0.0;
+  char above[160] = "";
+  if (clearance > 0.0)
+    std::snprintf(above, sizeof(above), " less limits.clearance %.6g (depth %.6g)", clearance,
+                  safe);
+  char message[800];
   if (point.vertical_travel > 0.0) {
     std::snprintf(message, sizeof(message),
                   "%s: the %s at depth %.6g, below the top of a stack (height %.6g, "
-                  "under the container's footprint where it has one) in the x-window "
+                  "under the container's footprint where it has one)%s in the x-window "
                   "[%.6g, %.6g] of its time phase, so the box would cut that stack; %s at "
                   "least %.6g m, or use more intervals",
                   start ? "start.lift" : "end.lower",
                   start ? "lift ends the vertical rise" : "lowering starts its vertical descent",
-                  point.MoveDepth(), height, window.from, window.to,
-                  start ? "lift" : "lower", point.depth - top);
+                  point.MoveDepth(), height, above, window.from, window.to,
+                  start ? "lift" : "lower", point.depth - safe);
     return message;
   }
   std::snprintf(message, sizeof(message),
-                "discretization: the %s depth %.6g is below the top of a stack (height %.6g) in "
-                "the x-window [%.6g, %.6g] of its time phase (the grid's %d end intervals), so "
-                "the phase's one depth bound would cut that stack; use more intervals, "
+                "discretization: the %s depth %.6g is below the top of a stack (height %.6g)%s "
+                "in the x-window [%.6g, %.6g] of its time phase (the grid's %d end intervals), "
+                "so the phase's one depth bound would cut that stack; use more intervals, "
                 "\"phases\": \"spatial\", or %s %.6g m or more",
-                name, point.depth, height, window.from, window.to, intervals,
-                start ? "a start.lift of" : "an end.lower of", point.depth - top);
+                name, point.depth, height, above, window.from, window.to, intervals,
+                start ? "a start.lift of" : "an end.lower of", point.depth - safe);
   return message;
 }
 
