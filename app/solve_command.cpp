@@ -22,16 +22,8 @@ namespace stsopt::cli {
 namespace {
 
 void PrintSolution(const Solution& s) {
-  const Discretization& d = s.scenario.discretization;
-  char grid[64];
-  if (d.grid == kGradedGrid) {
-    std::snprintf(grid, sizeof(grid), "%s (grading %.3g)", kGradedGrid, d.grading);
-  } else {
-    std::snprintf(grid, sizeof(grid), "%s", d.grid.c_str());
-  }
-  std::printf("stsopt solve: %s, alpha %.4g, N %d, degree %d, aux_degree %d, %s grid\n",
-              s.scenario.name.c_str(), s.scenario.alpha, d.intervals, d.degree, d.aux_degree,
-              grid);
+  std::printf("stsopt solve: %s, alpha %.4g, %s\n", s.scenario.name.c_str(), s.scenario.alpha,
+              DiscretizationLabel(s.scenario.discretization).c_str());
   std::printf("%s", ResultReport(s).c_str());
   std::printf("\n%s", s.summary.FullReport().c_str());
 }

@@ -53,10 +53,9 @@ int VerifyFolder(const std::string& directory, const VerifyArguments& args) {
     return Fail(kExitOutputFailed, error);
   if (!args.quiet) {
     const Scenario& s = solution.scenario;
-    std::printf("stsopt verify: %s: %s, alpha %.4g, N %d, degree %d, aux_degree %d, objective "
-                "%.6f\n\n%s",
-                path.c_str(), s.name.c_str(), s.alpha, s.discretization.intervals,
-                s.discretization.degree, s.discretization.aux_degree, solution.summary.objective,
+    std::printf("stsopt verify: %s: %s, alpha %.4g, %s, objective %.6f\n\n%s", path.c_str(),
+                s.name.c_str(), s.alpha, DiscretizationLabel(s.discretization).c_str(),
+                solution.summary.objective,
                 VerificationReport(verification).c_str());
     if (args.write) std::printf("\nwrote the verification into %s\n", path.c_str());
   }

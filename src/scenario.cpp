@@ -455,6 +455,18 @@ Discretization DefaultDiscretization(const std::string& phases) {
   return discretization;
 }
 
+std::string DiscretizationLabel(const Discretization& d) {
+  const std::string phases =
+      d.phases == kTimedEndsPhases
+          ? util::Format("timed ends (%d time intervals per end)", d.time_intervals)
+          : std::string(d.phases == kSpatialPhases ? "spatial phase" : d.phases);
+  const std::string grid = d.grid == kGradedGrid
+                               ? util::Format("graded grid (grading %.3g)", d.grading)
+                               : d.grid + " grid";
+  return util::Format("%s, N %d, degree %d, aux_degree %d, %s", phases.c_str(), d.intervals,
+                      d.degree, d.aux_degree, grid.c_str());
+}
+
 Scenario PaperScenario(const std::string& phases) {
   Scenario s;
   s.name = "paper";

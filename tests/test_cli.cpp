@@ -249,7 +249,7 @@ TEST_F(CliTest, GradedGridFromTheCommandLineIsWrittenAndReadsBack) {
                              std::to_string(kIntervals), "--grid", "graded", "--grading", "0.75",
                              "--out", Out()});
   ASSERT_EQ(result.exit_code, 0) << result.err;
-  EXPECT_NE(result.out.find("graded (grading 0.75) grid"), std::string::npos) << result.out;
+  EXPECT_NE(result.out.find("graded grid (grading 0.75)"), std::string::npos) << result.out;
   const Json solution = Json::parse(ReadFile(work_ / "out" / "solution.json"));
   const Json& discretization = solution.at("scenario").at("discretization");
   EXPECT_EQ(discretization.at("grid"), "graded");

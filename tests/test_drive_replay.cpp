@@ -205,6 +205,8 @@ TEST(DriveReplay, EndsAFortyTonneMoveFarCloserThanTheOpenLoopReplay) {
   std::string error;
   ASSERT_TRUE(LoadScenario(STSOPT_SOURCE_DIR "/tests/data/real40t.json", &scenario, &error))
       << error;
+  // The numbers below are the single phase's (N 100, d 1), where the replays differ most.
+  scenario.discretization = DefaultDiscretization(kSpatialPhases);
   const Solution solution = Solve(scenario, SolveOptions{});
   ASSERT_TRUE(solution.summary.converged()) << solution.summary.FullReport();
   const Verification v = Verify(solution);

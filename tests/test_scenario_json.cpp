@@ -337,6 +337,15 @@ TEST(ScenarioJson, TheKeysLeftOutTakeTheDefaultsOfTheNamedPhases) {
   EXPECT_EQ(error.rfind("discretization.phases: unknown phases \"three\"", 0), 0u) << error;
 }
 
+TEST(DiscretizationLabel, SaysThePhasesAndTheGrid) {
+  EXPECT_EQ(DiscretizationLabel(DefaultDiscretization(kTimedEndsPhases)),
+            "timed ends (8 time intervals per end), N 30, degree 2, aux_degree 1, uniform grid");
+  Discretization paper = DefaultDiscretization(kSpatialPhases);
+  paper.grid = kGradedGrid;
+  EXPECT_EQ(DiscretizationLabel(paper),
+            "spatial phase, N 100, degree 1, aux_degree 1, graded grid (grading 0.5)");
+}
+
 TEST(ScenarioJson, IntegralFloatsCountAsIntegersAndIntegersAsNumbers) {
   Json json = PaperJson();
   json["discretization"]["intervals"] = 50.0;

@@ -169,8 +169,13 @@ TEST(VerticalLiftInput, LoweringThatStartsBelowTheNeighbourIsRefused) {
   EXPECT_EQ(solution.summary.status, SolveStatus::kInvalidInput);
   EXPECT_NE(solution.summary.message.find("end.lower:"), std::string::npos)
       << solution.summary.message;
-  EXPECT_NE(solution.summary.message.find("at least 2.591"), std::string::npos)
+  // The neighbour's tier, 2.591 m, plus limits.clearance, 0.5 m: the set-down phase holds the box
+  // that far above it.
+  EXPECT_NE(solution.summary.message.find("at least 3.091"), std::string::npos)
       << solution.summary.message;
+  // A lowering of the tier alone reaches the neighbour's top, not its clearance: refused too
+  // (before, only the bare top counted, and IPOPT was left to find it infeasible).
+  EXPECT_EQ(Solve(DeckSetDown(2.6), SolveOptions{}).summary.status, SolveStatus::kInvalidInput);
 }
 
 TEST(VerticalLiftInput, LiftAboveTheRopeOrDepthLimitsIsRefused) {

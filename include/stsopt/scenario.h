@@ -124,6 +124,10 @@ struct Discretization {
 // `phases` kept so that validation names it.
 Discretization DefaultDiscretization(const std::string& phases);
 
+// For people: "timed ends (8 time intervals per end), N 30, degree 2, aux_degree 1, uniform grid"
+// or "spatial phase, N 100, degree 1, aux_degree 1, graded grid (grading 0.5)".
+std::string DiscretizationLabel(const Discretization& discretization);
+
 // What a second and a joule are worth against each other: the cost is
 // alpha * t_f / time_scale + (1 - alpha) * E / energy_scale. With a price per second of crane
 // time c_t and per joule c_E, time_scale = 1 / c_t and energy_scale = 1 / c_E make alpha = 0.5

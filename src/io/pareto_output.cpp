@@ -86,10 +86,8 @@ std::string TradeoffToMarkdown(const ParetoFront& front) {
   const util::Unit unit = pareto::HighlightedEnergyUnit(front);
   const auto energy = [&unit](double joules) { return util::FormatNumberIn(joules, unit); };
   std::string md = "# Time against energy: " + front.scenario.name + "\n\n";
-  md += Format("%d alphas, %d converged; N %d, degree %d, aux_degree %d.\n\n",
-               static_cast<int>(front.points.size()), front.converged_count(),
-               front.scenario.discretization.intervals, front.scenario.discretization.degree,
-               front.scenario.discretization.aux_degree);
+  md += Format("%d alphas, %d converged; %s.\n\n", static_cast<int>(front.points.size()),
+               front.converged_count(), DiscretizationLabel(front.scenario.discretization).c_str());
   md += Format("## Highlighted solutions\n\n| alpha | final time [s] | E(x_end) [%s] | E_T [%s] | "
                "E_H [%s] | drive replay |\n|---|---|---|---|---|---|\n", unit.name, unit.name,
                unit.name);

@@ -170,9 +170,8 @@ bool CheckSize(const std::vector<double>& values, const char* field, size_t expe
                std::string* error) {
   if (values.size() == expected || (may_be_empty && values.empty())) return true;
   return Fail(error, Format("nlp_solution.%s: holds %zu numbers, the scenario's transcription "
-                            "(N %d, degree %d, aux_degree %d) has %zu %s",
-                            field, values.size(), discretization.intervals, discretization.degree,
-                            discretization.aux_degree,
+                            "(%s) has %zu %s",
+                            field, values.size(), DiscretizationLabel(discretization).c_str(),
                             expected, what));
 }
 

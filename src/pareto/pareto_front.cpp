@@ -191,9 +191,8 @@ std::string ParetoFront::Report() const {
   }
   const int count = static_cast<int>(points.size());
   std::string out = util::Format(
-      "stsopt pareto: %s, %d alphas, N %d, degree %d, aux_degree %d\n", scenario.name.c_str(),
-      count, scenario.discretization.intervals, scenario.discretization.degree,
-      scenario.discretization.aux_degree);
+      "stsopt pareto: %s, %d alphas, %s\n", scenario.name.c_str(), count,
+      DiscretizationLabel(scenario.discretization).c_str());
   out += util::Format("  converged    %d of %d (%d dominated)\n", converged_count(), count,
                       dominated);
   out += util::Format("  starts       %d warm, %d cold, %d cold retries after a failed warm "
