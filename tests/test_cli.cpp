@@ -341,6 +341,15 @@ const BadArguments kBadArguments[] = {
     {"GradingWithoutGradedGrid",
      {"solve", "paper", "--grading", "0.5", "--out", "OUT"},
      {"--grading", "--grid graded"}},
+    {"PhasesUnknown", {"solve", "paper", "--phases", "three", "--out", "OUT"},
+     {"discretization.phases", "three"}},
+    {"TimeIntervalsWithTheSpatialPhase",
+     {"pareto", "paper", "--phases", "spatial", "--time-intervals", "6", "--out", "OUT"},
+     {"--time-intervals", "timed_ends"}},
+    {"TimeIntervalsZero", {"solve", "paper", "--time-intervals", "0", "--out", "OUT"},
+     {"discretization.time_intervals", "got 0"}},
+    {"TimedEndsOnTooFewIntervals", {"solve", "paper", "--intervals", "10", "--out", "OUT"},
+     {"discretization: the end depth 0.3", "\"phases\": \"spatial\""}},
     {"PrintLevelThirteen",
      {"solve", "paper", "--print-level", "13", "--out", "OUT"},
      {"print_level|print-level", "13"}},
@@ -368,6 +377,21 @@ INSTANTIATE_TEST_SUITE_P(Cli, CliBadArguments, ::testing::ValuesIn(kBadArguments
                          [](const ::testing::TestParamInfo<BadArguments>& info) {
                            return std::string(info.param.label);
                          });
+
+// The default is timed ends; the paper's own single phase is one option away and gives the
+// paper's optimum (issue 9), with its N 100 and degree 1 brought by the phase kind.
+TEST_F(CliTest, PhasesSpatialIsThePapersOwnSetting) {
+  ASSERT_EQ(Run({"solve", "--no-figures", "paper", "--phases", "spatial", "--no-verify", "--quiet",
+                 "--out", Out()})
+                .exit_code,
+            kExitSolved);
+  const Json solution = Json::parse(ReadFile(work_ / "out" / "solution.json"));
+  const Json& d = solution.at("scenario").at("discretization");
+  EXPECT_EQ(d.at("phases"), "spatial");
+  EXPECT_EQ(d.at("intervals"), 100);
+  EXPECT_EQ(d.at("degree"), 1);
+  EXPECT_NEAR(solution.at("objective").get<double>(), 1.4738862, 1e-6);
+}
 
 TEST_F(CliTest, IterationLimitExitsThreeAndWritesNoSolution) {
   const Result result = Run({"solve", "--no-figures", "paper", "--phases", "spatial", "--intervals",
