@@ -53,6 +53,7 @@ configure_file(src/io/builtin_scenarios.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/built
 add_library(stsopt
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenarios.cpp
   src/scenario.cpp
+  src/scenario_drives.cpp
   src/footprint.cpp
   src/solve.cpp
   src/solve_summary.cpp
@@ -63,6 +64,8 @@ add_library(stsopt
   src/objective_advice.cpp
   src/util/human_units.cpp
   src/model/crane_model.cpp
+  src/model/drive_losses.cpp
+  src/transcription/energy_breakdown.cpp
   src/transcription/gauss_legendre.cpp
   src/transcription/lagrange_basis.cpp
   src/transcription/grid.cpp
@@ -98,6 +101,7 @@ add_library(stsopt
   src/linear_solver/pivoting_ldlt.cpp
   src/linear_solver/ma27_api.cpp
   src/io/scenario_json.cpp
+  src/io/drives_json.cpp
   src/io/solution_json.cpp
   src/io/atomic_file.cpp
   src/io/output_directory.cpp

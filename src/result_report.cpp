@@ -16,16 +16,25 @@ std::string ResultReport(const Solution& s) {
       std::max({std::fabs(s.energy_total()), std::fabs(s.energy_trolley), std::fabs(s.energy_hoist)}));
   const util::EnergyUnit scale_unit = util::EnergyUnitFor(scales.energy_scale);
   std::string out;
+  const PowerPeaks peaks = PeakPowersOf(s);
+  // The peak's energy equivalent, objective.peak_weight * max P_grid, joins the energy term.
+  std::string energy_term = util::FormatEnergy(s.energy_total(), energy);
+  if (scales.peak_weight > 0.0) {
+    energy_term = "(" + energy_term + " + " +
+                  util::FormatEnergy(scales.peak_weight * peaks.grid, energy) + ")";
+  }
   out += Format("  objective    %.6f = %.4g x %.4f s / %.4g s + %.4g x %s / %s\n",
                 s.summary.objective, alpha, s.final_time, scales.time_scale, 1.0 - alpha,
-                util::FormatEnergy(s.energy_total(), energy).c_str(),
-                util::FormatEnergy(scales.energy_scale, scale_unit).c_str());
+                energy_term.c_str(), util::FormatEnergy(scales.energy_scale, scale_unit).c_str());
   out += Format("  final time   %.4f s\n", s.final_time);
-  out += Format("  energy       %s  (trolley %s, hoist %s)\n",
+  const std::string auxiliary =
+      s.energy_auxiliary != 0.0
+          ? Format(", auxiliaries %s", util::FormatEnergy(s.energy_auxiliary, energy).c_str())
+          : "";
+  out += Format("  energy       %s  (trolley %s, hoist %s%s)\n",
                 util::FormatEnergy(s.energy_total(), energy).c_str(),
                 util::FormatEnergy(s.energy_trolley, energy).c_str(),
-                util::FormatEnergy(s.energy_hoist, energy).c_str());
-  const PowerPeaks peaks = PeakPowersOf(s);
+                util::FormatEnergy(s.energy_hoist, energy).c_str(), auxiliary.c_str());
   const util::PowerUnit power = util::PowerUnitFor(std::max(
       {peaks.trolley, peaks.hoist, peaks.grid, -peaks.trolley_regenerating, -peaks.hoist_regenerating}));
   out += Format("  peak power   grid %s, trolley %s, hoist %s (drawn); trolley %s, hoist %s "

@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "scenario_drives.h"
 #include "util/format.h"
 
 namespace stsopt {
@@ -243,6 +244,7 @@ bool Scenario::IsValid(std::string* error) const {
     return Fail(error, "drives.speed_loop_bandwidth: must be >= 0 [rad/s] (0: no speed loops)" +
                            Got(drives.speed_loop_bandwidth));
   }
+  if (!DriveModelIsValid(*this, error)) return false;
 
   if (discretization.intervals < 2 || discretization.intervals > kMaxIntervals) {
     return Fail(error, "discretization.intervals: must be in 2.." + std::to_string(kMaxIntervals) +
@@ -387,6 +389,7 @@ bool Scenario::IsValid(std::string* error) const {
       return Fail(error, path + ": must be > 0 [" + DriveLimitUnit(path) + "]" + Got(*limit));
     }
   }
+  if (!GridPowerLeavesAMove(*this, error)) return false;
 
   if (container.has_value()) {
     // The payload point is the bottom face: at limits.min_depth the top is `height` higher.

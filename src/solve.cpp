@@ -7,6 +7,7 @@
 #include "stsopt/problem_size_estimate.h"
 #include "solver/ipopt_solver.h"
 #include "transcription/collocation_problem.h"
+#include "transcription/energy_breakdown.h"
 #include "transcription/solver_frame.h"
 
 namespace stsopt {
@@ -21,6 +22,9 @@ void FillFromIterate(const transcription::SolverFrame& frame,
   solution->final_time = problem.FinalTime(x);
   solution->energy_trolley = problem.FinalEnergy(x, model::kTrolleyDrive);
   solution->energy_hoist = problem.FinalEnergy(x, model::kHoistDrive);
+  solution->energy_auxiliary = problem.scenario().drives.auxiliary_power * solution->final_time;
+  solution->losses = transcription::LossesOf(problem, x);
+  solution->power_peaks = transcription::PeaksOf(problem, x);
   solution->trajectory = frame.Trajectory(problem, x);
   solution->iterate = std::move(iterate);
 }

@@ -43,6 +43,15 @@ Scenario Restated(Scenario s, double L, double M, double T) {
   s.objective.time_scale /= T;
   s.objective.energy_scale /= energy;
   s.drives.speed_loop_bandwidth *= T;  // rad/s, in the new time unit
+  s.objective.peak_weight /= T;         // J/W = s
+  for (DriveTrain* train : {&s.drives.trolley, &s.drives.hoist}) {
+    train->copper_loss /= power / (force * force);  // W/N^2
+    train->friction.coulomb /= force;
+    train->friction.viscous /= force / speed;
+    train->friction.smoothing_speed /= speed;
+    train->inertia /= M;
+  }
+  s.drives.auxiliary_power /= power;
   return s;
 }
 
@@ -198,6 +207,25 @@ TEST(Scaling, DriveLimitsAreTheSameToTheSolverInEveryUnit) {
   ExpectSameScaledProblem(limited, Restated(limited, 1e-3, 1e-3, 1));
   ExpectSameScaledProblem(limited, Restated(limited, 1, 1, 60));
   ExpectSameScaledProblem(limited, Restated(limited, 0.02, 1e3, 7));
+}
+
+// Every dimensional field of the drive model (issue 12), and a peak variable.
+TEST(Scaling, DriveLossesAndThePeakAreTheSameToTheSolverInEveryUnit) {
+  Scenario lossy = Small(DriveLimited(PaperScenario()));
+  lossy.limits.grid_power = 0.9;
+  for (DriveTrain* train : {&lossy.drives.trolley, &lossy.drives.hoist}) {
+    train->motoring_efficiency = 0.9;
+    train->copper_loss = 4e-3;
+    train->friction = {0.05, 0.1, 0.02};
+    train->inertia = 0.2;
+  }
+  lossy.drives.auxiliary_power = 0.05;
+  lossy.objective.peak_weight = 0.05;
+  ASSERT_TRUE(lossy.IsValid(nullptr));
+  ASSERT_GE(transcription::CollocationProblem(lossy).peak_variable(), 0);
+  ExpectSameScaledProblem(lossy, Restated(lossy, 1e-3, 1e-3, 1));
+  ExpectSameScaledProblem(lossy, Restated(lossy, 1, 1, 60));
+  ExpectSameScaledProblem(lossy, Restated(lossy, 0.02, 1e3, 7));
 }
 
 }  // namespace

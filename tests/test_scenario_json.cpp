@@ -70,7 +70,18 @@ void ExpectScenariosEqual(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(a.discretization.grading, b.discretization.grading);
   EXPECT_EQ(a.discretization.phases, b.discretization.phases);
   EXPECT_EQ(a.discretization.time_intervals, b.discretization.time_intervals);
+  EXPECT_EQ(a.objective.peak_weight, b.objective.peak_weight);
   EXPECT_EQ(a.drives.speed_loop_bandwidth, b.drives.speed_loop_bandwidth);
+  EXPECT_EQ(a.drives.auxiliary_power, b.drives.auxiliary_power);
+  for (int d = 0; d < 2; ++d) {
+    const DriveTrain &x = a.drives.train(d), &y = b.drives.train(d);
+    EXPECT_EQ(x.motoring_efficiency, y.motoring_efficiency) << "drive " << d;
+    EXPECT_EQ(x.copper_loss, y.copper_loss) << "drive " << d;
+    EXPECT_EQ(x.friction.coulomb, y.friction.coulomb) << "drive " << d;
+    EXPECT_EQ(x.friction.viscous, y.friction.viscous) << "drive " << d;
+    EXPECT_EQ(x.friction.smoothing_speed, y.friction.smoothing_speed) << "drive " << d;
+    EXPECT_EQ(x.inertia, y.inertia) << "drive " << d;
+  }
   EXPECT_EQ(a.alpha, b.alpha);
 }
 
@@ -155,6 +166,10 @@ TEST(ScenarioJson, RoundTripsThroughScenarioToJson) {
   original.limits.grid_power = 3e5;  // trolley_power and hoist_speed stay absent
   original.discretization = {37, 4, 3, kGradedGrid, 0.1 + 0.6, kTimedEndsPhases, 7};
   original.drives.speed_loop_bandwidth = 2.0 / 3.0;
+  original.drives.trolley = {0.1 + 0.8, 1.0 / 3e5, {1.0 / 7.0, 0.2, 0.01 / 3.0}, 1.0 / 9.0};
+  original.drives.hoist.inertia = 0.7;  // only one field: the rest stay the defaults
+  original.drives.auxiliary_power = 0.1 + 0.2;
+  original.objective.peak_weight = 1.0 / 3.0;
   original.alpha = 1e-3;
   std::string error;
   ASSERT_TRUE(original.IsValid(&error)) << error;
@@ -280,6 +295,48 @@ TEST(ScenarioJson, DrivesAreOptionalWithTheDefaultBandwidth) {
   json["drives"] = 3.0;
   EXPECT_FALSE(ParseScenario(json.dump(), &scenario, &error));
   EXPECT_EQ(error.rfind("drives", 0), 0u) << error;
+}
+
+TEST(ScenarioJson, ReadsTheDriveModelAndItsLongFormOfTheRegeneration) {
+  Json json = PaperJson();
+  json.erase("regeneration");  // optional: the paper's 0.8
+  json["drives"]["trolley"] = {{"motoring_efficiency", 0.9}, {"regeneration_efficiency", 0.7},
+                               {"friction", {{"coulomb", 0.2}}}};
+  json["drives"]["hoist"] = {{"copper_loss", 1e-3}, {"inertia", 0.4}};
+  json["drives"]["auxiliary_power"] = 0.05;
+  json["objective"] = {{"peak_weight", 2.0}};
+  Scenario scenario;
+  std::string error;
+  ASSERT_TRUE(ParseScenario(json.dump(), &scenario, &error)) << error;
+  EXPECT_EQ(scenario.drives.trolley.motoring_efficiency, 0.9);
+  EXPECT_EQ(scenario.regeneration.trolley, 0.7);
+  EXPECT_EQ(scenario.regeneration.hoist, 0.8);
+  EXPECT_EQ(scenario.drives.trolley.friction.coulomb, 0.2);
+  EXPECT_EQ(scenario.drives.trolley.friction.viscous, 0.0);
+  EXPECT_EQ(scenario.drives.trolley.friction.smoothing_speed, 0.01);
+  EXPECT_EQ(scenario.drives.hoist.copper_loss, 1e-3);
+  EXPECT_EQ(scenario.drives.hoist.inertia, 0.4);
+  EXPECT_EQ(scenario.drives.hoist.motoring_efficiency, 1.0);
+  EXPECT_EQ(scenario.drives.auxiliary_power, 0.05);
+  EXPECT_EQ(scenario.objective.peak_weight, 2.0);
+  EXPECT_EQ(scenario.objective.time_scale, 1.0);
+  // The short form for the hoist beside the long form for the trolley is fine ...
+  json["regeneration"] = {{"hoist", 0.6}};
+  ASSERT_TRUE(ParseScenario(json.dump(), &scenario, &error)) << error;
+  EXPECT_EQ(scenario.regeneration.hoist, 0.6);
+  EXPECT_EQ(scenario.regeneration.trolley, 0.7);
+  // ... both for one drive is not, and the message names both fields.
+  json["regeneration"]["trolley"] = 0.7;
+  ASSERT_FALSE(ParseScenario(json.dump(), &scenario, &error));
+  EXPECT_EQ(error.rfind("drives.trolley.regeneration_efficiency: regeneration.trolley gives it "
+                        "too",
+                        0),
+            0u)
+      << error;
+  // The paper's drives write no drive model back: old files stay as they were.
+  const Json written = Json::parse(ScenarioToJson(PaperScenario()));
+  EXPECT_EQ(written.at("drives"), Json({{"speed_loop_bandwidth", 5.0}}));
+  EXPECT_FALSE(written.at("objective").contains("peak_weight"));
 }
 
 TEST(ScenarioJson, ReadsTheGradedGrid) {
@@ -505,6 +562,29 @@ const std::vector<BadInput> kBadInputs = {
      "stacks[1]: overlaps stacks[0]"},
     {"EmptyForceRange", Edited([](Json& j) { j["limits"]["trolley_force"] = {0.5, 0.5}; }),
      "limits.trolley_force: empty range"},
+    {"UnknownDriveField",
+     Edited([](Json& j) { j["drives"]["hoist"] = {{"efficiency", 0.9}}; }),
+     "drives.hoist.efficiency: unknown field"},
+    {"UnknownFrictionField",
+     Edited([](Json& j) { j["drives"]["trolley"] = {{"friction", {{"static", 1.0}}}}; }),
+     "drives.trolley.friction.static: unknown field"},
+    {"DriveNotObject", Edited([](Json& j) { j["drives"]["trolley"] = 0.9; }),
+     "drives.trolley: expected an object"},
+    {"CopperLossString", Edited([](Json& j) { j["drives"]["hoist"] = {{"copper_loss", "1e-3"}}; }),
+     "drives.hoist.copper_loss: expected a number, got string"},
+    {"RegenerationEfficiencyAboveOne",
+     Edited([](Json& j) {
+       j.erase("regeneration");
+       j["drives"]["hoist"] = {{"regeneration_efficiency", 1.5}};
+     }),
+     "regeneration.hoist: must be in [0, 1]"},
+    {"MotoringEfficiencyNegative",
+     Edited([](Json& j) { j["drives"]["trolley"] = {{"motoring_efficiency", -0.9}}; }),
+     "drives.trolley.motoring_efficiency: must be in (0, 1]"},
+    {"AuxiliaryPowerNegative", Edited([](Json& j) { j["drives"]["auxiliary_power"] = -5.0; }),
+     "drives.auxiliary_power: must be a finite number >= 0 [W]"},
+    {"PeakWeightNegative", Edited([](Json& j) { j["objective"] = {{"peak_weight", -1.0}}; }),
+     "objective.peak_weight: must be a finite number >= 0 [J/W]"},
 };
 
 INSTANTIATE_TEST_SUITE_P(EachCase, BadScenarioInput, testing::ValuesIn(kBadInputs),

@@ -325,6 +325,38 @@ const std::vector<InvalidCase> kInvalidCases = {
        s.limits.rope_length.min = 0.25;
      },
      "limits.rope_length", "rope bounds exclude the end depth"},
+    // The drive model (issue 12).
+    {"MotoringEfficiencyZero", [](Scenario& s) { s.drives.hoist.motoring_efficiency = 0; },
+     "drives.hoist.motoring_efficiency", "must be in (0, 1]"},
+    {"MotoringEfficiencyAboveOne",
+     [](Scenario& s) { s.drives.trolley.motoring_efficiency = 1.01; },
+     "drives.trolley.motoring_efficiency", "must be in (0, 1] (grid to rope) (got 1.01)"},
+    {"CopperLossNegative", [](Scenario& s) { s.drives.hoist.copper_loss = -1e-3; },
+     "drives.hoist.copper_loss", "must be >= 0 [W/N^2]"},
+    {"CoulombFrictionNegative", [](Scenario& s) { s.drives.trolley.friction.coulomb = -0.1; },
+     "drives.trolley.friction.coulomb", "must be >= 0 [N]"},
+    {"ViscousFrictionNegative", [](Scenario& s) { s.drives.trolley.friction.viscous = -0.1; },
+     "drives.trolley.friction.viscous", "must be >= 0 [N s/m]"},
+    {"SmoothingSpeedZero", [](Scenario& s) { s.drives.hoist.friction.smoothing_speed = 0; },
+     "drives.hoist.friction.smoothing_speed", "must be > 0 [m/s]"},
+    {"InertiaNegative", [](Scenario& s) { s.drives.trolley.inertia = -0.5; },
+     "drives.trolley.inertia", "must be >= 0 [kg]"},
+    {"InertiaNaN", [](Scenario& s) { s.drives.hoist.inertia = kNaN; }, "drives.hoist.inertia",
+     "must be a finite number"},
+    {"AuxiliaryPowerNegative", [](Scenario& s) { s.drives.auxiliary_power = -1; },
+     "drives.auxiliary_power", "must be a finite number >= 0 [W]"},
+    {"PeakWeightNegative", [](Scenario& s) { s.objective.peak_weight = -0.1; },
+     "objective.peak_weight", "must be a finite number >= 0 [J/W]"},
+    // Standing still the crane draws 0.5 W of auxiliaries and the hoist's copper loss holding
+    // 0.6 kg at 9.81 m/s^2 through R = 0.01 W/N^2 at eta_m 0.5: 0.01 * 5.886^2 / 0.5 = 0.6929 W.
+    {"GridPowerBelowWhatTheCraneDrawsAtRest",
+     [](Scenario& s) {
+       s.drives.auxiliary_power = 0.5;
+       s.drives.hoist.copper_loss = 0.01;
+       s.drives.hoist.motoring_efficiency = 0.5;
+       s.limits.grid_power = 1.19;
+     },
+     "limits.grid_power", "must exceed what the crane draws at rest, 1.19289992 W"},
 };
 
 INSTANTIATE_TEST_SUITE_P(EachBadField, InvalidScenario, testing::ValuesIn(kInvalidCases),

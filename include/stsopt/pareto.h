@@ -32,6 +32,7 @@ struct ParetoPoint {
   double final_time = 0.0;       // [s]
   double energy_trolley = 0.0;   // [J]
   double energy_hoist = 0.0;     // [J]
+  double energy_auxiliary = 0.0; // [J] drives.auxiliary_power * final_time
   int iterations = 0;            // of the solve that produced the result (the retry's, if any)
   int warm_iterations = 0;       // spent in a failed warm attempt before the cold retry
   double wall_time = 0.0;        // [s] all attempts
@@ -42,7 +43,8 @@ struct ParetoPoint {
   bool dominated = false;
 
   bool converged() const { return status == SolveStatus::kConverged; }
-  double energy_total() const { return energy_trolley + energy_hoist; }
+  // What the grid delivers, as Solution::energy_total().
+  double energy_total() const { return energy_trolley + energy_hoist + energy_auxiliary; }
 };
 
 // "alpha = 0.5 uses 25.6 % less energy than alpha = 0.99 and takes 3.4 % longer".

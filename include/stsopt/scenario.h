@@ -70,8 +70,8 @@ struct Limits {
   std::optional<double> hoist_speed;    // [m/s] |dl/dt|
   std::optional<double> trolley_power;  // [W] |P_T|, motoring or regenerating
   std::optional<double> hoist_power;    // [W] |P_H|
-  // [W] z_T + z_H, the epigraph bounds on the power both drives draw together: an upper bound
-  // on max(P_T, gamma_T P_T) + max(P_H, gamma_H P_H), so the grid's own limit holds too.
+  // [W] z_T + z_H + drives.auxiliary_power, the epigraph bounds on what the crane draws from
+  // the grid: an upper bound on P_grid (both drives with their losses, and the auxiliaries).
   std::optional<double> grid_power;
 };
 
@@ -122,14 +122,49 @@ struct Discretization {
 struct ObjectiveScales {
   double time_scale = 1.0;    // [s]
   double energy_scale = 1.0;  // [J]
+  // [J/W = s] >= 0: what one watt of the move's peak grid power is worth in joules. The energy
+  // term becomes (1 - alpha) (E_grid + peak_weight * max P_grid) / energy_scale. A demand
+  // charge c_P per W and month, an energy price c_E per J and n moves a month make it
+  // c_P / (n c_E). 0: the peak costs nothing.
+  double peak_weight = 0.0;
 };
 
-// The drives as the verification models them: speed controlled, each with a PI speed loop
-// around the planned force (README, "Verification"). Only the drive replay uses this.
+// Friction of a drive's mechanism, against its own speed v (the trolley's dx_T/dt, the drum's
+// rope speed -dl/dt): f(v) = coulomb v / sqrt(v^2 + smoothing_speed^2) + viscous v. The square
+// root makes the Coulomb step smooth for the NLP; below smoothing_speed it acts as viscous.
+struct DriveFriction {
+  double coulomb = 0.0;           // [N]
+  double viscous = 0.0;           // [N s/m]
+  double smoothing_speed = 0.01;  // [m/s] > 0
+};
+
+// One drive between the grid and the crane (issue 12; README, "Drive losses"). The neutral
+// default (efficiency 1, no loss, no inertia) is the paper's drive, whose regeneration
+// efficiency is Scenario::regeneration (drives.<drive>.regeneration_efficiency in a file).
+struct DriveTrain {
+  double motoring_efficiency = 1.0;  // (0, 1]: grid to rope while the drive draws power
+  double copper_loss = 0.0;          // R_eq [W/N^2]: R_eq F_M^2 with F_M the motor's force
+  DriveFriction friction;
+  double inertia = 0.0;              // [kg] reflected motor and drum inertia
+  // No loss and no inertia: the electrical power is the mechanical one.
+  bool Lossless() const {
+    return copper_loss == 0.0 && friction.coulomb == 0.0 && friction.viscous == 0.0 &&
+           inertia == 0.0;
+  }
+};
+
+// The drives: how they convert power (the energy model) and, for the verification, how they
+// are controlled: speed controlled, each with a PI speed loop around the planned force
+// (README, "Verification").
 struct Drives {
   // Crossover frequency [rad/s] of each drive's speed loop: Kp = m_eff * bandwidth,
   // Ki = m_eff * bandwidth^2 / 4. 0 turns the loops off (the drive replay is then open loop).
   double speed_loop_bandwidth = 5.0;
+  DriveTrain trolley, hoist;
+  // [W] lights, air conditioning, spreader hydraulics: drawn the whole move, so it costs
+  // auxiliary_power * t_f and adds to every point's grid power.
+  double auxiliary_power = 0.0;
+  const DriveTrain& train(int drive) const { return drive == 0 ? trolley : hoist; }
 };
 
 struct Scenario {

@@ -102,7 +102,8 @@ struct TrajectoryPoint {
   double stack_height = 0;    // s(x_p) [m]
   double clearance = 0;       // h - s(x_p) - y_p [m]
   double trolley_speed = 0;   // dx_T/dt = dx_p - sin(theta) dl - l cos(theta) dtheta [m/s]
-  // What both drives draw from the grid: max(P_T, gamma_T P_T) + max(P_H, gamma_H P_H) [W]
+  // What the crane draws from the grid [W]: both drives with their losses and efficiencies,
+  // and drives.auxiliary_power; max(P_T, gamma_T P_T) + max(P_H, gamma_H P_H) for the paper's.
   double P_grid = 0;
   // 0: the lift-off time phase A, 1: the spatial phase, 2: the set-down time phase C (issue 9);
   // a number so that it is a column like the others.
@@ -119,24 +120,42 @@ struct NlpIterate {
   bool empty() const { return x.empty(); }
 };
 
+// The largest powers of a plan [W]: motoring (drawn, > 0) and regenerating (given back, as a
+// negative number) per drive at the wheel and the rope, and the grid's P_grid (both drives
+// with their losses, and the auxiliaries), at every point where the NLP's power rows are (each
+// interval end with the inputs of both intervals it joins).
+struct PowerPeaks {
+  double trolley = 0, hoist = 0, grid = 0;
+  double trolley_regenerating = 0, hoist_regenerating = 0, grid_regenerating = 0;
+  // The largest each drive draws from the grid, its losses included (>= 0).
+  double trolley_grid = 0, hoist_grid = 0;
+};
+
+// Where the grid's energy goes besides the crane's motion, integrated along the plan [J]
+// (README, "Drive losses"): the drives' copper and friction losses, and what the converters'
+// efficiencies lose (motoring (1 / eta_m - 1) e, regenerating (1 - eta_r) |e|).
+struct EnergyLosses {
+  double copper = 0.0, friction = 0.0, conversion = 0.0;
+};
+
 struct Solution {
   Scenario scenario;  // as used (with the alpha and discretization of this solve)
   SolveSummary summary;
   double final_time = 0.0;
+  // What each drive draws from the grid, its losses included (the epigraph integrals E_T, E_H).
   double energy_trolley = 0.0;
   double energy_hoist = 0.0;
-  double energy_total() const { return energy_trolley + energy_hoist; }
+  double energy_auxiliary = 0.0;  // drives.auxiliary_power * final_time
+  // What the grid delivers.
+  double energy_total() const { return energy_trolley + energy_hoist + energy_auxiliary; }
+  EnergyLosses losses;
+  PowerPeaks power_peaks;  // see PeakPowersOf
   std::vector<TrajectoryPoint> trajectory;
   NlpIterate iterate;
 };
 
-// The largest powers along a solution's trajectory points [W]: motoring (drawn, > 0) and
-// regenerating (given back, as a negative number) per drive, and the grid's
-// max(P_T, gamma_T P_T) + max(P_H, gamma_H P_H).
-struct PowerPeaks {
-  double trolley = 0, hoist = 0, grid = 0;
-  double trolley_regenerating = 0, hoist_regenerating = 0, grid_regenerating = 0;
-};
+
+// The solution's power_peaks (computed with its trajectory from the NLP point).
 PowerPeaks PeakPowersOf(const Solution& solution);
 
 // What a solution means, for people: the objective and its two terms, the time, the energies

@@ -201,8 +201,9 @@ struct Verification {
   double polynomial_clearance = 0.0;
   double polynomial_clearance_x = 0.0;
 
-  // Integral of max(P, gamma P) dt, trolley + hoist [J]: the solver's epigraph estimate and a
-  // fine quadrature along the collocation states (the replays carry their own).
+  // The grid energy [J], both drives with their losses (max(P, gamma P) for lossless ones)
+  // plus the auxiliaries: the solver's epigraph estimate and a fine quadrature along the
+  // collocation states (the replays carry their own; energy_by_drive without the auxiliaries).
   double epigraph_energy = 0.0;
   double polynomial_energy = 0.0;
   std::array<double, 2> polynomial_energy_by_drive{};  // trolley, hoist

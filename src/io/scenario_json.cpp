@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/builtin_scenarios.h"
+#include "io/drives_json.h"
 #include "io/json_fields.h"
 #include "stsopt/io.h"
 
@@ -97,13 +98,7 @@ bool ReadScenario(const Json& root, Scenario* scenario, std::string* error) {
     return false;
   }
 
-  const Json* regeneration = nullptr;
-  if (!ReadObject(root, "regeneration", {"trolley", "hoist"}, true, &regeneration, error) ||
-      !ReadNumber(*regeneration, "regeneration", "trolley", &scenario->regeneration.trolley,
-                  error) ||
-      !ReadNumber(*regeneration, "regeneration", "hoist", &scenario->regeneration.hoist, error)) {
-    return false;
-  }
+  if (!ReadRegenerationAndDrives(root, scenario, error)) return false;
 
   if (!ReadNumber(root, "", "rail_height", &scenario->rail_height, error) ||
       !ReadRestPoint(root, "start", "lift", &scenario->start, error) ||
@@ -175,23 +170,17 @@ bool ReadScenario(const Json& root, Scenario* scenario, std::string* error) {
   // Optional, and so is each of its keys (the paper's 1 s and 1 J).
   const Json* objective = nullptr;
   ObjectiveScales& scales = scenario->objective;
-  if (!ReadObject(root, "objective", {"time_scale", "energy_scale"}, false, &objective, error)) {
+  if (!ReadObject(root, "objective", {"time_scale", "energy_scale", "peak_weight"}, false,
+                  &objective, error)) {
     return false;
   }
   if (objective != nullptr &&
       (!ReadNumber(*objective, "objective", "time_scale", &scales.time_scale, error,
                    /*required=*/false) ||
        !ReadNumber(*objective, "objective", "energy_scale", &scales.energy_scale, error,
+                   /*required=*/false) ||
+       !ReadNumber(*objective, "objective", "peak_weight", &scales.peak_weight, error,
                    /*required=*/false))) {
-    return false;
-  }
-
-  // Optional (the default bandwidth), and so is its key.
-  const Json* drives = nullptr;
-  if (!ReadObject(root, "drives", {"speed_loop_bandwidth"}, false, &drives, error)) return false;
-  if (drives != nullptr &&
-      !ReadNumber(*drives, "drives", "speed_loop_bandwidth",
-                  &scenario->drives.speed_loop_bandwidth, error, /*required=*/false)) {
     return false;
   }
 
@@ -285,7 +274,10 @@ std::string ScenarioToJson(const Scenario& scenario, int indent) {
                             {"time_intervals", scenario.discretization.time_intervals}};
   json["objective"] = {{"time_scale", scenario.objective.time_scale},
                        {"energy_scale", scenario.objective.energy_scale}};
-  json["drives"] = {{"speed_loop_bandwidth", scenario.drives.speed_loop_bandwidth}};
+  // Only when given, so that files without a peak penalty read as before.
+  if (scenario.objective.peak_weight != 0.0)
+    json["objective"]["peak_weight"] = scenario.objective.peak_weight;
+  json["drives"] = io::DrivesToJson(scenario.drives);
   json["alpha"] = scenario.alpha;
   // A name from the command line need not be valid UTF-8; never throw over it.
   return json.dump(indent, ' ', false, Ordered::error_handler_t::replace);

@@ -57,6 +57,24 @@ constexpr int kNumColumns = sizeof(kColumns) / sizeof(kColumns[0]);
 static_assert(kNumColumns - 1 == io::kColumnsBeforePhase,
               "files from before the time phases hold every column but the last, phase");
 
+// What the grid delivers and where it goes (README, "Output files"). `storage` is the net
+// energy into a DC-bus store: 0, there is none yet (issue 12, item 3).
+Ordered EnergyJson(const Solution& solution) {
+  const PowerPeaks peaks = PeakPowersOf(solution);
+  const EnergyLosses& losses = solution.losses;
+  return {{"trolley", solution.energy_trolley},
+          {"hoist", solution.energy_hoist},
+          {"total", solution.energy_total()},
+          {"auxiliary", solution.energy_auxiliary},
+          {"losses",
+           {{"copper", losses.copper},
+            {"friction", losses.friction},
+            {"conversion", losses.conversion}}},
+          {"storage", 0.0},
+          {"peak_power",
+           {{"trolley", peaks.trolley_grid}, {"hoist", peaks.hoist_grid}, {"grid", peaks.grid}}}};
+}
+
 // Every double reads back exactly, in as few digits as that takes.
 void AppendNumber(double value, std::string* out) { *out += util::ExactNumber(value); }
 
@@ -143,9 +161,7 @@ std::string SolutionToJson(const Solution& solution, const Verification* verific
   json["alpha"] = solution.scenario.alpha;
   json["objective"] = summary.objective;
   json["final_time"] = solution.final_time;
-  json["energy"] = {{"trolley", solution.energy_trolley},
-                    {"hoist", solution.energy_hoist},
-                    {"total", solution.energy_total()}};
+  json["energy"] = EnergyJson(solution);
   json["iterations"] = summary.iterations;
   json["timing"] = {{"wall_s", summary.wall_time},
                     {"evaluation_s", summary.evaluation_time},

@@ -10,6 +10,7 @@
 #include "io/solution_json.h"
 #include "stsopt/io.h"
 #include "transcription/collocation_problem.h"
+#include "transcription/energy_breakdown.h"
 #include "transcription/solver_frame.h"
 #include "util/enum_names.h"
 #include "util/format.h"
@@ -78,9 +79,14 @@ bool ReadSummary(const Json& root, Solution* solution, std::string* error) {
          ReadString(root, "", "message", &summary.message, error) &&
          ReadNumber(root, "", "objective", &summary.objective, error) &&
          ReadNumber(root, "", "final_time", &solution->final_time, error) &&
-         ReadObject(root, "energy", {"trolley", "hoist", "total"}, true, &energy, error) &&
+         ReadObject(root, "energy",
+                    {"trolley", "hoist", "total", "auxiliary", "losses", "storage", "peak_power"},
+                    true, &energy, error) &&
          ReadNumber(*energy, "energy", "trolley", &solution->energy_trolley, error) &&
          ReadNumber(*energy, "energy", "hoist", &solution->energy_hoist, error) &&
+         // Optional: files from before the drive model (issue 12) had no auxiliaries. The
+         // losses, storage and peaks are derived from the solution, so not read.
+         ReadNumber(*energy, "energy", "auxiliary", &solution->energy_auxiliary, error, false) &&
          ReadInteger(root, "", "iterations", &summary.iterations, error, /*required=*/true) &&
          ReadObject(root, "timing", {"wall_s", "evaluation_s", "solver_s"}, true, &timing,
                     error) &&
@@ -233,6 +239,9 @@ bool CheckAgainstTranscription(const std::vector<std::vector<double>>& rows, Sol
   const double hoist = problem.FinalEnergy(x, model::kHoistDrive);
   if (!Agrees(solution.energy_hoist, hoist))
     return differs("energy.hoist", solution.energy_hoist, hoist);
+  const double auxiliary = solution.scenario.drives.auxiliary_power * final_time;
+  if (!Agrees(solution.energy_auxiliary, auxiliary))
+    return differs("energy.auxiliary", solution.energy_auxiliary, auxiliary);
 
   std::vector<TrajectoryPoint> trajectory = frame.Trajectory(problem, x);
   if (rows.size() != trajectory.size()) {
@@ -259,6 +268,8 @@ bool CheckAgainstTranscription(const std::vector<std::vector<double>>& rows, Sol
   // bit, so that the pair's SHA-256 can be checked exactly (x still gives `interval`).
   for (size_t i = 0; i < rows.size(); ++i) io::SetTrajectoryRow(rows[i], &trajectory[i]);
   read->trajectory = std::move(trajectory);
+  read->losses = transcription::LossesOf(problem, x);  // derived, so recomputed
+  read->power_peaks = transcription::PeaksOf(problem, x);
   return true;
 }
 
@@ -302,7 +313,7 @@ bool ReadSolutionDocument(const Json& root, Solution* solution, int* columns,
   double total = 0.0;
   if (!ReadNumber(*root.find("energy"), "energy", "total", &total, error)) return false;
   if (!Agrees(total, solution->energy_total())) {
-    return Fail(error, "energy.total: " + Number(total) + " is not trolley + hoist (" +
+    return Fail(error, "energy.total: " + Number(total) + " is not trolley + hoist + auxiliary (" +
                            Number(solution->energy_total()) + ")");
   }
   // Derived from the solution and recomputed by Verify, so not read: an object or null will do.

@@ -15,6 +15,7 @@ void CopyResult(const Solution& solution, ParetoPoint* point) {
   point->final_time = solution.final_time;
   point->energy_trolley = solution.energy_trolley;
   point->energy_hoist = solution.energy_hoist;
+  point->energy_auxiliary = solution.energy_auxiliary;
 }
 
 }  // namespace

@@ -63,10 +63,11 @@ void SetSpatialGuess(const SpatialStages& stages, const InitialGuess& guess,
 // What every phase has at its points: the epigraph, grid power and trolley speed rows.
 std::vector<std::unique_ptr<RowFamily>> PointFamilies(const Scenario& scenario,
                                                       const PhaseStages& stages,
-                                                      const CharacteristicScales& units) {
+                                                      const CharacteristicScales& units,
+                                                      int peak_variable) {
   std::vector<std::unique_ptr<RowFamily>> made;
   made.push_back(std::make_unique<EpigraphRows>(scenario, stages, units));
-  made.push_back(std::make_unique<GridPowerRows>(scenario, stages, units));
+  made.push_back(std::make_unique<GridPowerRows>(scenario, stages, units, peak_variable));
   made.push_back(std::make_unique<TrolleySpeedRows>(scenario, stages, units));
   return made;
 }
@@ -96,6 +97,7 @@ CollocationProblem::CollocationProblem(const Scenario& scenario)
       num_variables_ = hoist_lower_->layout().end();
     }
   }
+  if (scenario_.objective.peak_weight > 0.0) peak_variable_ = num_variables_++;
   // One guess per problem: its transfer time is the NLP's time scale, and it is the start. It
   // is the horizontal move's, between the top of the lift and the start of the lowering.
   const Scenario horizontal = HorizontalMove(scenario_);  // the guess keeps a reference
@@ -125,6 +127,8 @@ CollocationProblem::CollocationProblem(const Scenario& scenario)
     }
   }
 
+  if (peak_variable_ >= 0) initial_point_[peak_variable_] = GuessedPeak();
+
   grid_conflict_ = timed_ends() ? plan_.conflict
                                 : RestPointConflict(scenario_, stages_.grid(), obstacles_);
   // Before the rows: InterpolatedBoundRows checks against them.
@@ -139,6 +143,7 @@ CollocationProblem::CollocationProblem(const Scenario& scenario)
   ComputeVariableScales();
   scaling_.objective = ObjectiveScale();
   rows_.BuildSparsity();
+  if (peak_variable_ >= 0) stage_structure_ = {};  // p couples every stage
 }
 
 CollocationProblem::~CollocationProblem() = default;
@@ -151,7 +156,7 @@ void CollocationProblem::AddRowFamilies() {
   RowFamily* defects = family(std::make_unique<CollocationDefects>(scenario_, stages_, units_));
   const std::vector<RowFamily*> at_each_point = {
       family(std::make_unique<EpigraphRows>(scenario_, stages_, units_)),
-      family(std::make_unique<GridPowerRows>(scenario_, stages_, units_)),
+      family(std::make_unique<GridPowerRows>(scenario_, stages_, units_, peak_variable_)),
       family(std::make_unique<TrolleySpeedRows>(scenario_, stages_, units_))};
   RowFamily* bounds = family(std::make_unique<InterpolatedBoundRows>(
       scenario_, stages_, obstacles_, units_, variable_lower_, variable_upper_, &grid_conflict_));
@@ -208,7 +213,7 @@ void CollocationProblem::AddTimedRowFamilies() {
   const std::vector<double>& collocation = stages_.collocation_points();
   // The spatial phase's schedule, as in AddRowFamilies.
   RowFamily* defects = family(std::make_unique<CollocationDefects>(scenario_, stages_, units_));
-  const std::vector<RowFamily*> spatial_points = keep(PointFamilies(scenario_, stages_, units_));
+  const std::vector<RowFamily*> spatial_points = keep(PointFamilies(scenario_, stages_, units_, peak_variable_));
   RowFamily* bounds = family(std::make_unique<InterpolatedBoundRows>(
       scenario_, stages_, obstacles_, units_, variable_lower_, variable_upper_, &grid_conflict_));
   const StageSchedule spatial = {{{0.0}, spatial_points},
@@ -218,7 +223,7 @@ void CollocationProblem::AddTimedRowFamilies() {
                                  {{collocation.back()}, {bounds}}};
   // A time phase's: the same steps in t, and the equal durations.
   auto time_schedule = [&](const TimeStages& phase) {
-    const std::vector<RowFamily*> points = keep(PointFamilies(scenario_, phase, units_));
+    const std::vector<RowFamily*> points = keep(PointFamilies(scenario_, phase, units_, peak_variable_));
     std::vector<RowFamily*> at_start = points;
     at_start.push_back(family(std::make_unique<EqualDurationRows>(phase, units_)));
     RowFamily* time_defects =
@@ -346,9 +351,25 @@ void CollocationProblem::SetObjective() {
   objective_gradient_.assign(num_variables_, 0.0);
   const double time_weight = scenario_.alpha / scenario_.objective.time_scale;
   const double energy_weight = (1.0 - scenario_.alpha) / scenario_.objective.energy_scale;
-  objective_gradient_[FinalState(model::kTime)] = time_weight;
+  // The auxiliaries draw the whole move: their energy, auxiliary_power t_f, is time's.
+  objective_gradient_[FinalState(model::kTime)] =
+      time_weight + energy_weight * scenario_.drives.auxiliary_power;
   objective_gradient_[FinalState(model::kTrolleyEnergy)] = energy_weight;
   objective_gradient_[FinalState(model::kHoistEnergy)] = energy_weight;
+  if (peak_variable_ >= 0)
+    objective_gradient_[peak_variable_] = energy_weight * scenario_.objective.peak_weight;
+}
+
+double CollocationProblem::GuessedPeak() const {
+  double peak = -kInf;
+  double z[kNumDrives];
+  for (int k = 0; k < num_move_intervals(); ++k) {
+    for (double tau : {0.0, 1.0}) {
+      MoveAuxAt(initial_point_.data(), k, tau, z);
+      peak = std::max(peak, z[0] + z[1] + scenario_.drives.auxiliary_power);
+    }
+  }
+  return peak;
 }
 
 void CollocationProblem::ComputeVariableScales() {
@@ -362,6 +383,7 @@ void CollocationProblem::ComputeVariableScales() {
     for (int d = 0; d < kNumDrives; ++d)
       for (int m = 0; m < layout.aux_size(); ++m) scales[layout.aux(k, d, m)] = units_.Power(d);
   }
+  if (peak_variable_ >= 0) scales[peak_variable_] = units_.GridPower();
   if (!timed_ends()) return;
   for (Phase each : PhasesInOrder()) {
     const TimeStages* phase = TimePhase(each);
@@ -387,8 +409,13 @@ double CollocationProblem::ObjectiveScale() const {
   const double energy = std::fabs(x[FinalState(model::kTrolleyEnergy)] +
                                   x[FinalState(model::kHoistEnergy)]);
   const double floor = 1e-3 * units_.energy;
+  const double peak =
+      peak_variable_ < 0
+          ? 0.0
+          : objective_gradient_[peak_variable_] * std::max(std::fabs(x[peak_variable_]), floor /
+                                                                               units_.time);
   return objective_gradient_[FinalState(model::kTime)] * x[FinalState(model::kTime)] +
-         objective_gradient_[FinalState(model::kTrolleyEnergy)] * std::max(energy, floor);
+         objective_gradient_[FinalState(model::kTrolleyEnergy)] * std::max(energy, floor) + peak;
 }
 
 void CollocationProblem::VariableBounds(double* lower, double* upper) const {

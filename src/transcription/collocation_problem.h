@@ -112,6 +112,10 @@ class CollocationProblem final : public nlp::Problem {
 
   double FinalTime(const double* x) const;
   double FinalEnergy(const double* x, int drive) const;
+  // With objective.peak_weight > 0 the last variable is the peak grid power p, held above
+  // z_T + z_H + drives.auxiliary_power at the grid power rows' points; -1 without. It couples
+  // every stage, so the problem then declares no stage structure.
+  int peak_variable() const { return peak_variable_; }
 
  private:
   void AddRowFamilies();
@@ -121,6 +125,8 @@ class CollocationProblem final : public nlp::Problem {
   int FinalState(int component) const;
   void SetObjective();
   void ComputeVariableScales();
+  // p at the guess: the largest z_T + z_H + auxiliary at the interval ends.
+  double GuessedPeak() const;
   double ObjectiveScale() const;
 
   Scenario scenario_;
@@ -129,6 +135,7 @@ class CollocationProblem final : public nlp::Problem {
   SpatialStages stages_;
   std::unique_ptr<TimeStages> set_down_, hoist_lower_;
   int num_variables_ = 0;
+  int peak_variable_ = -1;
   double min_junction_speed_ = 0.0;
   GridObstacles obstacles_;
   std::string grid_conflict_;

@@ -24,14 +24,24 @@ void GridPowerRows::AddRows(int interval, double tau, TermAssembly* rows) {
   // A z of degree q <= 1 is largest at an end of the interval, so the rows there hold it at
   // every point in between (and a row at a collocation point would repeat them, a linearly
   // dependent active set); higher degrees get a row at each epigraph point.
-  if (!scenario_.limits.grid_power) return;
+  if (!scenario_.limits.grid_power && peak_variable_ < 0) return;
   const int aux_degree = scenario_.discretization.aux_degree;
   if (aux_degree == 0 && tau != 0.0) return;
   if (aux_degree == 1 && tau != 0.0 && tau != 1.0) return;
-  const int row = rows->AddRow(-std::numeric_limits<double>::infinity(),
-                               *scenario_.limits.grid_power, units_.GridPower());
-  for (int d = 0; d < kNumDrives; ++d)
-    rows->AddLinear(row, stages_.AuxCombination(interval, tau, d), 1.0);
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const double auxiliary = scenario_.drives.auxiliary_power;
+  if (scenario_.limits.grid_power) {
+    const int row = rows->AddRow(-kInf, *scenario_.limits.grid_power - auxiliary,
+                                 units_.GridPower());
+    for (int d = 0; d < kNumDrives; ++d)
+      rows->AddLinear(row, stages_.AuxCombination(interval, tau, d), 1.0);
+  }
+  if (peak_variable_ >= 0) {  // p - z_T - z_H >= auxiliary
+    const int row = rows->AddRow(auxiliary, kInf, units_.GridPower());
+    rows->AddLinear(row, {{peak_variable_, 1.0}}, 1.0);
+    for (int d = 0; d < kNumDrives; ++d)
+      rows->AddLinear(row, stages_.AuxCombination(interval, tau, d), -1.0);
+  }
 }
 
 TrolleySpeedRows::TrolleySpeedRows(const Scenario& scenario, const PhaseStages& stages,

@@ -15,13 +15,17 @@ namespace stsopt::transcription {
 void AddPowerLimitRows(const Limits& limits, const CharacteristicScales& units, Term* powers,
                        TermAssembly* rows);
 
-// z_T + z_H <= limits.grid_power, linear in z.
+// The grid power z_T + z_H + drives.auxiliary_power, linear in z: <= limits.grid_power, and
+// <= the peak variable p (objective.peak_weight; peak_variable < 0 when there is none).
 class GridPowerRows final : public PhaseRowFamily {
  public:
   GridPowerRows(const Scenario& scenario, const PhaseStages& stages,
-                const CharacteristicScales& units)
-      : PhaseRowFamily(scenario, stages, units) {}
+                const CharacteristicScales& units, int peak_variable)
+      : PhaseRowFamily(scenario, stages, units), peak_variable_(peak_variable) {}
   void AddRows(int interval, double tau, TermAssembly* rows) override;
+
+ private:
+  int peak_variable_;
 };
 
 // -v_max <= dx_T/dt <= v_max for limits.trolley_speed.

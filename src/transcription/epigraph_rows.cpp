@@ -3,6 +3,7 @@
 #include <limits>
 
 #include "transcription/drive_limit_rows.h"
+#include "model/drive_losses.h"
 #include "transcription/model_functions.h"
 
 namespace stsopt::transcription {
@@ -11,9 +12,19 @@ using model::kNumDrives;
 using model::kNumInputs;
 using model::kNumSpatialStates;
 
+namespace {
+
+// Lossless drives keep the paper's PowersFunction (exact hand-written Hessian, e = P).
+std::unique_ptr<PointFunction> PowersOf(const Scenario& scenario) {
+  if (model::LosslessDrives(scenario.drives)) return MakePointFunction(PowersFunction{});
+  return MakePointFunction(DrivePowersFunction{scenario.crane, scenario.drives});
+}
+
+}  // namespace
+
 EpigraphRows::EpigraphRows(const Scenario& scenario, const PhaseStages& stages,
                            const CharacteristicScales& units)
-    : PhaseRowFamily(scenario, stages, units), powers_(MakePointFunction(PowersFunction{})) {}
+    : PhaseRowFamily(scenario, stages, units), powers_(PowersOf(scenario)) {}
 
 void EpigraphRows::AddRows(int interval, double tau, TermAssembly* rows) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -22,8 +33,9 @@ void EpigraphRows::AddRows(int interval, double tau, TermAssembly* rows) {
   for (int i = 0; i < kNumSpatialStates; ++i)
     powers.inputs.push_back(stages_.StateCombination(interval, tau, i));
   for (int i = 0; i < kNumInputs; ++i) powers.inputs.push_back(stages_.InputCombination(interval, i));
-  powers.rows.resize(kNumDrives);
-  const double gammas[kNumDrives] = {scenario_.regeneration.trolley, scenario_.regeneration.hoist};
+  // The outputs: P_T, P_H, and with losses e_T, e_H after them (DrivePowersFunction).
+  const int electrical = powers_->num_outputs() == kNumDrives ? 0 : kNumDrives;
+  powers.rows.resize(powers_->num_outputs());
   Limits limits = scenario_.limits;
   for (int d = 0; d < kNumDrives; ++d) {
     // A held trolley's z_T is fixed at 0 (SetTimeNodeBounds): its rows would be 0 >= 0.
@@ -31,14 +43,17 @@ void EpigraphRows::AddRows(int interval, double tau, TermAssembly* rows) {
       limits.trolley_power.reset();
       continue;
     }
+    // z >= e / eta_m and z >= eta_r e: their max is the grid power, as 1 / eta_m >= eta_r.
+    const double motoring = model::MotoringEfficiency(scenario_, d);
+    const double regenerating = model::RegenerationEfficiency(scenario_, d);
     const LinearCombination z = stages_.AuxCombination(interval, tau, d);
     const int consumed = rows->AddRow(0.0, kInf, units_.Power(d));
     rows->AddLinear(consumed, z, 1.0);
-    powers.rows[d].emplace_back(consumed, -1.0);
-    if (gammas[d] != 1.0) {  // with gamma = 1 both rows are the same row
+    powers.rows[electrical + d].emplace_back(consumed, -1.0 / motoring);
+    if (motoring != 1.0 || regenerating != 1.0) {  // both 1: the two rows are the same row
       const int regenerated = rows->AddRow(0.0, kInf, units_.Power(d));
       rows->AddLinear(regenerated, z, 1.0);
-      if (gammas[d] != 0.0) powers.rows[d].emplace_back(regenerated, -gammas[d]);
+      if (regenerating != 0.0) powers.rows[electrical + d].emplace_back(regenerated, -regenerating);
     }
   }
   AddPowerLimitRows(limits, units_, &powers, rows);

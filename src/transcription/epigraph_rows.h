@@ -1,6 +1,8 @@
-// The epigraph rows z >= P and z >= gamma P, i.e. z >= max(P, gamma P), for each drive at a
-// point of an interval: they make the regenerating energy smooth (paper section 3). The power
-// limits sit on the same outputs P_T, P_H (drive_limit_rows.h), so they join this term.
+// The epigraph rows z >= e / eta_m and z >= eta_r e, i.e. z >= the drive's grid power, for each
+// drive at a point of an interval, with e its converter power (the paper's P when the drive is
+// lossless, model/drive_losses.h): they make the regenerating energy smooth (paper section 3).
+// The power limits sit on the mechanical outputs P_T, P_H of the same term
+// (drive_limit_rows.h), so they join it.
 #pragma once
 
 #include <memory>

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <optional>
 
+#include "model/drive_losses.h"
+
 namespace stsopt::transcription {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
@@ -66,10 +68,12 @@ GuessPoint GuessPointAt(const Scenario& s, double T, double lift_slope, double x
   g.input[model::kHoistForce] =
       std::clamp(crane.payload_mass * std::hypot(crane.gravity, acceleration),
                  s.limits.hoist_force.min, s.limits.hoist_force.max);
-  double power[model::kNumDrives];
-  model::SpatialPowers(g.state, g.input, power);
-  g.aux[model::kTrolleyDrive] = model::SuppliedPower(power[model::kTrolleyDrive], s.regeneration.trolley);
-  g.aux[model::kHoistDrive] = model::SuppliedPower(power[model::kHoistDrive], s.regeneration.hoist);
+  const double* q = g.state;
+  const model::PowerBalance balance = model::PowerBalanceAt(
+      s, q[model::kSpatialSpeed], q[model::kSpatialRope], q[model::kSpatialRopeRate],
+      q[model::kSpatialSway], q[model::kSpatialSwayRate], g.input[model::kTrolleyForce],
+      g.input[model::kHoistForce]);
+  for (int d = 0; d < model::kNumDrives; ++d) g.aux[d] = balance.drive_grid[d];
   return g;
 }
 

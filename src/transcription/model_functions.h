@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "model/crane_model.h"
+#include "model/drive_losses.h"
 #include "stsopt/scenario.h"
 
 namespace stsopt::transcription {
@@ -67,6 +68,25 @@ struct PowersFunction {  // [state (10), inputs (2)] -> (P_T, P_H)
     at(dth, th) = wf * rope * s;
     // Hoist: -w_H F_H dl.
     at(fh, dl) = -weights[model::kHoistDrive];
+  }
+};
+
+// [state (10), inputs (2)] -> (P_T, P_H, e_T, e_H): the mechanical powers, for the power
+// limits, and each drive's converter power e with its losses (model/drive_losses.h), for the
+// epigraph. Only for drives with losses; lossless ones use PowersFunction, whose e is P.
+struct DrivePowersFunction {
+  static constexpr int kInputs = model::kNumSpatialStates + model::kNumInputs;
+  static constexpr int kOutputs = 2 * model::kNumDrives;
+  CraneParameters crane;
+  Drives drives;
+  template <class T>
+  void operator()(const T* in, T* out) const {
+    model::DriveFlow<T> flows[model::kNumDrives];
+    model::SpatialDriveFlows(crane, drives, in, in + model::kNumSpatialStates, flows);
+    for (int d = 0; d < model::kNumDrives; ++d) {
+      out[d] = flows[d].mechanical;
+      out[model::kNumDrives + d] = flows[d].Electrical();
+    }
   }
 };
 

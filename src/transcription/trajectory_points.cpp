@@ -1,6 +1,7 @@
 #include "transcription/trajectory_points.h"
 
 #include "model/crane_model.h"
+#include "model/drive_losses.h"
 
 namespace stsopt::transcription {
 
@@ -39,8 +40,8 @@ std::vector<TrajectoryPoint> TrajectoryOf(const CollocationProblem& problem, con
     p.stack_height = scenario.StackHeightAt(p.x_p);
     p.clearance = scenario.MaxDepthAt(p.x_p) - p.y_p;
     p.trolley_speed = model::SpatialTrolleySpeed(s);
-    p.P_grid = model::SuppliedPower(p.P_T, scenario.regeneration.trolley) +
-               model::SuppliedPower(p.P_H, scenario.regeneration.hoist);
+    p.P_grid = model::PowerBalanceAt(scenario, p.dx_p, p.l, p.dl, p.theta, p.dtheta, p.F_T,
+                                     p.F_H).grid;
     p.phase = problem.PhaseIntervalOf(k).phase;
     p.is_interval_end = is_end;
     p.interval = k;

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "model/crane_model.h"
+#include "model/drive_losses.h"
 
 namespace stsopt::transcription {
 namespace {
@@ -44,9 +45,10 @@ GuessEnd SetVerticalGuess(const Scenario& scenario, const TimeStages& stages, do
   };
   // F_H from ddy_p = g - F_H / m_p (paper eq. 1 with theta = 0), and the hoist's z.
   auto hoist_force = [&](double s) { return crane.payload_mass * (crane.gravity - acceleration(s)); };
+  // theta = 0, F_T = 0: the hoist's own grid power, its losses included (drive_losses.h).
   auto supplied = [&](double s) {
-    return model::SuppliedPower(model::HoistPower(rate(s), hoist_force(s)),
-                                scenario.regeneration.hoist);
+    return model::PowerBalanceAt(scenario, 0.0, depth(s), rate(s), 0.0, 0.0, 0.0, hoist_force(s))
+        .drive_grid[model::kHoistDrive];
   };
   GuessEnd end = before;
   double energy = before.hoist_energy;

@@ -5,22 +5,21 @@
 #include <vector>
 
 #include "model/crane_model.h"
+#include "model/drive_losses.h"
 #include "verify/clearance.h"
 #include "verify/simpson.h"
 
 namespace stsopt {
 namespace {
 
+// What drive `drive` draws from the grid at a replay sample, its losses included.
 double SuppliedPowerOf(const Scenario& scenario, const double* time_state, const double* inputs,
                        int drive) {
   using namespace model;
   const double* x = time_state;
-  if (drive == kTrolleyDrive) {
-    const double p = TrolleyPower(x[kSpeed], x[kRope], x[kRopeRate], x[kSway], x[kSwayRate],
-                                  inputs[kTrolleyForce]);
-    return SuppliedPower(p, scenario.regeneration.trolley);
-  }
-  return SuppliedPower(HoistPower(x[kRopeRate], inputs[kHoistForce]), scenario.regeneration.hoist);
+  return PowerBalanceAt(scenario, x[kSpeed], x[kRope], x[kRopeRate], x[kSway], x[kSwayRate],
+                        inputs[kTrolleyForce], inputs[kHoistForce])
+      .drive_grid[drive];
 }
 
 }  // namespace
@@ -101,7 +100,8 @@ ReplayMeasures MeasureReplay(const Scenario& scenario, const PlannedTrajectory& 
       values[d].push_back(SuppliedPowerOf(scenario, sample.state, sample.force, d));
   }
   close_interval(current);
-  m.energy = m.energy_by_drive[0] + m.energy_by_drive[1];
+  m.energy = m.energy_by_drive[0] + m.energy_by_drive[1] +
+             scenario.drives.auxiliary_power * m.final_time;
   return m;
 }
 

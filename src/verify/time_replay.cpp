@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "model/crane_model.h"
+#include "model/drive_losses.h"
 #include "stsopt/verify.h"
 #include "transcription/collocation_problem.h"
 #include "transcription/solver_frame.h"
@@ -64,19 +65,18 @@ void MeasurePolynomials(const transcription::SolverFrame& frame,
   // In the unit coordinate dt/dtau (h dt/dx in the spatial phase, the duration h in a time
   // phase) is a polynomial, finite at the rest points where dt/dx_p = 1/dx_p is not, so the
   // quadrature never divides by the speed.
-  const double gamma[kNumDrives] = {scenario.regeneration.trolley, scenario.regeneration.hoist};
   double s[transcription::kNumTimePhaseStates], u[kNumInputs], z[kNumDrives];
   for (int k = 0; k < problem.num_move_intervals(); ++k) {
     problem.MoveInputsOf(x, k, u);
     std::vector<double> values[kNumDrives];
     for (int j = 0; j <= options.quadrature_steps; ++j) {
       const double tau = static_cast<double>(j) / options.quadrature_steps;
-      double power[kNumDrives];
       problem.MoveStateAt(x, k, tau, s);
-      SpatialPowers(s, u, power);
+      const PowerBalance balance =
+          PowerBalanceAt(scenario, s[kSpatialSpeed], s[kSpatialRope], s[kSpatialRopeRate],
+                         s[kSpatialSway], s[kSpatialSwayRate], u[kTrolleyForce], u[kHoistForce]);
       const double time_rate = problem.MoveTimeRate(x, k, tau);
-      for (int d = 0; d < kNumDrives; ++d)
-        values[d].push_back(SuppliedPower(power[d], gamma[d]) * time_rate);
+      for (int d = 0; d < kNumDrives; ++d) values[d].push_back(balance.drive_grid[d] * time_rate);
     }
     for (int d = 0; d < kNumDrives; ++d)
       v->polynomial_energy_by_drive[d] += Simpson(values[d], 1.0 / options.quadrature_steps);
@@ -100,7 +100,8 @@ void MeasurePolynomials(const transcription::SolverFrame& frame,
         v->collocation_defect[i] = std::max(v->collocation_defect[i], std::fabs(left[i] - right[i]));
     }
   }
-  v->polynomial_energy = v->polynomial_energy_by_drive[0] + v->polynomial_energy_by_drive[1];
+  v->polynomial_energy = v->polynomial_energy_by_drive[0] + v->polynomial_energy_by_drive[1] +
+                         scenario.drives.auxiliary_power * problem.FinalTime(x);
   v->max_collocation_defect =
       *std::max_element(v->collocation_defect.begin(), v->collocation_defect.end());
 }
