@@ -7,7 +7,7 @@ include(GoogleTest)
 # replay and the linear algebra still run under the sanitizers, and so do single solves.
 set(STSOPT_SOLVE_HEAVY_TESTS test_paper_solve test_time_phases test_pareto test_pareto_cli
     test_replay test_ipopt_retry test_warm_start test_mirrored_move test_drive_limits
-    test_cli_next_steps test_convergence test_figures_cli)
+    test_cli_next_steps test_convergence test_figures_cli test_drive_solve)
 
 # One GoogleTest executable per component; each file below tests one thing.
 function(stsopt_test name)

@@ -3,11 +3,17 @@
 // plan, a grid power limit binds where it should and the peak penalty lowers the peak.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "model/crane_model.h"
 #include "model/drive_losses.h"
@@ -148,6 +154,30 @@ TEST(DriveSolve, TheEnergyBalanceHoldsAlongTheDriveReplayOfALossyPlan) {
   // And the plan's losses are the replay's, to the plan's accuracy (the drive replay follows it).
   EXPECT_NEAR(s.losses.copper, copper, 0.02 * copper);
   EXPECT_NEAR(s.losses.friction, friction, 0.05 * friction);
+}
+
+TEST(DriveSolve, SolutionJsonHoldsTheEnergyBreakdownAndReadsBack) {
+  const Solution& s = LossySolution();
+  ASSERT_TRUE(s.summary.converged());
+  const std::filesystem::path folder =
+      std::filesystem::temp_directory_path() / ("stsopt_drive_solve_" + std::to_string(getpid()));
+  std::string error;
+  ASSERT_TRUE(WriteSolution(folder.string(), s, &error)) << error;
+  std::ifstream in(folder / "solution.json");
+  const nlohmann::json energy = nlohmann::json::parse(in).at("energy");
+  EXPECT_EQ(energy.at("auxiliary").get<double>(), s.energy_auxiliary);
+  EXPECT_EQ(energy.at("total").get<double>(), s.energy_total());
+  EXPECT_EQ(energy.at("losses").at("copper").get<double>(), s.losses.copper);
+  EXPECT_EQ(energy.at("losses").at("friction").get<double>(), s.losses.friction);
+  EXPECT_EQ(energy.at("storage").get<double>(), 0.0);
+  EXPECT_EQ(energy.at("peak_power").at("grid").get<double>(), PeakPowersOf(s).grid);
+  EXPECT_EQ(energy.at("peak_power").at("hoist").get<double>(), PeakPowersOf(s).hoist_grid);
+  Solution read;
+  ASSERT_TRUE(ReadSolution(folder.string(), &read, &error)) << error;
+  EXPECT_EQ(read.energy_auxiliary, s.energy_auxiliary);
+  EXPECT_EQ(read.losses.copper, s.losses.copper);  // recomputed from the NLP point
+  EXPECT_EQ(PeakPowersOf(read).grid, PeakPowersOf(s).grid);
+  std::filesystem::remove_all(folder);
 }
 
 TEST(DriveSolve, AGridPowerLimitBindsAtItsValueAndNoFurther) {
