@@ -14,6 +14,7 @@
 #include "transcription/collocation_problem.h"
 #include "transcription/energy_breakdown.h"
 #include "verify/simpson.h"
+#include "lossy_drives.h"
 
 namespace stsopt {
 namespace {
@@ -22,15 +23,8 @@ using model::DriveFlow;
 
 // Paper-sized drives with every loss on.
 Scenario Lossy() {
-  Scenario s = PaperScenario();
-  for (DriveTrain* train : {&s.drives.trolley, &s.drives.hoist}) {
-    train->motoring_efficiency = 0.85;
-    train->copper_loss = 4e-3;
-    train->friction = {0.05, 0.2, 0.02};
-    train->inertia = 0.3;
-  }
+  Scenario s = WithLossyDrives(PaperScenario(), 0.85, 4e-3, {0.05, 0.2, 0.02}, 0.3, 0.05);
   s.regeneration = {0.7, 0.6};
-  s.drives.auxiliary_power = 0.05;
   return s;
 }
 

@@ -22,21 +22,14 @@
 #include "stsopt/solve.h"
 #include "stsopt/verify.h"
 #include "verify/simpson.h"
+#include "lossy_drives.h"
 
 namespace stsopt {
 namespace {
 
 // The paper's drives, every loss on, and 0.05 W of auxiliaries.
 Scenario Lossy() {
-  Scenario s = PaperScenario();
-  for (DriveTrain* train : {&s.drives.trolley, &s.drives.hoist}) {
-    train->motoring_efficiency = 0.9;
-    train->copper_loss = 3e-3;
-    train->friction = {0.03, 0.1, 0.02};
-    train->inertia = 0.2;
-  }
-  s.drives.auxiliary_power = 0.05;
-  return s;
+  return WithLossyDrives(PaperScenario(), 0.9, 3e-3, {0.03, 0.1, 0.02}, 0.2, 0.05);
 }
 
 double PeakGridPower(const Solution& solution) { return PeakPowersOf(solution).grid; }

@@ -13,6 +13,7 @@
 #include "stsopt/solve.h"
 #include "transcription/collocation_problem.h"
 #include "transcription/solver_frame.h"
+#include "lossy_drives.h"
 
 namespace stsopt {
 namespace {
@@ -211,15 +212,9 @@ TEST(Scaling, DriveLimitsAreTheSameToTheSolverInEveryUnit) {
 
 // Every dimensional field of the drive model (issue 12), and a peak variable.
 TEST(Scaling, DriveLossesAndThePeakAreTheSameToTheSolverInEveryUnit) {
-  Scenario lossy = Small(DriveLimited(PaperScenario()));
+  Scenario lossy =
+      WithLossyDrives(Small(DriveLimited(PaperScenario())), 0.9, 4e-3, {0.05, 0.1, 0.02}, 0.2, 0.05);
   lossy.limits.grid_power = 0.9;
-  for (DriveTrain* train : {&lossy.drives.trolley, &lossy.drives.hoist}) {
-    train->motoring_efficiency = 0.9;
-    train->copper_loss = 4e-3;
-    train->friction = {0.05, 0.1, 0.02};
-    train->inertia = 0.2;
-  }
-  lossy.drives.auxiliary_power = 0.05;
   lossy.objective.peak_weight = 0.05;
   ASSERT_TRUE(lossy.IsValid(nullptr));
   ASSERT_GE(transcription::CollocationProblem(lossy).peak_variable(), 0);
