@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cmath>
+#include <functional>
 #include <vector>
 
 #include "model/crane_model.h"
@@ -93,7 +94,8 @@ TEST(PowerBalance, OfLosslessDrivesIsThePapersEnergyModelToTheBit) {
 }
 
 // Simpson over each interval's uniform samples (they are hit exactly, see ReplayOptions).
-double IntegrateOverReplay(const Replay& replay, const std::function<double(const ReplaySample&)>& f) {
+double IntegrateOverReplay(const Replay& replay,
+                           const std::function<double(const ReplaySample&)>& f) {
   double integral = 0.0;
   std::vector<double> values;
   int current = 0;
@@ -140,7 +142,8 @@ TEST(EnergyBalance, TheGridPaysTheMotionEveryLossAndTheAuxiliariesAlongAReplay) 
   const Replay replay = ReplayInputs(s, times, forces);
   ASSERT_TRUE(replay.completed) << replay.failure;
   auto integral = [&](double model::PowerBalance::*part) {
-    return IntegrateOverReplay(replay, [&](const ReplaySample& q) { return BalanceAt(s, q).*part; });
+    return IntegrateOverReplay(replay,
+                               [&](const ReplaySample& q) { return BalanceAt(s, q).*part; });
   };
   const double grid = integral(&model::PowerBalance::grid);
   const double copper = integral(&model::PowerBalance::copper);

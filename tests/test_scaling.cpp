@@ -212,8 +212,8 @@ TEST(Scaling, DriveLimitsAreTheSameToTheSolverInEveryUnit) {
 
 // Every dimensional field of the drive model (issue 12), and a peak variable.
 TEST(Scaling, DriveLossesAndThePeakAreTheSameToTheSolverInEveryUnit) {
-  Scenario lossy =
-      WithLossyDrives(Small(DriveLimited(PaperScenario())), 0.9, 4e-3, {0.05, 0.1, 0.02}, 0.2, 0.05);
+  Scenario lossy = WithLossyDrives(Small(DriveLimited(PaperScenario())), 0.9, 4e-3,
+                                   {0.05, 0.1, 0.02}, 0.2, 0.05);
   lossy.limits.grid_power = 0.9;
   lossy.objective.peak_weight = 0.05;
   ASSERT_TRUE(lossy.IsValid(nullptr));

@@ -63,8 +63,8 @@ void DriveFlows(const CraneParameters& crane, const Drives& drives, const T& spe
                                                   trolley_force, hoist_force);
   // The trolley's own equation: m1 d2x_T/dt2 = F_T + F_H sin(theta).
   const T trolley_accel = (trolley_force + hoist_force * sin(sway)) / crane.trolley_mass;
-  flows[kTrolleyDrive] = FlowOf(drives.trolley, trolley_force,
-                                TrolleySpeed(speed, rope, rope_rate, sway, sway_rate), trolley_accel);
+  const T trolley_speed = TrolleySpeed(speed, rope, rope_rate, sway, sway_rate);
+  flows[kTrolleyDrive] = FlowOf(drives.trolley, trolley_force, trolley_speed, trolley_accel);
   // The drum hauls in at -dl/dt against the tension F_H.
   flows[kHoistDrive] = FlowOf(drives.hoist, hoist_force, T(-rope_rate), T(-a.rope));
 }

@@ -213,7 +213,8 @@ void CollocationProblem::AddTimedRowFamilies() {
   const std::vector<double>& collocation = stages_.collocation_points();
   // The spatial phase's schedule, as in AddRowFamilies.
   RowFamily* defects = family(std::make_unique<CollocationDefects>(scenario_, stages_, units_));
-  const std::vector<RowFamily*> spatial_points = keep(PointFamilies(scenario_, stages_, units_, peak_variable_));
+  const std::vector<RowFamily*> spatial_points =
+      keep(PointFamilies(scenario_, stages_, units_, peak_variable_));
   RowFamily* bounds = family(std::make_unique<InterpolatedBoundRows>(
       scenario_, stages_, obstacles_, units_, variable_lower_, variable_upper_, &grid_conflict_));
   const StageSchedule spatial = {{{0.0}, spatial_points},
@@ -223,7 +224,8 @@ void CollocationProblem::AddTimedRowFamilies() {
                                  {{collocation.back()}, {bounds}}};
   // A time phase's: the same steps in t, and the equal durations.
   auto time_schedule = [&](const TimeStages& phase) {
-    const std::vector<RowFamily*> points = keep(PointFamilies(scenario_, phase, units_, peak_variable_));
+    const std::vector<RowFamily*> points =
+        keep(PointFamilies(scenario_, phase, units_, peak_variable_));
     std::vector<RowFamily*> at_start = points;
     at_start.push_back(family(std::make_unique<EqualDurationRows>(phase, units_)));
     RowFamily* time_defects =
@@ -409,11 +411,11 @@ double CollocationProblem::ObjectiveScale() const {
   const double energy = std::fabs(x[FinalState(model::kTrolleyEnergy)] +
                                   x[FinalState(model::kHoistEnergy)]);
   const double floor = 1e-3 * units_.energy;
-  const double peak =
-      peak_variable_ < 0
-          ? 0.0
-          : objective_gradient_[peak_variable_] * std::max(std::fabs(x[peak_variable_]), floor /
-                                                                               units_.time);
+  // The peak's term at the guess, kept from vanishing likewise (the floor's power).
+  const double peak = peak_variable_ < 0 ? 0.0
+                                         : objective_gradient_[peak_variable_] *
+                                               std::max(std::fabs(x[peak_variable_]),
+                                                        floor / units_.time);
   return objective_gradient_[FinalState(model::kTime)] * x[FinalState(model::kTime)] +
          objective_gradient_[FinalState(model::kTrolleyEnergy)] * std::max(energy, floor) + peak;
 }

@@ -2,8 +2,8 @@
 
 #include <limits>
 
-#include "transcription/drive_limit_rows.h"
 #include "model/drive_losses.h"
+#include "transcription/drive_limit_rows.h"
 #include "transcription/model_functions.h"
 
 namespace stsopt::transcription {
