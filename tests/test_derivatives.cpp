@@ -14,6 +14,7 @@
 
 #include "model/crane_model.h"
 #include "stsopt/scenario.h"
+#include "lossy_drives.h"
 #include "transcription/collocation_problem.h"
 #include "transcription/model_functions.h"
 #include "transcription/point_function.h"
@@ -35,6 +36,7 @@ bool Close(double analytic, double fd) {
 // ---------------------------------------------------------------------------------------------
 // Point-function level.
 
+using transcription::DrivePowersFunction;
 using transcription::LeftSideFunction;
 using transcription::PowersFunction;
 using transcription::RightSideFunction;
@@ -147,6 +149,13 @@ TEST(PointFunctionDerivatives, SpatialPowers) {
   CheckPointFunction(*function, 2);
 }
 
+TEST(PointFunctionDerivatives, DrivePowersWithLosses) {
+  const Scenario s = WithLossyDrives(PaperScenario(), 0.85, 4e-3, {0.05, 0.2, 0.02}, 0.3, 0.0);
+  const auto function = transcription::MakePointFunction(DrivePowersFunction{s.crane, s.drives});
+  EXPECT_FALSE(function->hessian_nonzeros().empty());
+  CheckPointFunction(*function, 5);
+}
+
 TEST(PointFunctionDerivatives, TrolleySpeed) {
   const auto function = transcription::MakePointFunction(transcription::TrolleySpeedFunction{});
   // Linear in dx_p, curved in the rope, its rate, the sway and its rate.
@@ -212,13 +221,16 @@ struct Case {
   bool drive_limits = false;  // every limits.*_speed and *_power set, so their rows are there
   bool timed_ends = false;    // "phases": "timed_ends": the time phases' rows too (issue 9)
   bool vertical = false;      // start.lift and end.lower: the vertical phases' rows too
+  // Every drive loss, auxiliaries and a peak weight (issue 12): DrivePowersFunction's rows and
+  // the peak variable's.
+  bool lossy = false;
 };
 
 std::ostream& operator<<(std::ostream& os, const Case& c) {
   return os << "N=" << c.intervals << " d=" << c.degree << " q=" << c.aux_degree
             << " gamma=(" << c.gamma_trolley << ", " << c.gamma_hoist << ")"
             << (c.drive_limits ? " drive limits" : "") << (c.timed_ends ? " timed ends" : "")
-            << (c.vertical ? " lift and lowering" : "");
+            << (c.vertical ? " lift and lowering" : "") << (c.lossy ? " lossy drives" : "");
 }
 
 class CollocationDerivatives : public testing::TestWithParam<Case> {
@@ -238,6 +250,10 @@ class CollocationDerivatives : public testing::TestWithParam<Case> {
       Limits& limits = scenario.limits;
       limits.trolley_speed = 0.5, limits.hoist_speed = 0.3;
       limits.trolley_power = 0.4, limits.hoist_power = 0.6, limits.grid_power = 0.7;
+    }
+    if (c.lossy) {
+      scenario = WithLossyDrives(scenario, 0.85, 4e-3, {0.05, 0.2, 0.02}, 0.3, 0.05);
+      scenario.objective.peak_weight = 0.1;
     }
     problem_ = std::make_unique<transcription::CollocationProblem>(scenario);
     n_ = problem_->num_variables();
@@ -430,8 +446,10 @@ TEST_P(CollocationDerivatives, ObjectiveGradientMatchesFiniteDifferences) {
     EXPECT_TRUE(Close(gradient[j], fd)) << "df / dx_" << j << ": " << gradient[j] << " vs " << fd;
     total += std::abs(gradient[j]);
   }
-  // alpha on the final time and 1 - alpha on each final energy.
-  EXPECT_NEAR(total, 0.3 + 2.0 * 0.7, 1e-12);
+  // alpha on the final time and 1 - alpha on each final energy; with the lossy drives also
+  // 1 - alpha times the 0.05 W of auxiliaries on the time and the peak weight 0.1 on the peak.
+  const double lossy = GetParam().lossy ? 0.7 * 0.05 + 0.7 * 0.1 : 0.0;
+  EXPECT_NEAR(total, 0.3 + 2.0 * 0.7 + lossy, 1e-12);
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -443,7 +461,9 @@ INSTANTIATE_TEST_SUITE_P(
                     Case{6, 1, 1, 0.8, 0.8, false, true}, Case{6, 2, 0, 0.8, 0.8, false, true},
                     Case{6, 3, 2, 0.8, 0.8, true, true},
                     Case{6, 1, 1, 0.8, 0.8, false, true, true},
-                    Case{6, 3, 2, 0.8, 0.8, true, true, true}));
+                    Case{6, 3, 2, 0.8, 0.8, true, true, true},
+                    Case{4, 2, 1, 0.8, 0.6, true, false, false, true},
+                    Case{6, 1, 1, 0.7, 0.0, true, true, true, true}));
 
 }  // namespace
 }  // namespace stsopt

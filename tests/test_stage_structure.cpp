@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "lossy_drives.h"
 #include "nlp/scaled_problem.h"
 #include "stsopt/scenario.h"
 #include "transcription/collocation_problem.h"
@@ -62,6 +63,19 @@ TEST(StageStructure, HoldsForThePaperProblem) {
   const Scenario scenario = PaperScenario();
   const transcription::CollocationProblem problem(scenario);
   ExpectTrueStructure(problem, scenario.discretization.intervals, "paper");
+}
+
+// Drive losses change the rows' functions, not which variables they touch; a peak variable
+// (objective.peak_weight) joins every stage's grid power rows, so then there is none.
+TEST(StageStructure, HoldsWithLossyDrivesAndIsNoneWithAPeakVariable) {
+  Scenario scenario = WithLossyDrives(PaperScenario(), 0.9, 4e-3, {0.05, 0.1, 0.02}, 0.2, 0.05);
+  scenario.limits.grid_power = 2.0;
+  ExpectTrueStructure(transcription::CollocationProblem(scenario),
+                      scenario.discretization.intervals, "lossy drives");
+  scenario.objective.peak_weight = 0.1;
+  const transcription::CollocationProblem with_peak(scenario);
+  EXPECT_EQ(with_peak.peak_variable(), with_peak.num_variables() - 1);
+  EXPECT_EQ(with_peak.Stages().num_stages(), 0);
 }
 
 TEST(StageStructure, HoldsOnAGradedDegreeTwoGridWithEveryDriveLimit) {
