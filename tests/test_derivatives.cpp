@@ -150,7 +150,7 @@ TEST(PointFunctionDerivatives, SpatialPowers) {
 }
 
 TEST(PointFunctionDerivatives, DrivePowersWithLosses) {
-  const Scenario s = WithLossyDrives(PaperScenario(), 0.85, 4e-3, {0.05, 0.2, 0.02}, 0.3, 0.0);
+  const Scenario s = WithLossyDrives(PaperScenario(kSpatialPhases), 0.85, 4e-3, {0.05, 0.2, 0.02}, 0.3, 0.0);
   const auto function = transcription::MakePointFunction(DrivePowersFunction{s.crane, s.drives});
   EXPECT_FALSE(function->hessian_nonzeros().empty());
   CheckPointFunction(*function, 5);

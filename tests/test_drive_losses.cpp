@@ -24,7 +24,7 @@ using model::DriveFlow;
 
 // Paper-sized drives with every loss on.
 Scenario Lossy() {
-  Scenario s = WithLossyDrives(PaperScenario(), 0.85, 4e-3, {0.05, 0.2, 0.02}, 0.3, 0.05);
+  Scenario s = WithLossyDrives(PaperScenario(kSpatialPhases), 0.85, 4e-3, {0.05, 0.2, 0.02}, 0.3, 0.05);
   s.regeneration = {0.7, 0.6};
   return s;
 }
@@ -81,7 +81,7 @@ TEST(GridPowerOf, IsTheMaxOfTheTwoLinearEpigraphBounds) {
 }
 
 TEST(PowerBalance, OfLosslessDrivesIsThePapersEnergyModelToTheBit) {
-  const Scenario paper = PaperScenario();
+  const Scenario paper = PaperScenario(kSpatialPhases);
   const double speed = 0.3, rope = 0.45, rope_rate = 0.25, sway = -0.04, sway_rate = 0.2;
   for (const std::array<double, 2> f : {std::array<double, 2>{0.7, 6.0}, {-0.9, 5.1}}) {
     const model::PowerBalance b =
@@ -166,7 +166,7 @@ TEST(EnergyBalance, TheGridPaysTheMotionEveryLossAndTheAuxiliariesAlongAReplay) 
 TEST(CopperLoss, IsRTimesTheIntegralOfTheSquaredForceAndScalesWithR) {
   // Copper alone (no inertia, no friction): the motor force is the input, constant on each
   // interval, so the loss is sum_k R (F_T,k^2 + F_H,k^2) (t_k+1 - t_k) exactly.
-  Scenario s = PaperScenario();
+  Scenario s = PaperScenario(kSpatialPhases);
   s.discretization.intervals = 20;
   s.drives.trolley.copper_loss = 2e-3;
   s.drives.hoist.copper_loss = 5e-3;

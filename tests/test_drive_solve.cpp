@@ -29,7 +29,7 @@ namespace {
 
 // The paper's drives, every loss on, and 0.05 W of auxiliaries.
 Scenario Lossy() {
-  return WithLossyDrives(PaperScenario(), 0.9, 3e-3, {0.03, 0.1, 0.02}, 0.2, 0.05);
+  return WithLossyDrives(PaperScenario(kSpatialPhases), 0.9, 3e-3, {0.03, 0.1, 0.02}, 0.2, 0.05);
 }
 
 double PeakGridPower(const Solution& solution) { return PeakPowersOf(solution).grid; }
@@ -55,7 +55,7 @@ TEST(DriveSolve, TheNeutralDrivesBlockLeavesThePaperUnchanged) {
   // The long form of the paper's drives, as a file gives it: efficiencies 1 and 0.8, no loss.
   Scenario neutral;
   std::string error;
-  std::string json = ScenarioToJson(PaperScenario());
+  std::string json = ScenarioToJson(PaperScenario(kSpatialPhases));
   const std::string drives_block =
       R"("drives": {"speed_loop_bandwidth": 5, "auxiliary_power": 0,)"
       R"( "trolley": {"motoring_efficiency": 1, "regeneration_efficiency": 0.8,)"
@@ -70,7 +70,7 @@ TEST(DriveSolve, TheNeutralDrivesBlockLeavesThePaperUnchanged) {
   const size_t regeneration = json.find("\"regeneration\"");
   json.erase(regeneration, json.find('}', regeneration) + 2 - regeneration);
   ASSERT_TRUE(ParseScenario(json, &neutral, &error)) << error << "\n" << json;
-  const Solution& paper = Solved("paper", PaperScenario());
+  const Solution& paper = Solved("paper", PaperScenario(kSpatialPhases));
   const Solution& with_block = Solved("neutral", neutral);
   ASSERT_TRUE(paper.summary.converged());
   ASSERT_TRUE(with_block.summary.converged());
@@ -96,7 +96,7 @@ TEST(DriveSolve, TheAuxiliariesCostTheirPowerTimesTheMoveTimeExactly) {
   EXPECT_GT(s.losses.friction, 0.0);
   EXPECT_GT(s.losses.conversion, 0.0);
   // The losses cost: more energy than the paper's drives for the same move.
-  EXPECT_GT(s.summary.objective, Solved("paper", PaperScenario()).summary.objective);
+  EXPECT_GT(s.summary.objective, Solved("paper", PaperScenario(kSpatialPhases)).summary.objective);
 }
 
 // The time-model state and inputs of a replay sample, into the power balance.

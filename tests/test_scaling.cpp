@@ -212,7 +212,7 @@ TEST(Scaling, DriveLimitsAreTheSameToTheSolverInEveryUnit) {
 
 // Every dimensional field of the drive model (issue 12), and a peak variable.
 TEST(Scaling, DriveLossesAndThePeakAreTheSameToTheSolverInEveryUnit) {
-  Scenario lossy = WithLossyDrives(Small(DriveLimited(PaperScenario())), 0.9, 4e-3,
+  Scenario lossy = WithLossyDrives(Small(DriveLimited(PaperScenario(kSpatialPhases))), 0.9, 4e-3,
                                    {0.05, 0.1, 0.02}, 0.2, 0.05);
   lossy.limits.grid_power = 0.9;
   lossy.objective.peak_weight = 0.05;

@@ -68,7 +68,7 @@ TEST(StageStructure, HoldsForThePaperProblem) {
 // Drive losses change the rows' functions, not which variables they touch; a peak variable
 // (objective.peak_weight) joins every stage's grid power rows, so then there is none.
 TEST(StageStructure, HoldsWithLossyDrivesAndIsNoneWithAPeakVariable) {
-  Scenario scenario = WithLossyDrives(PaperScenario(), 0.9, 4e-3, {0.05, 0.1, 0.02}, 0.2, 0.05);
+  Scenario scenario = WithLossyDrives(PaperScenario(kSpatialPhases), 0.9, 4e-3, {0.05, 0.1, 0.02}, 0.2, 0.05);
   scenario.limits.grid_power = 2.0;
   ExpectTrueStructure(transcription::CollocationProblem(scenario),
                       scenario.discretization.intervals, "lossy drives");
