@@ -102,6 +102,7 @@ add_library(stsopt
   src/io/atomic_file.cpp
   src/io/output_directory.cpp
   src/io/staged_output_directory.cpp
+  src/io/output_directory_lock.cpp
   src/io/json_fields.cpp
   src/io/solution_reader.cpp
   src/io/verification_json.cpp

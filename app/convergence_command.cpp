@@ -9,6 +9,7 @@
 #include "stsopt/convergence.h"
 #include "stsopt/figures.h"
 #include "stsopt/io.h"
+#include "stsopt/output_directory_lock.h"
 
 namespace stsopt::cli {
 
@@ -65,6 +66,9 @@ int RunConvergence(const ConvergenceArguments& args) {
       args.out.empty() ? "results/" + scenario.name + "-convergence" : args.out;
   // Before the study, not after it: an unwritable folder should not cost the whole study.
   if (!CheckOutputDirectory(out, &error)) return Fail(kExitOutputFailed, error);
+  // Held to the end, from before the study: a second run into `out` is refused at once.
+  OutputDirectoryLock lock(out);
+  if (!lock.Acquire("stsopt convergence", &error)) return Fail(kExitOutputFailed, error);
 
   ProgressBar progress("stsopt convergence", args.quiet);
   options.progress = [&](int done, int total) { progress.Update(done, total, "cases"); };

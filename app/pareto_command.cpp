@@ -11,6 +11,7 @@
 #include "sweep_eta.h"
 #include "stsopt/figures.h"
 #include "stsopt/io.h"
+#include "stsopt/output_directory_lock.h"
 #include "stsopt/objective_advice.h"
 #include "stsopt/pareto.h"
 #include "stsopt/scenario.h"
@@ -88,6 +89,9 @@ int RunPareto(const ParetoArguments& args) {
   const std::string out = args.out.empty() ? "results/" + scenario.name : args.out;
   // Before the sweep, not after it: an unwritable folder should not cost the whole sweep.
   if (!CheckReplaceableOutputDirectory(out, &error)) return Fail(kExitOutputFailed, error);
+  // Held to the end, from before the sweep: a second run into `out` is refused at once.
+  OutputDirectoryLock lock(out);
+  if (!lock.Acquire("stsopt pareto", &error)) return Fail(kExitOutputFailed, error);
 
   // Before solving: a scenario at crane scale without its own objective scales.
   if (!args.quiet) PrintWarning(ObjectiveScaleWarning(scenario, args.scenario));

@@ -12,6 +12,7 @@
 #include "time_limit_argument.h"
 #include "stsopt/figures.h"
 #include "stsopt/io.h"
+#include "stsopt/output_directory_lock.h"
 #include "stsopt/objective_advice.h"
 #include "stsopt/pareto.h"
 #include "stsopt/scenario.h"
@@ -94,6 +95,9 @@ int RunSolve(const SolveArguments& args) {
                               : args.out;
   // Before the solve, not after it: an unwritable folder should not cost the whole solve.
   if (!CheckReplaceableOutputDirectory(out, &error)) return Fail(kExitOutputFailed, error);
+  // Held to the end, from before the work: a second run into `out` is refused at once.
+  OutputDirectoryLock lock(out);
+  if (!lock.Acquire("stsopt solve", &error)) return Fail(kExitOutputFailed, error);
 
   // Before solving: a scenario at crane scale without its own objective scales.
   if (!args.quiet) PrintWarning(ObjectiveScaleWarning(scenario, args.scenario));

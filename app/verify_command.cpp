@@ -9,6 +9,7 @@
 #include "cli_common.h"
 #include "not_verified_advice.h"
 #include "stsopt/io.h"
+#include "stsopt/output_directory_lock.h"
 #include "stsopt/solve.h"
 #include "stsopt/verify.h"
 
@@ -100,6 +101,16 @@ int RunVerify(const VerifyArguments& args) {
   };
   int worst = kExitSolved;
   const std::vector<std::string> folders = SolutionFolders(args.directory);
+  // --write: the folder given is locked as solve and pareto lock theirs (a pareto folder as a
+  // whole), so that verify does not rewrite a folder a running solve or sweep is replacing.
+  std::error_code ignored;
+  const fs::path given(args.directory);
+  const fs::path written = fs::is_directory(given, ignored) ? given : given.parent_path();
+  OutputDirectoryLock lock(written.string());
+  std::string error;
+  if (args.write && fs::is_directory(written.empty() ? "." : written, ignored) &&
+      !lock.Acquire("stsopt verify --write", &error))
+    return Fail(kExitOutputFailed, error);
   for (size_t i = 0; i < folders.size(); ++i) {
     if (i > 0 && !args.quiet) std::printf("\n");
     const int code = VerifyFolder(folders[i], args);

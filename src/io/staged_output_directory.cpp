@@ -41,6 +41,7 @@ bool WrittenByStsopt(const fs::directory_entry& entry) {
   if (entry.is_directory(code))
     return name.rfind("alpha-", 0) == 0 || name == "gnuplot" || name == "convergence";
   if (name.find(".tmp-") != std::string::npos) return true;
+  if (EndsWith(name, "stsopt-lock")) return true;  // OutputDirectoryLock's, of a folder in it
   if (name[0] == '.' && EndsWith(name, ".partial")) return true;  // a figure being drawn
   for (const char* file : kFiles)
     if (name == file) return true;
@@ -56,19 +57,18 @@ bool IsWithin(const fs::path& inner, const fs::path& outer) {
   return mismatch == outer.end();
 }
 
-// The folder itself when it is a link to one: replacing the link would leave its target behind.
-fs::path Resolved(const std::string& directory) {
+}  // namespace
+
+fs::path io::ResolvedFolder(const std::string& directory) {
   std::error_code code;
   const fs::path folder = fs::absolute(directory.empty() ? "." : directory, code);
   const fs::path resolved = fs::weakly_canonical(folder, code);
   return code ? folder.lexically_normal() : resolved;
 }
 
-}  // namespace
-
 bool CheckReplaceableOutputDirectory(const std::string& directory, std::string* error) {
   if (!CheckOutputDirectory(directory, error)) return false;
-  const fs::path folder = Resolved(directory);
+  const fs::path folder = io::ResolvedFolder(directory);
   const auto fail = [&](const std::string& reason) {
     if (error != nullptr)
       *error = "cannot write to the output folder " + Quoted(directory.empty() ? "." : directory) +
@@ -77,7 +77,7 @@ bool CheckReplaceableOutputDirectory(const std::string& directory, std::string* 
   };
   std::error_code code;
   if (!fs::exists(folder, code)) return true;  // CheckOutputDirectory checked where it will be
-  if (IsWithin(Resolved("."), folder))
+  if (IsWithin(io::ResolvedFolder("."), folder))
     return fail("it holds the working folder, which stsopt does not replace; give --out a "
                 "folder of its own");
   for (const fs::directory_entry& entry : fs::directory_iterator(folder, code)) {
@@ -96,7 +96,7 @@ bool CheckReplaceableOutputDirectory(const std::string& directory, std::string* 
 }
 
 StagedOutputDirectory::StagedOutputDirectory(const std::string& directory)
-    : directory_(Resolved(directory).string()), shown_(directory) {}
+    : directory_(io::ResolvedFolder(directory).string()), shown_(directory) {}
 
 StagedOutputDirectory::~StagedOutputDirectory() {
   if (staging_.empty() || committed_) return;

@@ -1,5 +1,6 @@
-// What the atomic file writes and the staged output folders share: temporary names beside the
-// final one, and syncing a folder so that renames in it survive a crash.
+// What the atomic file writes, the staged output folders and their lock share: temporary names
+// beside the final one, syncing a folder so that renames in it survive a crash, and the folder a
+// path names.
 #pragma once
 
 #include <filesystem>
@@ -17,5 +18,9 @@ int SyncDirectory(const std::filesystem::path& folder);
 
 // The folder a path is in ("." for a bare name).
 std::filesystem::path FolderOf(const std::string& path);
+
+// `directory` made absolute ("" is the working folder), with links resolved as far as it
+// exists: a link to a folder names the folder, whose replacement would otherwise leave it behind.
+std::filesystem::path ResolvedFolder(const std::string& directory);
 
 }  // namespace stsopt::io
