@@ -14,7 +14,7 @@ const char* const kExitCodesHelp =
     "limits, misses the planned objective by more than 5 %, or could not be run (the files are\n"
     "written, with \"verified\": false and the reason), 5 results or figures could not be\n"
     "written (the output folder is checked before solving; the message names the path and the\n"
-    "reason).\n"
+    "reason), or another stsopt run is writing the same output folder (its pid is named).\n"
     "pareto: 3 when some alpha did not converge (the others are written).";
 
 int CoreCount() {
