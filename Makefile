@@ -2,6 +2,11 @@
 BUILD_DIR ?= build
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 STSOPT := $(BUILD_DIR)/stsopt
+# The compiler launcher of the build folders: ccache where it is installed (as scripts/fuzz.sh
+# does), none where it is not. COMPILER_LAUNCHER= passes none, and a folder configured before
+# keeps the launcher it has (CMake's cache); CCACHE_DISABLE=1 makes ccache only compile.
+COMPILER_LAUNCHER ?= $(shell command -v ccache 2>/dev/null)
+CMAKE_LAUNCHER_FLAG := $(if $(COMPILER_LAUNCHER),-DCMAKE_CXX_COMPILER_LAUNCHER=$(COMPILER_LAUNCHER))
 
 .PHONY: deps configure build cli demo demo-real test test-sanitize fuzz bench figures clean
 
@@ -9,7 +14,7 @@ deps:
 	@bash scripts/install-deps.sh
 
 configure: deps
-	@cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release >/dev/null
+	@cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release $(CMAKE_LAUNCHER_FLAG) >/dev/null
 
 # Everything: the library, the command line, the tests and the benchmarks.
 build: configure
@@ -50,12 +55,15 @@ test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
 
 # The unit tests under AddressSanitizer and UndefinedBehaviorSanitizer, in their own build
-# folder (README, "Robustness checks"). SANITIZE_LABEL_EXCLUDE: the ctest labels left out.
+# folder (README, "Robustness checks"). SANITIZE_LABEL_EXCLUDE: the ctest labels left out; the
+# solve-heavy executables are not even built when that label is.
 SANITIZE_BUILD_DIR ?= build-sanitize
 SANITIZE_LABEL_EXCLUDE ?= solve-heavy
 test-sanitize: deps
 	@cmake -S . -B $(SANITIZE_BUILD_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-	  -DSTSOPT_SANITIZE=address,undefined -DSTSOPT_BUILD_BENCHMARKS=OFF >/dev/null
+	  -DSTSOPT_SANITIZE=address,undefined -DSTSOPT_BUILD_BENCHMARKS=OFF \
+	  -DSTSOPT_BUILD_SOLVE_HEAVY_TESTS=$(if $(findstring solve-heavy,$(SANITIZE_LABEL_EXCLUDE)),OFF,ON) \
+	  $(CMAKE_LAUNCHER_FLAG) >/dev/null
 	@cmake --build $(SANITIZE_BUILD_DIR) -j $(JOBS)
 	cd $(SANITIZE_BUILD_DIR) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
 	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \

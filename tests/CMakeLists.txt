@@ -8,6 +8,8 @@ include(GoogleTest)
 set(STSOPT_SOLVE_HEAVY_TESTS test_paper_solve test_time_phases test_pareto test_pareto_cli
     test_replay test_ipopt_retry test_warm_start test_mirrored_move test_drive_limits
     test_cli_next_steps test_convergence test_figures_cli)
+# Off where they would not run (`make test-sanitize` without them): their compile is saved too.
+option(STSOPT_BUILD_SOLVE_HEAVY_TESTS "Build the tests labelled solve-heavy" ON)
 
 # One GoogleTest executable per component; each file below tests one thing.
 function(stsopt_test name)
@@ -34,6 +36,9 @@ set(test_cli_units_sources ${PROJECT_SOURCE_DIR}/app/sweep_eta.cpp
 set(test_fuzz_regressions_sources ${PROJECT_SOURCE_DIR}/fuzz/reader_entry_points.cpp)
 foreach(source ${test_sources})
   get_filename_component(name ${source} NAME_WE)
+  if(NOT STSOPT_BUILD_SOLVE_HEAVY_TESTS AND name IN_LIST STSOPT_SOLVE_HEAVY_TESTS)
+    continue()
+  endif()
   stsopt_test(${name} ${${name}_sources})
 endforeach()
 target_include_directories(test_cli_units PRIVATE ${PROJECT_SOURCE_DIR}/app)
