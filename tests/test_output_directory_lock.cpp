@@ -101,7 +101,11 @@ TEST_F(OutputDirectoryLockTest, AForkedChildDoesNotKeepTheLock) {
     std::string ignored;
     if (!lock.Acquire("holder", &ignored)) _exit(1);
     if (fork() == 0) {
-      sleep(5);  // a worker still solving
+      // A worker still solving; off the test's streams, which ctest waits to see closed.
+      const int null = open("/dev/null", O_RDWR);
+      dup2(null, STDOUT_FILENO);
+      dup2(null, STDERR_FILENO);
+      sleep(5);
       _exit(0);
     }
     pause();  // until killed
