@@ -127,9 +127,9 @@ TEST_F(OutputDirectoryLockTest, EveryCommandThatWritesIsRefusedWhileAnotherRunHo
   ASSERT_TRUE(other.Acquire("stsopt pareto", &error)) << error;
   const std::string pid = std::to_string(getpid());
   const std::vector<std::vector<std::string>> commands{
-      {"solve", "paper", "--intervals", "10", "--out", "out"},
-      {"pareto", "paper", "--alphas", "0.5", "--intervals", "10", "--jobs", "1", "--out", "out"},
-      {"convergence", "paper", "--intervals", "10", "--degree", "1", "--aux-degree", "1",
+      {"solve", "paper", "--phases", "spatial", "--intervals", "10", "--out", "out"},
+      {"pareto", "paper", "--alphas", "0.5", "--phases", "spatial", "--intervals", "10", "--jobs", "1", "--out", "out"},
+      {"convergence", "paper", "--phases", "spatial", "--intervals", "10", "--degree", "1", "--aux-degree", "1",
        "--grid", "uniform", "--jobs", "1", "--out", "out"}};
   for (const std::vector<std::string>& command : commands) {
     const testing::Result result = Run(command);
@@ -143,7 +143,7 @@ TEST_F(OutputDirectoryLockTest, EveryCommandThatWritesIsRefusedWhileAnotherRunHo
 }
 
 TEST_F(OutputDirectoryLockTest, VerifyWriteIsRefusedWhileAnotherRunHoldsTheFolder) {
-  ASSERT_EQ(Run({"solve", "paper", "--intervals", "10", "--no-figures", "--out", "out"}).exit_code,
+  ASSERT_EQ(Run({"solve", "paper", "--phases", "spatial", "--intervals", "10", "--no-figures", "--out", "out"}).exit_code,
             4);  // the paper at N 10 is under-resolved: written, not verified
   const std::string before = ReadFile(work_ / "out" / "solution.json");
   std::string error;
@@ -157,10 +157,10 @@ TEST_F(OutputDirectoryLockTest, VerifyWriteIsRefusedWhileAnotherRunHoldsTheFolde
 
 // Two real runs: the second is refused while the first runs, and a run after it succeeds.
 TEST_F(OutputDirectoryLockTest, ASecondRunIsRefusedWhileTheFirstRunsAndARunAfterItSucceeds) {
-  const pid_t first = Start({"pareto", "paper", "--alphas", "0.1:0.1:0.9", "--intervals", "20",
+  const pid_t first = Start({"pareto", "paper", "--alphas", "0.1:0.1:0.9", "--phases", "spatial", "--intervals", "20",
                              "--jobs", "2", "--no-verify", "--no-figures", "--out", "out"});
   ASSERT_TRUE(WaitUntilLockedBy(LockFile(), first));
-  const testing::Result second = Run({"solve", "paper", "--intervals", "10", "--out", "out"});
+  const testing::Result second = Run({"solve", "paper", "--phases", "spatial", "--intervals", "10", "--out", "out"});
   EXPECT_EQ(second.exit_code, 5) << second.err;
   EXPECT_NE(second.err.find("another stsopt run (pid " + std::to_string(first) +
                             ", stsopt pareto) is writing the output folder \"out\""),
@@ -169,7 +169,7 @@ TEST_F(OutputDirectoryLockTest, ASecondRunIsRefusedWhileTheFirstRunsAndARunAfter
   EXPECT_TRUE(fs::exists(work_ / "out" / "pareto.csv"));
   EXPECT_FALSE(fs::exists(LockFile()));
 
-  const testing::Result after = Run({"solve", "paper", "--intervals", "10", "--no-verify",
+  const testing::Result after = Run({"solve", "paper", "--phases", "spatial", "--intervals", "10", "--no-verify",
                                      "--no-figures", "--out", "out"});
   EXPECT_EQ(after.exit_code, 0) << after.err;
   EXPECT_TRUE(fs::exists(work_ / "out" / "solution.json"));
@@ -185,7 +185,7 @@ TEST_F(OutputDirectoryLockTest, AKilledRunLeavesNoStaleLock) {
   std::this_thread::sleep_for(std::chrono::milliseconds(300));  // its workers are started
   kill(killed, SIGKILL);
   ExitCodeOf(killed);
-  const testing::Result after = Run({"solve", "paper", "--intervals", "10", "--no-verify",
+  const testing::Result after = Run({"solve", "paper", "--phases", "spatial", "--intervals", "10", "--no-verify",
                                      "--no-figures", "--out", "out"});
   EXPECT_EQ(after.exit_code, 0) << after.err;
   EXPECT_FALSE(fs::exists(LockFile()));  // the killed run's file, reused and removed
