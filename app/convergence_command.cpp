@@ -49,8 +49,7 @@ int RunConvergence(const ConvergenceArguments& args) {
   Scenario scenario;
   std::string error;
   if (!LoadScenario(args.scenario, &scenario, &error)) return Fail(kExitBadInput, error);
-  if (args.phases && *args.phases != scenario.discretization.phases)
-    scenario.discretization = DefaultDiscretization(*args.phases);
+  if (args.phases) SwitchPhases(&scenario.discretization, *args.phases);
   if (args.grading) scenario.discretization.grading = *args.grading;
   if (!scenario.IsValid(&error)) return Fail(kExitBadInput, error);
 

@@ -1,26 +1,39 @@
 #include "discretization_arguments.h"
 
+#include <string>
+
 namespace stsopt::cli {
 
 // Each option overrides the scenario's own `discretization` field, which in turn defaults to
 // the paper's setting: the help says so, since "default 100" would be wrong for a scenario
 // that sets its own N.
 void DiscretizationArguments::AddTo(CLI::App* command) {
-  command->add_option("--phases", phases,
-                      "timed_ends (time-domain phases at both rest points around the spatial "
-                      "phase) or spatial (the paper's single phase in x_p). Switching kind "
-                      "starts from that kind's defaults (timed_ends: N 30, degree 2, 8 time "
-                      "intervals; spatial: N 100, degree 1), which the options beside it "
-                      "override (default: the scenario's, else timed_ends)");
+  // The defaults quoted are the library's own, so the help cannot drift from them.
+  const Discretization timed = DefaultDiscretization(kTimedEndsPhases);
+  const Discretization spatial = DefaultDiscretization(kSpatialPhases);
+  auto text = [](int value) { return std::to_string(value); };
+  command->add_option(
+      "--phases", phases,
+      "timed_ends (time-domain phases at both rest points around the spatial phase) or "
+      "spatial (the paper's single phase in x_p). Switching kind starts from that kind's "
+      "defaults (timed_ends: N " + text(timed.intervals) + ", degree " + text(timed.degree) +
+          ", " + text(timed.time_intervals) + " time intervals; spatial: N " +
+          text(spatial.intervals) + ", degree " + text(spatial.degree) +
+          "), which the options beside it override (default: the scenario's, else " +
+          Discretization{}.phases + ")");
   command->add_option("--intervals", intervals,
-                      "Number N of grid intervals in x_p, >= 2 (default: the scenario's "
-                      "discretization.intervals, else 30 with timed_ends and 100 with spatial)");
+                      "Number N of grid intervals in x_p, 2.." + text(kMaxIntervals) +
+                          " (default: the scenario's discretization.intervals, else " +
+                          text(timed.intervals) + " with timed_ends and " +
+                          text(spatial.intervals) + " with spatial)");
   command->add_option("--degree", degree,
-                      "Legendre collocation points per interval, 1..5 (default: the scenario's, "
-                      "else 2 with timed_ends and 1 with spatial)");
+                      "Legendre collocation points per interval, 1.." + text(kMaxDegree) +
+                          " (default: the scenario's, else " + text(timed.degree) +
+                          " with timed_ends and " + text(spatial.degree) + " with spatial)");
   command->add_option("--time-intervals", time_intervals,
-                      "With timed_ends: intervals of each end's time grid, 1..100 (default: the "
-                      "scenario's, else 8)");
+                      "With timed_ends: intervals of each end's time grid, 1.." +
+                          text(kMaxTimeIntervals) + " (default: the scenario's, else " +
+                          text(timed.time_intervals) + ")");
   command->add_option("--aux-degree", aux_degree,
                       "Degree of the epigraph polynomials z_T, z_H per interval, 0..3 "
                       "(default: the scenario's, else 1, the paper's linear z; 0 is piecewise "
@@ -35,7 +48,7 @@ void DiscretizationArguments::AddTo(CLI::App* command) {
 
 bool DiscretizationArguments::ApplyTo(Scenario* scenario, std::string* error) const {
   Discretization& d = scenario->discretization;
-  if (phases && *phases != d.phases) d = DefaultDiscretization(*phases);
+  if (phases) SwitchPhases(&d, *phases);
   if (intervals) d.intervals = *intervals;
   if (degree) d.degree = *degree;
   if (aux_degree) d.aux_degree = *aux_degree;

@@ -458,6 +458,10 @@ Discretization DefaultDiscretization(const std::string& phases) {
   return discretization;
 }
 
+void SwitchPhases(Discretization* discretization, const std::string& phases) {
+  if (phases != discretization->phases) *discretization = DefaultDiscretization(phases);
+}
+
 std::string DiscretizationLabel(const Discretization& d) {
   const std::string phases =
       d.phases == kTimedEndsPhases

@@ -124,6 +124,11 @@ struct Discretization {
 // `phases` kept so that validation names it.
 Discretization DefaultDiscretization(const std::string& phases);
 
+// Sets `phases`; a kind other than the current one starts from DefaultDiscretization(phases),
+// since one kind's N and degree are a poor fit for the other (timed ends on the paper refuse
+// N 10). The command line applies its other options after this.
+void SwitchPhases(Discretization* discretization, const std::string& phases);
+
 // For people: "timed ends (8 time intervals per end), N 30, degree 2, aux_degree 1, uniform grid"
 // or "spatial phase, N 100, degree 1, aux_degree 1, graded grid (grading 0.5)".
 std::string DiscretizationLabel(const Discretization& discretization);

@@ -160,18 +160,16 @@ bool ReadScenario(const Json& root, Scenario* scenario, std::string* error) {
       return false;
     }
     settings = DefaultDiscretization(phases);
-  }
-  if (discretization != nullptr &&
-      (!ReadInteger(*discretization, "discretization", "intervals", &settings.intervals, error) ||
-       !ReadInteger(*discretization, "discretization", "degree", &settings.degree, error) ||
-       !ReadInteger(*discretization, "discretization", "aux_degree", &settings.aux_degree, error) ||
-       !ReadString(*discretization, "discretization", "grid", &settings.grid, error,
-                   /*required=*/false) ||
-       !ReadNumber(*discretization, "discretization", "grading", &settings.grading, error,
-                   /*required=*/false) ||
-       !ReadInteger(*discretization, "discretization", "time_intervals", &settings.time_intervals,
-                    error))) {
-    return false;
+    const char* const key = "discretization";
+    if (!ReadInteger(*discretization, key, "intervals", &settings.intervals, error) ||
+        !ReadInteger(*discretization, key, "degree", &settings.degree, error) ||
+        !ReadInteger(*discretization, key, "aux_degree", &settings.aux_degree, error) ||
+        !ReadString(*discretization, key, "grid", &settings.grid, error, /*required=*/false) ||
+        !ReadNumber(*discretization, key, "grading", &settings.grading, error,
+                    /*required=*/false) ||
+        !ReadInteger(*discretization, key, "time_intervals", &settings.time_intervals, error)) {
+      return false;
+    }
   }
 
   // Optional, and so is each of its keys (the paper's 1 s and 1 J).
