@@ -7,7 +7,8 @@ include(GoogleTest)
 # replay and the linear algebra still run under the sanitizers, and so do single solves.
 set(STSOPT_SOLVE_HEAVY_TESTS test_paper_solve test_time_phases test_pareto test_pareto_cli
     test_replay test_ipopt_retry test_warm_start test_mirrored_move test_drive_limits
-    test_cli_next_steps test_convergence test_figures_cli test_drive_solve)
+    test_cli_next_steps test_convergence test_figures_cli test_drive_solve
+    test_random_scenario_solves)
 # Off where they would not run (`make test-sanitize` without them): their compile is saved too.
 option(STSOPT_BUILD_SOLVE_HEAVY_TESTS "Build the tests labelled solve-heavy" ON)
 
@@ -32,6 +33,9 @@ set(test_cli_units_sources ${PROJECT_SOURCE_DIR}/app/sweep_eta.cpp
     ${PROJECT_SOURCE_DIR}/app/option_suggestion.cpp
     ${PROJECT_SOURCE_DIR}/app/not_verified_advice.cpp ${PROJECT_SOURCE_DIR}/app/cli_common.cpp
     ${PROJECT_SOURCE_DIR}/app/solve_progress.cpp)
+# The random-scenario generator (also built into bench/'s study).
+set(test_random_scenarios_sources random_scenarios.cpp)
+set(test_random_scenario_solves_sources random_scenarios.cpp)
 # The fuzzers' entry points, run on the inputs they once crashed.
 set(test_fuzz_regressions_sources ${PROJECT_SOURCE_DIR}/fuzz/reader_entry_points.cpp)
 foreach(source ${test_sources})
