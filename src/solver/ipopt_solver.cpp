@@ -36,12 +36,13 @@ class TnlpAdapter : public Ipopt::TNLP {
  public:
   TnlpAdapter(const nlp::Problem& problem, const NlpIterate* warm_start, IpoptResult* result,
               const std::function<void(const SolveProgress&)>& progress,
-              std::optional<Clock::time_point> deadline)
+              std::optional<Clock::time_point> deadline, int stall_iterations)
       : problem_(problem),
         warm_start_(warm_start),
         result_(result),
         progress_(progress),
-        deadline_(deadline) {}
+        deadline_(deadline),
+        stall_iterations_(stall_iterations) {}
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
                     IndexStyleEnum& index_style) override {
@@ -158,10 +159,16 @@ class TnlpAdapter : public Ipopt::TNLP {
       timed_out_ = true;
       return false;
     }
+    if (stall_iterations_ > 0 && regularization >= kStallRegularization &&
+        ++struggling_iterations_ >= stall_iterations_) {
+      stalled_ = true;
+      return false;
+    }
     return true;
   }
 
   bool timed_out() const { return timed_out_; }
+  bool stalled() const { return stalled_; }
 
   double evaluation_seconds() const { return evaluation_seconds_; }
   bool duals_missing() const { return duals_missing_; }
@@ -180,6 +187,9 @@ class TnlpAdapter : public Ipopt::TNLP {
   const std::function<void(const SolveProgress&)>& progress_;
   const std::optional<Clock::time_point> deadline_;
   bool timed_out_ = false;
+  const int stall_iterations_;
+  int struggling_iterations_ = 0;
+  bool stalled_ = false;
   const Clock::time_point started_ = Clock::now();
   double evaluation_seconds_ = 0.0;
   bool duals_missing_ = false;
@@ -403,7 +413,8 @@ IpoptResult RunIpopt(const nlp::Problem& problem, const IpoptSettings& settings,
   }
 
   Ipopt::SmartPtr<TnlpAdapter> adapter =
-      new TnlpAdapter(problem, warm_start, &result, settings.progress, settings.deadline);
+      new TnlpAdapter(problem, warm_start, &result, settings.progress, settings.deadline,
+                      settings.stall_iterations);
   const Clock::time_point start = Clock::now();
   const KktSolverSession kkt_session(settings.backend);
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(GetRawPtr(adapter));
@@ -419,6 +430,12 @@ IpoptResult RunIpopt(const nlp::Problem& problem, const IpoptSettings& settings,
     result.message = util::Format("stopped at the time limit of %g s (--time-limit) before converging: "
                             "not a solution; allow more time, or start from a nearby solution",
                             settings.time_limit);
+  }
+  if (adapter->stalled()) {
+    result.stalled = true;
+    result.message = util::Format("IPOPT stalled: its Hessian regularization reached %g in %d "
+                                  "iterations (a healthy solve stays at or below 1e3)",
+                                  kStallRegularization, settings.stall_iterations);
   }
   if (adapter->duals_missing())
     result.message = "warm_start_init_point=yes needs the warm start's multipliers, and it has "

@@ -25,7 +25,19 @@ struct IpoptSettings {
   // cold retry. Unset: no limit.
   std::optional<std::chrono::steady_clock::time_point> deadline;
   double time_limit = 0.0;  // [s] what the deadline came from, for the message
+  // Stop (IpoptResult::stalled) once this many iterations have needed a Hessian regularization
+  // of kStallRegularization or more; 0: never. SolveWithIpopt sets it on a cold start that it
+  // may retry, so that a start IPOPT is lost on costs seconds, not the whole time limit.
+  int stall_iterations = 0;
 };
+
+// A healthy solve regularizes the Hessian by 1e3 at most (README, "Solve one move").
+inline constexpr double kStallRegularization = 1e6;
+// Iterations at or above it before a retriable cold start is given up. On 40 random scenarios
+// (bench/random_study.py) no start that converged reached 1e6 (the most 9.3e5, in 24
+// iterations above 1e4); the stalled ones passed it about 100 iterations in, and then took
+// 1-5 s an iteration (inertia corrections), never converging in 120 s.
+inline constexpr int kColdStartStallIterations = 5;
 
 struct IpoptResult {
   SolveStatus status = SolveStatus::kFailed;
@@ -37,6 +49,7 @@ struct IpoptResult {
   double evaluation_time = 0.0;  // in our callbacks
   double kkt_time = 0.0;  // IPOPT's PDSystemSolverTotal: factorizations, solves, refinement
   NlpIterate solution;           // primal and dual at the end
+  bool stalled = false;          // stopped by IpoptSettings::stall_iterations
 };
 
 // Checks that every expert option exists and its value parses as the option's type.
