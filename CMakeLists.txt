@@ -56,6 +56,7 @@ add_library(stsopt
   src/scenario_drives.cpp
   src/footprint.cpp
   src/solve.cpp
+  src/failure_advice.cpp
   src/solve_summary.cpp
   src/solve_options.cpp
   src/problem_size_estimate.cpp

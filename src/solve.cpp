@@ -3,6 +3,7 @@
 #include <chrono>
 #include <string>
 
+#include "failure_advice.h"
 #include "nlp/scaled_problem.h"
 #include "stsopt/problem_size_estimate.h"
 #include "solver/ipopt_solver.h"
@@ -110,6 +111,9 @@ Solution Solve(const Scenario& scenario, const SolveOptions& options,
   summary.status = result.status;
   summary.solver_status = result.status_name;
   summary.message = result.message;
+  // A failure says what it most likely ran into and what to try (issue 11).
+  const std::string advice = FailureAdvice(scenario, result.status, warm_start != nullptr);
+  if (!advice.empty()) summary.message += (summary.message.empty() ? "" : "; ") + advice;
   summary.iterations = result.iterations;
   summary.objective = result.solution.x.size() == static_cast<size_t>(problem.num_variables())
                           ? problem.Objective(result.solution.x.data())
