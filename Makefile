@@ -8,7 +8,8 @@ STSOPT := $(BUILD_DIR)/stsopt
 COMPILER_LAUNCHER ?= $(shell command -v ccache 2>/dev/null)
 CMAKE_LAUNCHER_FLAG := $(if $(COMPILER_LAUNCHER),-DCMAKE_CXX_COMPILER_LAUNCHER=$(COMPILER_LAUNCHER))
 
-.PHONY: deps configure build cli demo demo-real test test-sanitize fuzz bench figures clean
+.PHONY: deps configure build cli demo demo-real test test-sanitize fuzz bench study-random figures \
+  clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -74,6 +75,21 @@ fuzz: deps
 BENCH_FILTER ?= .
 bench: build
 	$(BUILD_DIR)/bench/stsopt_bench --benchmark_filter='$(BENCH_FILTER)'
+
+# The random-scenario study (README, "Robustness checks"): COUNT scenarios from seed SEED, each
+# solved cold at every alpha of ALPHAS by its own `stsopt solve` process, two at a time; the
+# report goes to STUDY_OUT/report.md and report.csv. Exits 1 on a crash, a hang, an exit code
+# the README does not list, or fewer than 98 % converged.
+COUNT ?= 30
+SEED ?= 1
+ALPHAS ?= 0.5
+TIME_LIMIT ?= 120
+STUDY_OUT ?= results/random-study
+study-random: configure
+	@cmake --build $(BUILD_DIR) -j $(JOBS) --target stsopt_cli stsopt_random_scenarios
+	python3 bench/random_study.py --stsopt $(STSOPT) \
+	  --generator $(BUILD_DIR)/bench/stsopt_random_scenarios --seed $(SEED) --count $(COUNT) \
+	  --alphas $(ALPHAS) --time-limit $(TIME_LIMIT) --out $(STUDY_OUT)
 
 clean:
 	rm -rf $(BUILD_DIR) $(SANITIZE_BUILD_DIR) build-fuzz

@@ -5,3 +5,10 @@ target_link_libraries(stsopt_bench PRIVATE stsopt benchmark::benchmark)
 target_compile_definitions(stsopt_bench PRIVATE STSOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # src/: the linear_solver statistics
 target_include_directories(stsopt_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
+
+# The random-scenario study's scenario files (`make study-random`, README "Robustness checks"):
+# the tests' generator, not run by `make test`.
+add_executable(stsopt_random_scenarios random_scenarios_main.cpp
+  ${PROJECT_SOURCE_DIR}/tests/random_scenarios.cpp)
+target_link_libraries(stsopt_random_scenarios PRIVATE stsopt)
+target_include_directories(stsopt_random_scenarios PRIVATE ${PROJECT_SOURCE_DIR}/tests)
