@@ -71,13 +71,15 @@ TEST(DriveFlows, MotorForcesAddInertiaAndFrictionToTheForcesOnTheCrane) {
   EXPECT_NEAR(hoist.mechanical, model::HoistPower(rope_rate, fh), 1e-15);
 }
 
-TEST(GridPowerOf, IsTheMaxOfTheTwoLinearEpigraphBounds) {
+TEST(SuppliedPower, IsTheMaxOfTheTwoLinearEpigraphBounds) {
   // e / eta_m motoring, eta_r e regenerating; max(e / eta_m, eta_r e) everywhere, which is what
   // the NLP's two rows z >= e / eta_m, z >= eta_r e make z when it is pushed down.
-  EXPECT_DOUBLE_EQ(model::GridPowerOf(3.0, 0.75, 0.6), 4.0);
-  EXPECT_DOUBLE_EQ(model::GridPowerOf(-3.0, 0.75, 0.6), -1.8);
+  EXPECT_DOUBLE_EQ(model::SuppliedPower(3.0, 0.6, 0.75), 4.0);
+  EXPECT_DOUBLE_EQ(model::SuppliedPower(-3.0, 0.6, 0.75), -1.8);
   for (double e : {-5.0, -0.1, 0.0, 0.2, 7.0})
-    EXPECT_DOUBLE_EQ(model::GridPowerOf(e, 0.75, 0.6), std::max(e / 0.75, 0.6 * e));
+    EXPECT_DOUBLE_EQ(model::SuppliedPower(e, 0.6, 0.75), std::max(e / 0.75, 0.6 * e));
+  // Without a motoring efficiency: the paper's max(P, gamma P).
+  EXPECT_DOUBLE_EQ(model::SuppliedPower(3.0, 0.6), 3.0);
 }
 
 TEST(PowerBalance, OfLosslessDrivesIsThePapersEnergyModelToTheBit) {

@@ -84,9 +84,12 @@ T HoistPower(const T& rope_rate, const T& hoist_force) {
   return -hoist_force * rope_rate;
 }
 
-// Power drawn from the supply with regeneration efficiency gamma: max(P, gamma P).
-inline double SuppliedPower(double power, double gamma) {
-  return power >= 0.0 ? power : gamma * power;
+// What the grid supplies for a converter power `power` (> 0 motoring, < 0 regenerating):
+// power / motoring while motoring, gamma power while regenerating; the paper's max(P, gamma P)
+// with motoring 1. The NLP holds it as the two linear bounds z >= P / eta_m and z >= gamma P,
+// whose max it is since 1 / eta_m >= 1 >= gamma (epigraph_rows.h).
+inline double SuppliedPower(double power, double gamma, double motoring = 1.0) {
+  return power >= 0.0 ? power / motoring : gamma * power;
 }
 
 // Spatial model, paper eq. 12 and 15: dx_p * s' = f(s, u, z), with s' = ds/dx_p and

@@ -11,8 +11,8 @@ PowerBalance PowerBalanceAt(const Scenario& scenario, double speed, double rope,
   PowerBalance balance;
   for (int d = 0; d < kNumDrives; ++d) {
     const double electrical = flows[d].Electrical();
-    balance.drive_grid[d] = GridPowerOf(electrical, MotoringEfficiency(scenario, d),
-                                        RegenerationEfficiency(scenario, d));
+    balance.drive_grid[d] = SuppliedPower(electrical, RegenerationEfficiency(scenario, d),
+                                          MotoringEfficiency(scenario, d));
     balance.mechanical[d] = flows[d].mechanical;
     balance.friction += flows[d].friction;
     balance.copper += flows[d].copper;

@@ -77,15 +77,6 @@ void SpatialDriveFlows(const CraneParameters& crane, const Drives& drives, const
              s[kSpatialSway], s[kSpatialSwayRate], u[kTrolleyForce], u[kHoistForce], flows);
 }
 
-// What the grid supplies for a converter power e: e / motoring_efficiency while motoring,
-// regeneration_efficiency e while regenerating. The NLP holds it as the two linear bounds
-// z >= e / eta_m and z >= eta_r e, whose max it is since 1 / eta_m >= 1 >= eta_r.
-inline double GridPowerOf(double electrical, double motoring_efficiency,
-                          double regeneration_efficiency) {
-  return electrical >= 0.0 ? electrical / motoring_efficiency
-                           : regeneration_efficiency * electrical;
-}
-
 // The scenario's efficiencies of drive d.
 inline double MotoringEfficiency(const Scenario& scenario, int drive) {
   return scenario.drives.train(drive).motoring_efficiency;
