@@ -54,6 +54,7 @@ add_library(stsopt
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenarios.cpp
   src/scenario.cpp
   src/scenario_drives.cpp
+  src/validation_messages.cpp
   src/footprint.cpp
   src/solve.cpp
   src/solve_summary.cpp

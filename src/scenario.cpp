@@ -11,32 +11,17 @@
 #include <vector>
 
 #include "scenario_drives.h"
+#include "validation_messages.h"
 #include "util/format.h"
 
 namespace stsopt {
 
 namespace {
 
-// Shortest spelling that reads back as the same double, so that a message never shows two
-// different numbers as equal (0.30000000000000004 vs 0.3).
-std::string FormatNumber(double value) { return util::ExactNumber(value); }
-// A number the check computed (a difference, a weight), not one the user typed: 10 digits, so
-// 45 - 2.591 reads 42.409, not its exact binary spelling 42.409000000000006.
-// Beside the number it is compared with, it keeps every digit when 10 would spell the two alike
-// (a box resting exactly on a stack top, 40 - 32.137, against a typed 7.863).
-std::string ComputedNumber(double value, double compared_with) {
-  const std::string short_text = util::Format("%.10g", value);
-  const bool reads_alike = short_text == util::Format("%.10g", compared_with);
-  return reads_alike && value != compared_with ? util::ExactNumber(value) : short_text;
-}
-std::string ComputedNumber(double value) { return util::Format("%.10g", value); }
-
-bool Fail(std::string* error, const std::string& message) {
-  if (error != nullptr) *error = message;
-  return false;
-}
-
-std::string Got(double value) { return " (got " + FormatNumber(value) + ")"; }
+using validation::ComputedNumber;
+using validation::Fail;
+using validation::FormatNumber;
+using validation::Got;
 
 std::string StackPath(size_t index) { return "stacks[" + std::to_string(index) + "]"; }
 

@@ -4,17 +4,14 @@
 #include <utility>
 #include <vector>
 
-#include "util/format.h"
+#include "validation_messages.h"
 
 namespace stsopt {
 namespace {
 
-bool Fail(std::string* error, const std::string& message) {
-  if (error != nullptr) *error = message;
-  return false;
-}
-
-std::string Got(double value) { return " (got " + util::ExactNumber(value) + ")"; }
+using validation::ComputedNumber;
+using validation::Fail;
+using validation::Got;
 
 bool DriveTrainIsValid(const DriveTrain& train, const std::string& path, std::string* error) {
   const std::pair<std::string, double> numbers[] = {
@@ -76,7 +73,7 @@ bool GridPowerLeavesAMove(const Scenario& scenario, std::string* error) {
   const double at_rest = scenario.drives.auxiliary_power + holding;
   if (*grid_power > at_rest) return true;
   return Fail(error, "limits.grid_power: must exceed what the crane draws at rest, " +
-                         util::Format("%.10g", at_rest) +
+                         ComputedNumber(at_rest) +
                          " W (drives.auxiliary_power plus the hoist's copper loss holding the "
                          "payload)" + Got(*grid_power));
 }
