@@ -54,6 +54,7 @@ add_library(stsopt
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenarios.cpp
   src/scenario.cpp
   src/scenario_drives.cpp
+  src/scenario_storage.cpp
   src/validation_messages.cpp
   src/footprint.cpp
   src/solve.cpp
@@ -83,6 +84,8 @@ add_library(stsopt
   src/transcription/collocation_defects.cpp
   src/transcription/epigraph_rows.cpp
   src/transcription/drive_limit_rows.cpp
+  src/transcription/storage_rows.cpp
+  src/transcription/storage_outcome.cpp
   src/transcription/state_bounds.cpp
   src/transcription/boundary_conditions.cpp
   src/transcription/collocation_problem.cpp
@@ -117,6 +120,7 @@ add_library(stsopt
   src/verify/planned_trajectory.cpp
   src/verify/clearance.cpp
   src/verify/replay_measures.cpp
+  src/verify/replay_storage.cpp
   src/verify/time_replay.cpp
   src/verify/plan_resolution.cpp
   src/verify/verification_report.cpp

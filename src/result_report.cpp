@@ -27,16 +27,19 @@ std::string ResultReport(const Solution& s) {
                 s.summary.objective, alpha, s.final_time, scales.time_scale, 1.0 - alpha,
                 energy_term.c_str(), util::FormatEnergy(scales.energy_scale, scale_unit).c_str());
   out += Format("  final time   %.4f s\n", s.final_time);
-  const std::string auxiliary =
+  std::string auxiliary =
       s.energy_auxiliary != 0.0
           ? Format(", auxiliaries %s", util::FormatEnergy(s.energy_auxiliary, energy).c_str())
           : "";
+  if (s.scenario.drives.storage)
+    auxiliary += Format(", storage %s", util::FormatEnergy(s.storage.energy, energy).c_str());
   out += Format("  energy       %s  (trolley %s, hoist %s%s)\n",
                 util::FormatEnergy(s.energy_total(), energy).c_str(),
                 util::FormatEnergy(s.energy_trolley, energy).c_str(),
                 util::FormatEnergy(s.energy_hoist, energy).c_str(), auxiliary.c_str());
   const util::PowerUnit power = util::PowerUnitFor(std::max(
-      {peaks.trolley, peaks.hoist, peaks.grid, -peaks.trolley_regenerating, -peaks.hoist_regenerating}));
+      {peaks.trolley, peaks.hoist, peaks.grid, peaks.grid_without_storage,
+       -peaks.trolley_regenerating, -peaks.hoist_regenerating}));
   out += Format("  peak power   grid %s, trolley %s, hoist %s (drawn); trolley %s, hoist %s "
                 "(given back)\n",
                 util::FormatPower(peaks.grid, power).c_str(),
@@ -44,6 +47,19 @@ std::string ResultReport(const Solution& s) {
                 util::FormatPower(peaks.hoist, power).c_str(),
                 util::FormatPower(-peaks.trolley_regenerating, power).c_str(),
                 util::FormatPower(-peaks.hoist_regenerating, power).c_str());
+  if (s.scenario.drives.storage) {
+    const StorageOutcome& store = s.storage;
+    const util::EnergyUnit charge = util::EnergyUnitFor(s.scenario.drives.storage->capacity);
+    out += Format("  storage      %s into the store (its loss %s); charge %s -> %s of %s\n",
+                  util::FormatEnergy(store.energy, energy).c_str(),
+                  util::FormatEnergy(store.Loss(), energy).c_str(),
+                  util::FormatEnergy(store.initial_charge, charge).c_str(),
+                  util::FormatEnergy(store.final_charge, charge).c_str(),
+                  util::FormatEnergy(s.scenario.drives.storage->capacity, charge).c_str());
+    out += Format("  without it   energy %s, peak %s (this trajectory's bus demand)\n",
+                  util::FormatEnergy(s.EnergyWithoutStorage(), energy).c_str(),
+                  util::FormatPower(peaks.grid_without_storage, power).c_str());
+  }
   return out;
 }
 

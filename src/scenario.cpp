@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "scenario_drives.h"
+#include "scenario_storage.h"
 #include "validation_messages.h"
 #include "util/format.h"
 
@@ -229,7 +230,7 @@ bool Scenario::IsValid(std::string* error) const {
     return Fail(error, "drives.speed_loop_bandwidth: must be >= 0 [rad/s] (0: no speed loops)" +
                            Got(drives.speed_loop_bandwidth));
   }
-  if (!DriveModelIsValid(*this, error)) return false;
+  if (!DriveModelIsValid(*this, error) || !StorageIsValid(*this, error)) return false;
 
   if (discretization.intervals < 2 || discretization.intervals > kMaxIntervals) {
     return Fail(error, "discretization.intervals: must be in 2.." + std::to_string(kMaxIntervals) +

@@ -8,6 +8,7 @@
 #include "solver/ipopt_solver.h"
 #include "transcription/collocation_problem.h"
 #include "transcription/energy_breakdown.h"
+#include "transcription/storage_outcome.h"
 #include "transcription/solver_frame.h"
 
 namespace stsopt {
@@ -25,6 +26,7 @@ void FillFromIterate(const transcription::SolverFrame& frame,
   solution->energy_auxiliary = problem.scenario().drives.auxiliary_power * solution->final_time;
   solution->losses = transcription::LossesOf(problem, x);
   solution->power_peaks = transcription::PeaksOf(problem, x);
+  solution->storage = transcription::StorageOf(problem, x);
   solution->trajectory = frame.Trajectory(problem, x);
   solution->iterate = std::move(iterate);
 }

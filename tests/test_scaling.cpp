@@ -53,6 +53,11 @@ Scenario Restated(Scenario s, double L, double M, double T) {
     train->inertia /= M;
   }
   s.drives.auxiliary_power /= power;
+  if (s.drives.storage) {
+    DcBusStorage& store = *s.drives.storage;
+    store.capacity /= energy, store.power /= power, store.initial_charge /= energy;
+    if (store.final_charge) *store.final_charge /= energy;
+  }
   return s;
 }
 
@@ -154,6 +159,49 @@ TEST(ScaledProblem, JacobianAndGradientMatchFiniteDifferencesOfTheScaledFunction
   EXPECT_LT(worst, 1e-6);
 }
 
+// The store's rows (bilinear in its powers and the interval times) and the grid rows it
+// joins, at a point where it charges and discharges.
+TEST(ScaledProblem, TheStoresJacobianMatchesFiniteDifferences) {
+  Scenario scenario = Small(DriveLimited(PaperScenario(kSpatialPhases)));
+  DcBusStorage store;
+  store.capacity = 0.8, store.power = 2.0, store.efficiency = 0.81, store.initial_charge = 0.3;
+  scenario.drives.storage = store;
+  scenario.objective.peak_weight = 0.05;
+  const transcription::CollocationProblem problem(scenario);
+  const nlp::ScaledProblem scaled(problem, problem.scaling());
+  const int n = scaled.num_variables(), m = scaled.num_constraints();
+  std::vector<double> x(n), g_plus(m), g_minus(m);
+  scaled.InitialPoint(x.data());
+  const transcription::StorageLayout& layout = *problem.storage();
+  for (int k = 0; k < layout.intervals(); ++k) {
+    x[layout.charge(k)] = 0.3 + 0.01 * k;  // scaled units
+    x[layout.discharge(k)] = 0.2 - 0.005 * k;
+  }
+  std::vector<double> jacobian(scaled.JacobianPattern().size());
+  scaled.JacobianValues(x.data(), jacobian.data());
+  const nlp::SparsityPattern& pattern = scaled.JacobianPattern();
+  double worst = 0.0;
+  // The store's variables, and every node's time (the store's rows hold t at interval ends).
+  std::vector<int> columns;
+  for (int i = layout.begin(); i < layout.end(); ++i) columns.push_back(i);
+  const transcription::VariableLayout& spatial = problem.layout();
+  for (int node = 0; node < spatial.num_nodes(); ++node)
+    columns.push_back(spatial.state(node, model::kTime));
+  for (int i : columns) {
+    const double step = 1e-6 * std::max(1.0, std::fabs(x[i]));
+    std::vector<double> xp = x, xm = x;
+    xp[i] += step, xm[i] -= step;
+    scaled.Constraints(xp.data(), g_plus.data());
+    scaled.Constraints(xm.data(), g_minus.data());
+    std::vector<double> column(m, 0.0);
+    for (int k = 0; k < pattern.size(); ++k)
+      if (pattern.cols[k] == i) column[pattern.rows[k]] += jacobian[k];
+    for (int j = 0; j < m; ++j)
+      worst = std::max(worst, std::fabs((g_plus[j] - g_minus[j]) / (2 * step) - column[j]));
+  }
+  EXPECT_LT(worst, 1e-6);
+}
+
 TEST(ScaledProblem, IteratesMapBackAndForthExactly) {
   const Scenario scenario = Small(PaperScenario(kSpatialPhases));
   const transcription::CollocationProblem problem(scenario);
@@ -221,6 +269,28 @@ TEST(Scaling, DriveLossesAndThePeakAreTheSameToTheSolverInEveryUnit) {
   ExpectSameScaledProblem(lossy, Restated(lossy, 1e-3, 1e-3, 1));
   ExpectSameScaledProblem(lossy, Restated(lossy, 1, 1, 60));
   ExpectSameScaledProblem(lossy, Restated(lossy, 0.02, 1e3, 7));
+}
+
+// The DC-bus store's rows and variables (every one of its fields dimensional), with a grid
+// limit and a peak variable beside it, in the time phases too.
+TEST(Scaling, TheDcBusStoreIsTheSameToTheSolverInEveryUnit) {
+  for (const char* phases : {kSpatialPhases, kTimedEndsPhases}) {
+    Scenario stored = Small(DriveLimited(PaperScenario(phases)));
+    DcBusStorage store;
+    store.capacity = 0.8, store.power = 2.0, store.efficiency = 0.9, store.initial_charge = 0.3;
+    store.final_charge = 0.4;
+    stored.drives.storage = store;
+    stored.objective.peak_weight = 0.05;
+    ASSERT_TRUE(stored.IsValid(nullptr)) << phases;
+    const transcription::CollocationProblem problem(stored);
+    ASSERT_NE(problem.storage(), nullptr);
+    EXPECT_GT(problem.num_constraints(),
+              transcription::CollocationProblem(Small(DriveLimited(PaperScenario(phases))))
+                  .num_constraints());
+    ExpectSameScaledProblem(stored, Restated(stored, 1e-3, 1e-3, 1));
+    ExpectSameScaledProblem(stored, Restated(stored, 1, 1, 60));
+    ExpectSameScaledProblem(stored, Restated(stored, 0.02, 1e3, 7));
+  }
 }
 
 }  // namespace

@@ -33,6 +33,7 @@ struct ParetoPoint {
   double energy_trolley = 0.0;   // [J]
   double energy_hoist = 0.0;     // [J]
   double energy_auxiliary = 0.0; // [J] drives.auxiliary_power * final_time
+  double energy_storage = 0.0;   // [J] net bus energy into the DC-bus store (Solution::storage)
   int iterations = 0;            // of the solve that produced the result (the retry's, if any)
   int warm_iterations = 0;       // spent in a failed warm attempt before the cold retry
   double wall_time = 0.0;        // [s] all attempts
@@ -44,7 +45,9 @@ struct ParetoPoint {
 
   bool converged() const { return status == SolveStatus::kConverged; }
   // What the grid delivers, as Solution::energy_total().
-  double energy_total() const { return energy_trolley + energy_hoist + energy_auxiliary; }
+  double energy_total() const {
+    return energy_trolley + energy_hoist + energy_auxiliary + energy_storage;
+  }
 };
 
 // "alpha = 0.5 uses 25.6 % less energy than alpha = 0.99 and takes 3.4 % longer".

@@ -166,6 +166,20 @@ struct DriveTrain {
   }
 };
 
+// A store on the drives' DC bus, a supercapacitor (issue 12; README, "DC-bus storage"). Its
+// charging and discharging powers are taken at the bus, where the grid power is: the grid sees
+// the drives and auxiliaries plus the charging less the discharging power.
+struct DcBusStorage {
+  double capacity = 0.0;        // [J] usable energy, > 0: the charge stays in [0, capacity]
+  double power = 0.0;           // [W] > 0: the largest charging and discharging power
+  double efficiency = 1.0;      // (0, 1], round trip: sqrt(efficiency) on the way in and out
+  double initial_charge = 0.0;  // [J] stored when the move starts, in [0, capacity]
+  // [J] the least charge the move must leave (the next move's initial_charge); absent: as much
+  // as it found, initial_charge.
+  std::optional<double> final_charge;
+  double RequiredFinalCharge() const { return final_charge.value_or(initial_charge); }
+};
+
 // The drives: how they convert power (the energy model) and, for the verification, how they
 // are controlled: speed controlled, each with a PI speed loop around the planned force
 // (README, "Verification").
@@ -177,6 +191,7 @@ struct Drives {
   // [W] lights, air conditioning, spreader hydraulics: drawn the whole move, so it costs
   // auxiliary_power * t_f and adds to every point's grid power.
   double auxiliary_power = 0.0;
+  std::optional<DcBusStorage> storage;  // none: the paper's crane, no store
   const DriveTrain& train(int drive) const { return drive == 0 ? trolley : hoist; }
 };
 

@@ -104,7 +104,12 @@ struct TrajectoryPoint {
   double trolley_speed = 0;   // dx_T/dt = dx_p - sin(theta) dl - l cos(theta) dtheta [m/s]
   // What the crane draws from the grid [W]: both drives with their losses and efficiencies,
   // and drives.auxiliary_power; max(P_T, gamma_T P_T) + max(P_H, gamma_H P_H) for the paper's.
+  // With a DC-bus store (drives.storage), P_grid is the net: the drives' and auxiliaries' bus
+  // demand plus P_storage, the bus power into the store (charging less discharging, constant
+  // over an interval: an interval end shows the interval it starts); SOC its state of charge
+  // [J]. Both 0 without a store.
   double P_grid = 0;
+  double P_storage = 0, SOC = 0;
   // 0: the lift-off time phase A, 1: the spatial phase, 2: the set-down time phase C (issue 9);
   // a number so that it is a column like the others.
   double phase = 1;
@@ -129,6 +134,19 @@ struct PowerPeaks {
   double trolley_regenerating = 0, hoist_regenerating = 0, grid_regenerating = 0;
   // The largest each drive draws from the grid, its losses included (>= 0).
   double trolley_grid = 0, hoist_grid = 0;
+  // The largest bus demand (both drives and the auxiliaries): what the grid would see at the
+  // same trajectory without the DC-bus store; `grid` itself with no store.
+  double grid_without_storage = 0;
+};
+
+// What a DC-bus store (drives.storage) did over the move [J]; all 0 without one.
+struct StorageOutcome {
+  double energy = 0.0;  // the net bus energy into the store: charged less discharged
+  double initial_charge = 0.0, final_charge = 0.0;  // its state of charge at start and end
+  // The lowest and highest state of charge at the interval ends (where it is extreme).
+  double lowest_charge = 0.0, highest_charge = 0.0;
+  // What its round trip lost: energy - (final_charge - initial_charge), >= 0.
+  double Loss() const { return energy - (final_charge - initial_charge); }
 };
 
 // Where the grid's energy goes besides the crane's motion, integrated along the plan [J]
@@ -146,8 +164,13 @@ struct Solution {
   double energy_trolley = 0.0;
   double energy_hoist = 0.0;
   double energy_auxiliary = 0.0;  // drives.auxiliary_power * final_time
-  // What the grid delivers.
-  double energy_total() const { return energy_trolley + energy_hoist + energy_auxiliary; }
+  StorageOutcome storage;
+  // What the grid delivers: the bus demand and what it put into the store.
+  double energy_total() const { return EnergyWithoutStorage() + storage.energy; }
+  // The bus demand alone: what the grid would deliver for the same trajectory with no store.
+  double EnergyWithoutStorage() const {
+    return energy_trolley + energy_hoist + energy_auxiliary;
+  }
   EnergyLosses losses;
   PowerPeaks power_peaks;  // see PeakPowersOf
   std::vector<TrajectoryPoint> trajectory;

@@ -131,8 +131,14 @@ struct ReplayMeasures {
          end_sway_error = 0.0, end_sway_rate_error = 0.0;
   double clearance = 0.0, clearance_x = 0.0, clearance_t = 0.0;  // min of h - s(x_p) - y_p
   double rope_violation = 0.0, sway_violation = 0.0, min_depth_violation = 0.0;
+  // The grid's energy: both drives, the auxiliaries and the DC-bus store's net bus energy
+  // (storage_energy; the store keeps its planned schedule in time).
   double energy = 0.0;
   std::array<double, 2> energy_by_drive{};
+  // With drives.storage: the store's net bus energy and its lowest and highest state of charge
+  // at the replay's samples [J] (0 without a store).
+  bool has_storage = false;
+  double storage_energy = 0.0, lowest_charge = 0.0, highest_charge = 0.0;
   PlanDeviation deviation;
   bool hits_stack = false;  // clearance < 0
 };

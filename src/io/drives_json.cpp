@@ -46,6 +46,32 @@ bool ReadDriveTrain(const Json& drives, const char* name, DriveTrain* train,
                     error, false);
 }
 
+// drives.storage: capacity, power, efficiency and initial_charge required, final_charge not.
+bool ReadStorage(const Json& drives, std::optional<DcBusStorage>* storage, std::string* error) {
+  const Json* object = nullptr;
+  if (!ReadSubObject(drives, "drives", "storage",
+                     {"capacity", "power", "efficiency", "initial_charge", "final_charge"},
+                     &object, error))
+    return false;
+  if (object == nullptr) return true;
+  const std::string path = "drives.storage";
+  DcBusStorage store;
+  double final_charge = 0.0;
+  const Json* final_given = nullptr;
+  if (!ReadNumber(*object, path, "capacity", &store.capacity, error) ||
+      !ReadNumber(*object, path, "power", &store.power, error) ||
+      !ReadNumber(*object, path, "efficiency", &store.efficiency, error) ||
+      !ReadNumber(*object, path, "initial_charge", &store.initial_charge, error) ||
+      !FindField(*object, path, "final_charge", false, &final_given, error))
+    return false;
+  if (final_given != nullptr) {
+    if (!ToNumber(*final_given, Join(path, "final_charge"), &final_charge, error)) return false;
+    store.final_charge = final_charge;
+  }
+  *storage = store;
+  return true;
+}
+
 }  // namespace
 
 bool ReadRegenerationAndDrives(const Json& root, Scenario* scenario, std::string* error) {
@@ -61,13 +87,15 @@ bool ReadRegenerationAndDrives(const Json& root, Scenario* scenario, std::string
   const Json* drives = nullptr;
   Drives& model = scenario->drives;
   if (!ReadObject(root, "drives",
-                  {"speed_loop_bandwidth", "trolley", "hoist", "auxiliary_power"}, false, &drives,
+                  {"speed_loop_bandwidth", "trolley", "hoist", "auxiliary_power", "storage"}, false,
+                  &drives,
                   error))
     return false;
   if (drives == nullptr) return true;
   if (!ReadNumber(*drives, "drives", "speed_loop_bandwidth", &model.speed_loop_bandwidth, error,
                   false) ||
-      !ReadNumber(*drives, "drives", "auxiliary_power", &model.auxiliary_power, error, false))
+      !ReadNumber(*drives, "drives", "auxiliary_power", &model.auxiliary_power, error, false) ||
+      !ReadStorage(*drives, &model.storage, error))
     return false;
   const std::pair<const char*, double*> names[] = {{"trolley", &gamma.trolley},
                                                    {"hoist", &gamma.hoist}};
@@ -106,6 +134,14 @@ nlohmann::ordered_json DrivesToJson(const Drives& drives) {
                   {"inertia", train->inertia}};
   }
   if (drives.auxiliary_power != 0.0) json["auxiliary_power"] = drives.auxiliary_power;
+  if (drives.storage) {
+    const DcBusStorage& store = *drives.storage;
+    json["storage"] = {{"capacity", store.capacity},
+                       {"power", store.power},
+                       {"efficiency", store.efficiency},
+                       {"initial_charge", store.initial_charge}};
+    if (store.final_charge) json["storage"]["final_charge"] = *store.final_charge;
+  }
   return json;
 }
 

@@ -52,13 +52,18 @@ constexpr Column kColumns[] = {
     {"trolley_speed", &TrajectoryPoint::trolley_speed},
     {"P_grid", &TrajectoryPoint::P_grid},
     {"phase", &TrajectoryPoint::phase},
+    {"P_storage", &TrajectoryPoint::P_storage},
+    {"SOC", &TrajectoryPoint::SOC},
 };
 constexpr int kNumColumns = sizeof(kColumns) / sizeof(kColumns[0]);
-static_assert(kNumColumns - 1 == io::kColumnsBeforePhase,
-              "files from before the time phases hold every column but the last, phase");
+static_assert(kNumColumns == io::kTrajectoryColumns && kColumns[io::kColumnsBeforePhase].field ==
+                                                        &TrajectoryPoint::phase,
+              "files from before the time phases hold the columns before phase, files from "
+              "before the store those before P_storage");
 
-// What the grid delivers and where it goes (README, "Output files"). `storage` is the net
-// energy into a DC-bus store: 0, there is none yet (issue 12, item 3).
+// What the grid delivers and where it goes (README, "Output files"). `storage` is the net bus
+// energy into the DC-bus store (0 without one); `total` counts it, and `without_storage` (only
+// with a store) is the same trajectory's bus demand alone.
 Ordered EnergyJson(const Solution& solution) {
   const PowerPeaks peaks = PeakPowersOf(solution);
   const EnergyLosses& losses = solution.losses;
@@ -70,9 +75,23 @@ Ordered EnergyJson(const Solution& solution) {
            {{"copper", losses.copper},
             {"friction", losses.friction},
             {"conversion", losses.conversion}}},
-          {"storage", 0.0},
+          {"storage", solution.storage.energy},
           {"peak_power",
            {{"trolley", peaks.trolley_grid}, {"hoist", peaks.hoist_grid}, {"grid", peaks.grid}}}};
+}
+
+// The store's account (only with drives.storage): the final charge is the next move's
+// drives.storage.initial_charge.
+Ordered StorageJson(const Solution& solution) {
+  const StorageOutcome& storage = solution.storage;
+  return {{"initial_charge", storage.initial_charge},
+          {"final_charge", storage.final_charge},
+          {"lowest_charge", storage.lowest_charge},
+          {"highest_charge", storage.highest_charge},
+          {"loss", storage.Loss()},
+          {"without_storage",
+           {{"energy", solution.EnergyWithoutStorage()},
+            {"peak_power", PeakPowersOf(solution).grid_without_storage}}}};
 }
 
 // Every double reads back exactly, in as few digits as that takes.
@@ -162,6 +181,7 @@ std::string SolutionToJson(const Solution& solution, const Verification* verific
   json["objective"] = summary.objective;
   json["final_time"] = solution.final_time;
   json["energy"] = EnergyJson(solution);
+  if (solution.scenario.drives.storage) json["storage"] = StorageJson(solution);
   json["iterations"] = summary.iterations;
   json["timing"] = {{"wall_s", summary.wall_time},
                     {"evaluation_s", summary.evaluation_time},

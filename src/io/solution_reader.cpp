@@ -11,6 +11,7 @@
 #include "stsopt/io.h"
 #include "transcription/collocation_problem.h"
 #include "transcription/energy_breakdown.h"
+#include "transcription/storage_outcome.h"
 #include "transcription/solver_frame.h"
 #include "util/enum_names.h"
 #include "util/format.h"
@@ -90,9 +91,11 @@ bool ReadSummary(const Json& root, Solution* solution, std::string* error) {
                     true, &energy, error) &&
          ReadNumber(*energy, "energy", "trolley", &solution->energy_trolley, error) &&
          ReadNumber(*energy, "energy", "hoist", &solution->energy_hoist, error) &&
-         // Optional: files from before the drive model (issue 12) had no auxiliaries. The
-         // losses, storage and peaks are derived from the solution, so not read.
+         // Optional: files from before the drive model (issue 12) had no auxiliaries and no
+         // store. The losses and peaks are derived from the solution, so not read; the
+         // store's energy is checked against the NLP point.
          ReadNumber(*energy, "energy", "auxiliary", &solution->energy_auxiliary, error, false) &&
+         ReadNumber(*energy, "energy", "storage", &solution->storage.energy, error, false) &&
          ReadInteger(root, "", "iterations", &summary.iterations, error, /*required=*/true) &&
          ReadObject(root, "timing", {"wall_s", "evaluation_s", "solver_s"}, true, &timing,
                     error) &&
@@ -126,8 +129,9 @@ bool ReadIterate(const Json& root, NlpIterate* iterate, std::string* error) {
                      &iterate->constraint_multipliers, error);
 }
 
-// The trajectory as numbers, its columns checked against ours: all of them, or all but the
-// phase column for a file written before the time phases (*count says which).
+// The trajectory as numbers, its columns checked against ours: all of them, or those before
+// the phase column (a file from before the time phases) or before the store's columns (from
+// before the DC-bus store); *count says which.
 bool ReadTrajectoryRows(const Json& root, std::vector<std::vector<double>>* rows, int* count,
                         std::string* error) {
   const Json* trajectory = nullptr;
@@ -140,10 +144,13 @@ bool ReadTrajectoryRows(const Json& root, std::vector<std::vector<double>>* rows
   const char* const* names = TrajectoryColumns(count);
   Json expected = Json::array();
   for (int i = 0; i < *count; ++i) expected.push_back(names[i]);
-  Json before_phase = expected;
-  before_phase.erase(before_phase.size() - 1);
-  if (*columns == before_phase) {
+  const auto first = [&expected](int columns) {
+    return Json(expected.begin(), expected.begin() + columns);
+  };
+  if (*columns == first(kColumnsBeforePhase)) {
     *count = kColumnsBeforePhase;
+  } else if (*columns == first(kColumnsBeforeStorage)) {
+    *count = kColumnsBeforeStorage;
   } else if (*columns != expected) {
     return Fail(error, "trajectory.columns: expected " + expected.dump() + ", got " +
                            columns->dump());
@@ -247,6 +254,9 @@ bool CheckAgainstTranscription(const std::vector<std::vector<double>>& rows, Sol
   const double auxiliary = solution.scenario.drives.auxiliary_power * final_time;
   if (!Agrees(solution.energy_auxiliary, auxiliary))
     return differs("energy.auxiliary", solution.energy_auxiliary, auxiliary);
+  const double storage = transcription::StorageOf(problem, x).energy;
+  if (!Agrees(solution.storage.energy, storage))
+    return differs("energy.storage", solution.storage.energy, storage);
 
   std::vector<TrajectoryPoint> trajectory = frame.Trajectory(problem, x);
   if (rows.size() != trajectory.size()) {
@@ -275,6 +285,7 @@ bool CheckAgainstTranscription(const std::vector<std::vector<double>>& rows, Sol
   read->trajectory = std::move(trajectory);
   read->losses = transcription::LossesOf(problem, x);  // derived, so recomputed
   read->power_peaks = transcription::PeaksOf(problem, x);
+  read->storage = transcription::StorageOf(problem, x);
   return true;
 }
 
@@ -301,7 +312,8 @@ bool ReadSolutionDocument(const Json& root, Solution* solution, int* columns,
                           std::string* error) {
   if (!CheckObject(root, "",
                    {"status", "solver_status", "backend", "message", "alpha", "objective", "final_time",
-                    "energy", "iterations", "timing", "problem_size", "scenario", "verification",
+                    "energy", "storage", "iterations", "timing", "problem_size", "scenario",
+                    "verification",
                     "trajectory_csv_sha256", "trajectory", "nlp_solution"},
                    error) ||
       !ReadEmbeddedScenario(root, &solution->scenario, error) ||
@@ -318,7 +330,8 @@ bool ReadSolutionDocument(const Json& root, Solution* solution, int* columns,
   double total = 0.0;
   if (!ReadNumber(*root.find("energy"), "energy", "total", &total, error)) return false;
   if (!Agrees(total, solution->energy_total())) {
-    return Fail(error, "energy.total: " + Number(total) + " is not trolley + hoist + auxiliary (" +
+    return Fail(error, "energy.total: " + Number(total) +
+                           " is not trolley + hoist + auxiliary + storage (" +
                            Number(solution->energy_total()) + ")");
   }
   // Derived from the solution and recomputed by Verify, so not read: an object or null will do.

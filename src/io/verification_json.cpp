@@ -44,6 +44,11 @@ Ordered MeasuresJson(const ReplayMeasures& m) {
                              {"min_depth", m.min_depth_violation}};
   json["deviation"] = DeviationJson(m.deviation);
   json["energy"] = ByDrive(m.energy_by_drive);
+  if (m.has_storage) {
+    json["storage"] = {{"energy", m.storage_energy},
+                       {"lowest_charge", m.lowest_charge},
+                       {"highest_charge", m.highest_charge}};
+  }
   return json;
 }
 

@@ -16,6 +16,7 @@ void CopyResult(const Solution& solution, ParetoPoint* point) {
   point->energy_trolley = solution.energy_trolley;
   point->energy_hoist = solution.energy_hoist;
   point->energy_auxiliary = solution.energy_auxiliary;
+  point->energy_storage = solution.storage.energy;
 }
 
 }  // namespace

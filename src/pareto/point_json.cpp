@@ -31,6 +31,7 @@ Json PointToJson(const ParetoPoint& p) {
   json["energy_trolley"] = p.energy_trolley;
   json["energy_hoist"] = p.energy_hoist;
   json["energy_auxiliary"] = p.energy_auxiliary;
+  json["energy_storage"] = p.energy_storage;
   json["energy_total"] = p.energy_total();
   json["objective"] = p.objective;
   json["iterations"] = p.iterations;
@@ -52,6 +53,7 @@ ParetoPoint PointFromJson(const Json& json) {
   p.energy_trolley = json.at("energy_trolley").get<double>();
   p.energy_hoist = json.at("energy_hoist").get<double>();
   p.energy_auxiliary = json.value("energy_auxiliary", 0.0);
+  p.energy_storage = json.value("energy_storage", 0.0);
   p.objective = json.at("objective").get<double>();
   p.iterations = json.at("iterations").get<int>();
   p.wall_time = json.at("wall_s").get<double>();

@@ -10,6 +10,7 @@
 #include "transcription/epigraph_rows.h"
 #include "transcription/initial_guess.h"
 #include "transcription/state_bounds.h"
+#include "transcription/storage_rows.h"
 #include "transcription/time_phase_guess.h"
 #include "transcription/time_phase_rows.h"
 #include "transcription/vertical_phase_guess.h"
@@ -60,15 +61,23 @@ void SetSpatialGuess(const SpatialStages& stages, const InitialGuess& guess,
   }
 }
 
-// What every phase has at its points: the epigraph, grid power and trolley speed rows.
+// What every phase has at its points: the epigraph, grid power and trolley speed rows, and
+// the store's rows when there is one (`storage`; the phase's interval 0 is the move's
+// `first_interval`).
 std::vector<std::unique_ptr<RowFamily>> PointFamilies(const Scenario& scenario,
                                                       const PhaseStages& stages,
                                                       const CharacteristicScales& units,
-                                                      int peak_variable) {
+                                                      int peak_variable,
+                                                      const StorageLayout* storage,
+                                                      int first_interval) {
   std::vector<std::unique_ptr<RowFamily>> made;
   made.push_back(std::make_unique<EpigraphRows>(scenario, stages, units));
-  made.push_back(std::make_unique<GridPowerRows>(scenario, stages, units, peak_variable));
+  made.push_back(std::make_unique<GridPowerRows>(scenario, stages, units, peak_variable, storage,
+                                                 first_interval));
   made.push_back(std::make_unique<TrolleySpeedRows>(scenario, stages, units));
+  if (storage != nullptr)
+    made.push_back(std::make_unique<StorageRows>(scenario, stages, units, *storage,
+                                                 first_interval));
   return made;
 }
 
@@ -96,6 +105,10 @@ CollocationProblem::CollocationProblem(const Scenario& scenario)
                                                   plan_.lower);
       num_variables_ = hoist_lower_->layout().end();
     }
+  }
+  if (scenario_.drives.storage) {
+    storage_ = std::make_unique<StorageLayout>(num_variables_, num_move_intervals());
+    num_variables_ = storage_->end();
   }
   if (scenario_.objective.peak_weight > 0.0) peak_variable_ = num_variables_++;
   // One guess per problem: its transfer time is the NLP's time scale, and it is the start. It
@@ -127,6 +140,7 @@ CollocationProblem::CollocationProblem(const Scenario& scenario)
     }
   }
 
+  if (storage_) SetStorageGuess(*scenario_.drives.storage, *storage_, &initial_point_);
   if (peak_variable_ >= 0) initial_point_[peak_variable_] = GuessedPeak();
 
   grid_conflict_ = timed_ends() ? plan_.conflict
@@ -143,7 +157,8 @@ CollocationProblem::CollocationProblem(const Scenario& scenario)
   ComputeVariableScales();
   scaling_.objective = ObjectiveScale();
   rows_.BuildSparsity();
-  if (peak_variable_ >= 0) stage_structure_ = {};  // p couples every stage
+  // p couples every stage, and so does the store's chain of charges.
+  if (peak_variable_ >= 0 || storage_) stage_structure_ = {};
 }
 
 CollocationProblem::~CollocationProblem() = default;
@@ -154,10 +169,9 @@ void CollocationProblem::AddRowFamilies() {
     return families_.back().get();
   };
   RowFamily* defects = family(std::make_unique<CollocationDefects>(scenario_, stages_, units_));
-  const std::vector<RowFamily*> at_each_point = {
-      family(std::make_unique<EpigraphRows>(scenario_, stages_, units_)),
-      family(std::make_unique<GridPowerRows>(scenario_, stages_, units_, peak_variable_)),
-      family(std::make_unique<TrolleySpeedRows>(scenario_, stages_, units_))};
+  std::vector<RowFamily*> at_each_point;
+  for (auto& made : PointFamilies(scenario_, stages_, units_, peak_variable_, storage_.get(), 0))
+    at_each_point.push_back(family(std::move(made)));
   RowFamily* bounds = family(std::make_unique<InterpolatedBoundRows>(
       scenario_, stages_, obstacles_, units_, variable_lower_, variable_upper_, &grid_conflict_));
 
@@ -185,6 +199,8 @@ void CollocationProblem::SetBounds() {
   variable_lower_.assign(num_variables_, -kInf);
   variable_upper_.assign(num_variables_, kInf);
   SetNodeBounds(scenario_, stages_, obstacles_, &variable_lower_, &variable_upper_);
+  if (storage_)
+    SetStorageBounds(*scenario_.drives.storage, *storage_, &variable_lower_, &variable_upper_);
   if (!timed_ends()) {
     FixRestPoints(scenario_, layout(), &variable_lower_, &variable_upper_);
     return;
@@ -214,7 +230,8 @@ void CollocationProblem::AddTimedRowFamilies() {
   // The spatial phase's schedule, as in AddRowFamilies.
   RowFamily* defects = family(std::make_unique<CollocationDefects>(scenario_, stages_, units_));
   const std::vector<RowFamily*> spatial_points =
-      keep(PointFamilies(scenario_, stages_, units_, peak_variable_));
+      keep(PointFamilies(scenario_, stages_, units_, peak_variable_, storage_.get(),
+                         FirstMoveInterval(kSpatialPhase)));
   RowFamily* bounds = family(std::make_unique<InterpolatedBoundRows>(
       scenario_, stages_, obstacles_, units_, variable_lower_, variable_upper_, &grid_conflict_));
   const StageSchedule spatial = {{{0.0}, spatial_points},
@@ -223,9 +240,9 @@ void CollocationProblem::AddTimedRowFamilies() {
                                  {{1.0}, spatial_points},
                                  {{collocation.back()}, {bounds}}};
   // A time phase's: the same steps in t, and the equal durations.
-  auto time_schedule = [&](const TimeStages& phase) {
+  auto time_schedule = [&](const TimeStages& phase, int first) {
     const std::vector<RowFamily*> points =
-        keep(PointFamilies(scenario_, phase, units_, peak_variable_));
+        keep(PointFamilies(scenario_, phase, units_, peak_variable_, storage_.get(), first));
     std::vector<RowFamily*> at_start = points;
     at_start.push_back(family(std::make_unique<EqualDurationRows>(phase, units_)));
     RowFamily* time_defects =
@@ -247,7 +264,8 @@ void CollocationProblem::AddTimedRowFamilies() {
   for (Phase phase : PhasesInOrder()) {
     const TimeStages* time_phase = TimePhase(phase);
     const VariableLayout& layout = time_phase ? time_phase->layout() : stages_.layout();
-    const StageSchedule schedule = time_phase ? time_schedule(*time_phase) : spatial;
+    const StageSchedule schedule =
+        time_phase ? time_schedule(*time_phase, FirstMoveInterval(phase)) : spatial;
     if (previous_spatial) {
       // The spatial end node, a stage of its own with the rows joining it to C.
       stage(previous->state(previous->num_nodes() - 1, 0));
@@ -300,6 +318,16 @@ int CollocationProblem::num_move_intervals() const {
     intervals += time_phase ? time_phase->intervals() : stages_.intervals();
   }
   return intervals;
+}
+
+int CollocationProblem::FirstMoveInterval(Phase phase) const {
+  int first = 0;
+  for (Phase before : PhasesInOrder()) {
+    if (before == phase) break;
+    const TimeStages* time_phase = TimePhase(before);
+    first += time_phase ? time_phase->intervals() : stages_.intervals();
+  }
+  return first;
 }
 
 CollocationProblem::PhaseInterval CollocationProblem::PhaseIntervalOf(int k) const {
@@ -360,6 +388,8 @@ void CollocationProblem::SetObjective() {
   objective_gradient_[FinalState(model::kHoistEnergy)] = energy_weight;
   if (peak_variable_ >= 0)
     objective_gradient_[peak_variable_] = energy_weight * scenario_.objective.peak_weight;
+  // What the grid put into the store is grid energy too.
+  if (storage_) objective_gradient_[storage_->bus_energy(storage_->intervals())] = energy_weight;
 }
 
 double CollocationProblem::GuessedPeak() const {
@@ -386,6 +416,7 @@ void CollocationProblem::ComputeVariableScales() {
       for (int m = 0; m < layout.aux_size(); ++m) scales[layout.aux(k, d, m)] = units_.Power(d);
   }
   if (peak_variable_ >= 0) scales[peak_variable_] = units_.GridPower();
+  if (storage_) SetStorageScales(*storage_, units_, &scales);
   if (!timed_ends()) return;
   for (Phase each : PhasesInOrder()) {
     const TimeStages* phase = TimePhase(each);

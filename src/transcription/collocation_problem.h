@@ -16,6 +16,7 @@
 #include "transcription/phase_plan.h"
 #include "transcription/row_family.h"
 #include "transcription/spatial_stages.h"
+#include "transcription/storage_rows.h"
 #include "transcription/term_assembly.h"
 #include "transcription/time_stages.h"
 #include "transcription/variable_layout.h"
@@ -81,6 +82,8 @@ class CollocationProblem final : public nlp::Problem {
   };
   int num_move_intervals() const;
   PhaseInterval PhaseIntervalOf(int move_interval) const;
+  // The move interval that is `phase`'s interval 0.
+  int FirstMoveInterval(Phase phase) const;
   // At unit coordinate tau of a move interval: the state in the time phases' order (the
   // spatial states, x_p last: kNumTimePhaseStates), the inputs, z, and dt/dtau.
   void MoveStateAt(const double* x, int move_interval, double tau, double* state) const;
@@ -113,9 +116,12 @@ class CollocationProblem final : public nlp::Problem {
   double FinalTime(const double* x) const;
   double FinalEnergy(const double* x, int drive) const;
   // With objective.peak_weight > 0 the last variable is the peak grid power p, held above
-  // z_T + z_H + drives.auxiliary_power at the grid power rows' points; -1 without. It couples
+  // z_T + z_H + drives.auxiliary_power (+ the store's c - d) at the grid power rows' points;
+  // -1 without. It couples
   // every stage, so the problem then declares no stage structure.
   int peak_variable() const { return peak_variable_; }
+  // The DC-bus store's variables (storage_rows.h), before p; null without drives.storage.
+  const StorageLayout* storage() const { return storage_.get(); }
 
  private:
   void AddRowFamilies();
@@ -136,6 +142,7 @@ class CollocationProblem final : public nlp::Problem {
   std::unique_ptr<TimeStages> set_down_, hoist_lower_;
   int num_variables_ = 0;
   int peak_variable_ = -1;
+  std::unique_ptr<StorageLayout> storage_;
   double min_junction_speed_ = 0.0;
   GridObstacles obstacles_;
   std::string grid_conflict_;

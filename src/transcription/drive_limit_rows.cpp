@@ -30,18 +30,30 @@ void GridPowerRows::AddRows(int interval, double tau, TermAssembly* rows) {
   if (aux_degree == 1 && tau != 0.0 && tau != 1.0) return;
   constexpr double kInf = std::numeric_limits<double>::infinity();
   const double auxiliary = scenario_.drives.auxiliary_power;
+  const LinearCombination grid = GridPower(interval, tau);
   if (scenario_.limits.grid_power) {
     const int row = rows->AddRow(-kInf, *scenario_.limits.grid_power - auxiliary,
                                  units_.GridPower());
-    for (int d = 0; d < kNumDrives; ++d)
-      rows->AddLinear(row, stages_.AuxCombination(interval, tau, d), 1.0);
+    rows->AddLinear(row, grid, 1.0);
   }
-  if (peak_variable_ >= 0) {  // p - z_T - z_H >= auxiliary
+  if (peak_variable_ >= 0) {  // p - z_T - z_H (- c + d) >= auxiliary
     const int row = rows->AddRow(auxiliary, kInf, units_.GridPower());
     rows->AddLinear(row, {{peak_variable_, 1.0}}, 1.0);
-    for (int d = 0; d < kNumDrives; ++d)
-      rows->AddLinear(row, stages_.AuxCombination(interval, tau, d), -1.0);
+    rows->AddLinear(row, grid, -1.0);
   }
+}
+
+LinearCombination GridPowerRows::GridPower(int interval, double tau) const {
+  LinearCombination grid;
+  for (int d = 0; d < kNumDrives; ++d) {
+    const LinearCombination z = stages_.AuxCombination(interval, tau, d);
+    grid.insert(grid.end(), z.begin(), z.end());
+  }
+  if (storage_ != nullptr) {
+    const LinearCombination net = storage_->NetPower(first_interval_ + interval);
+    grid.insert(grid.end(), net.begin(), net.end());
+  }
+  return grid;
 }
 
 TrolleySpeedRows::TrolleySpeedRows(const Scenario& scenario, const PhaseStages& stages,

@@ -7,6 +7,7 @@
 
 #include "transcription/point_function.h"
 #include "transcription/phase_stages.h"
+#include "transcription/storage_rows.h"
 
 namespace stsopt::transcription {
 
@@ -15,17 +16,27 @@ namespace stsopt::transcription {
 void AddPowerLimitRows(const Limits& limits, const CharacteristicScales& units, Term* powers,
                        TermAssembly* rows);
 
-// The grid power z_T + z_H + drives.auxiliary_power, linear in z: <= limits.grid_power, and
-// <= the peak variable p (objective.peak_weight; peak_variable < 0 when there is none).
+// The grid power z_T + z_H + drives.auxiliary_power, linear in z, plus the store's net power
+// c - d when there is a store (`storage`, whose move interval `first_interval` is the phase's
+// interval 0): <= limits.grid_power, and <= the peak variable p (objective.peak_weight;
+// peak_variable < 0 when there is none).
 class GridPowerRows final : public PhaseRowFamily {
  public:
   GridPowerRows(const Scenario& scenario, const PhaseStages& stages,
-                const CharacteristicScales& units, int peak_variable)
-      : PhaseRowFamily(scenario, stages, units), peak_variable_(peak_variable) {}
+                const CharacteristicScales& units, int peak_variable,
+                const StorageLayout* storage = nullptr, int first_interval = 0)
+      : PhaseRowFamily(scenario, stages, units),
+        peak_variable_(peak_variable),
+        storage_(storage),
+        first_interval_(first_interval) {}
   void AddRows(int interval, double tau, TermAssembly* rows) override;
 
  private:
+  // z_T + z_H (+ c - d) at the point.
+  LinearCombination GridPower(int interval, double tau) const;
   int peak_variable_;
+  const StorageLayout* storage_;
+  int first_interval_;
 };
 
 // -v_max <= dx_T/dt <= v_max for limits.trolley_speed.

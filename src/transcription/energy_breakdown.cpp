@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "model/drive_losses.h"
+#include "transcription/storage_outcome.h"
 #include "verify/simpson.h"
 
 namespace stsopt::transcription {
@@ -47,6 +48,7 @@ PowerPeaks PeaksOf(const CollocationProblem& problem, const double* x) {
   double s[kNumTimePhaseStates], u[kNumInputs];
   for (int k = 0; k < problem.num_move_intervals(); ++k) {
     problem.MoveInputsOf(x, k, u);
+    const double storage = StoragePowerOf(problem, x, k);
     for (double tau : points) {
       problem.MoveStateAt(x, k, tau, s);
       const PowerBalance b =
@@ -55,10 +57,12 @@ PowerPeaks PeaksOf(const CollocationProblem& problem, const double* x) {
       const double trolley = b.mechanical[kTrolleyDrive], hoist = b.mechanical[kHoistDrive];
       peaks.trolley = std::max(peaks.trolley, trolley);
       peaks.hoist = std::max(peaks.hoist, hoist);
-      peaks.grid = std::max(peaks.grid, b.grid);
+      const double grid = b.grid + storage;  // the net the grid sees
+      peaks.grid = std::max(peaks.grid, grid);
+      peaks.grid_without_storage = std::max(peaks.grid_without_storage, b.grid);
       peaks.trolley_regenerating = std::min(peaks.trolley_regenerating, trolley);
       peaks.hoist_regenerating = std::min(peaks.hoist_regenerating, hoist);
-      peaks.grid_regenerating = std::min(peaks.grid_regenerating, b.grid);
+      peaks.grid_regenerating = std::min(peaks.grid_regenerating, grid);
       peaks.trolley_grid = std::max(peaks.trolley_grid, b.drive_grid[kTrolleyDrive]);
       peaks.hoist_grid = std::max(peaks.hoist_grid, b.drive_grid[kHoistDrive]);
     }

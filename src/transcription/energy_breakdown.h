@@ -15,6 +15,7 @@ EnergyLosses LossesOf(const CollocationProblem& problem, const double* x, int st
 // interval's ends and collocation points, with that interval's inputs. An interval end is
 // thus taken with the inputs of both intervals it joins; trajectory.csv shows it once, with
 // the inputs of the interval it starts, so its P_grid column can miss the peak.
+// With a DC-bus store the grid's peaks are those of the net (the store's power added).
 PowerPeaks PeaksOf(const CollocationProblem& problem, const double* x);
 
 }  // namespace stsopt::transcription

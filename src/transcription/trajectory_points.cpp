@@ -2,6 +2,7 @@
 
 #include "model/crane_model.h"
 #include "model/drive_losses.h"
+#include "transcription/storage_outcome.h"
 
 namespace stsopt::transcription {
 
@@ -40,8 +41,11 @@ std::vector<TrajectoryPoint> TrajectoryOf(const CollocationProblem& problem, con
     p.stack_height = scenario.StackHeightAt(p.x_p);
     p.clearance = scenario.MaxDepthAt(p.x_p) - p.y_p;
     p.trolley_speed = model::SpatialTrolleySpeed(s);
+    p.P_storage = StoragePowerOf(problem, x, k);
+    p.SOC = ChargeStateAt(problem, x, k, tau);
     p.P_grid = model::PowerBalanceAt(scenario, p.dx_p, p.l, p.dl, p.theta, p.dtheta, p.F_T,
-                                     p.F_H).grid;
+                                     p.F_H).grid +
+               p.P_storage;
     p.phase = problem.PhaseIntervalOf(k).phase;
     p.is_interval_end = is_end;
     p.interval = k;

@@ -40,6 +40,11 @@ PlannedTrajectory::PlannedTrajectory(const transcription::SolverFrame& frame,
   problem.MoveStateAt(x, intervals - 1, 1.0, state);
   switch_times_[intervals] = state[model::kTime];
   for (int k = 0; k < intervals; ++k) frame.InputsOf(problem, x, k, forces_[k].data());
+  storage_powers_.assign(intervals, {0.0, 0.0});
+  if (const transcription::StorageLayout* store = problem.storage()) {
+    for (int k = 0; k < intervals; ++k)
+      storage_powers_[k] = {x[store->charge(k)], x[store->discharge(k)]};
+  }
 }
 
 double PlannedTrajectory::TauAt(int interval, double t) const {

@@ -30,6 +30,10 @@ class PlannedTrajectory {
   // interval of CollocationProblem.
   const std::vector<double>& switch_times() const { return switch_times_; }
   const std::vector<std::array<double, 2>>& forces() const { return forces_; }
+  // The DC-bus store's planned {charging, discharging} bus power per interval [W] (all 0
+  // without drives.storage): a schedule in time, which the replays keep whatever the crane
+  // does.
+  const std::vector<std::array<double, 2>>& storage_powers() const { return storage_powers_; }
 
   // The planned time-domain state (x_p, dx_p, y_p, dy_p, l, dl, theta, dtheta) at time t of
   // `interval`, t clamped into the interval's time span.
@@ -45,6 +49,7 @@ class PlannedTrajectory {
   const double* x_;
   std::vector<double> switch_times_;
   std::vector<std::array<double, 2>> forces_;
+  std::vector<std::array<double, 2>> storage_powers_;
 };
 
 }  // namespace stsopt

@@ -7,6 +7,7 @@
 #include "model/crane_model.h"
 #include "model/drive_losses.h"
 #include "verify/clearance.h"
+#include "verify/replay_storage.h"
 #include "verify/simpson.h"
 
 namespace stsopt {
@@ -100,8 +101,9 @@ ReplayMeasures MeasureReplay(const Scenario& scenario, const PlannedTrajectory& 
       values[d].push_back(SuppliedPowerOf(scenario, sample.state, sample.force, d));
   }
   close_interval(current);
+  MeasureReplayStorage(scenario, plan, replay, &m);
   m.energy = m.energy_by_drive[0] + m.energy_by_drive[1] +
-             scenario.drives.auxiliary_power * m.final_time;
+             scenario.drives.auxiliary_power * m.final_time + m.storage_energy;
   return m;
 }
 

@@ -10,6 +10,7 @@
 #include "stsopt/verify.h"
 #include "transcription/collocation_problem.h"
 #include "transcription/solver_frame.h"
+#include "transcription/storage_outcome.h"
 #include "util/format.h"
 #include "util/human_units.h"
 #include "verify/clearance.h"
@@ -101,7 +102,8 @@ void MeasurePolynomials(const transcription::SolverFrame& frame,
     }
   }
   v->polynomial_energy = v->polynomial_energy_by_drive[0] + v->polynomial_energy_by_drive[1] +
-                         scenario.drives.auxiliary_power * problem.FinalTime(x);
+                         scenario.drives.auxiliary_power * problem.FinalTime(x) +
+                         transcription::StorageOf(problem, x).energy;
   v->max_collocation_defect =
       *std::max_element(v->collocation_defect.begin(), v->collocation_defect.end());
 }
