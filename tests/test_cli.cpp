@@ -34,7 +34,7 @@ using Json = nlohmann::json;
 const std::vector<std::string> kColumns = {
     "x_p", "t",   "dx_p", "y_p", "dy_p", "l",   "dl",  "theta",        "dtheta",   "E_T",
     "E_H", "F_T", "F_H",  "P_T", "P_H",  "z_T", "z_H", "stack_height", "clearance",
-    "trolley_speed", "P_grid", "phase"};
+    "trolley_speed", "P_grid", "phase", "P_storage", "SOC"};
 
 const std::vector<std::string> kSolveOptions = {
     "--alpha", "--phases", "spatial", "--intervals",    "--degree", "--aux-degree",  "--grid",
@@ -554,13 +554,14 @@ TEST_F(CliTest, VerifyReadsASolutionFromBeforeThePhaseColumn) {
   ASSERT_EQ(rewrite.exit_code, kExitSolved) << rewrite.err;
   const Json columns = Json::parse(ReadFile(fs::path(Out()) / "solution.json"))
                            .at("trajectory").at("columns");
-  EXPECT_EQ(columns.back(), "phase");
+  const size_t phase = 21;  // the column after P_grid, before the store's
+  EXPECT_EQ(columns[phase], "phase");
   const std::vector<std::string> lines = SplitLines(ReadFile(fs::path(Out()) / "trajectory.csv"));
   ASSERT_GT(lines.size(), 2u);
   const std::vector<std::string> header = SplitFields(lines[0]);
-  EXPECT_EQ(header.back(), "phase");
+  EXPECT_EQ(header[phase], "phase");
   for (size_t i = 1; i < lines.size(); ++i)
-    EXPECT_EQ(std::stod(SplitFields(lines[i]).back()), 1.0) << lines[i];
+    EXPECT_EQ(std::stod(SplitFields(lines[i])[phase]), 1.0) << lines[i];
   // The digest in the new solution.json is that of the new trajectory.csv.
   EXPECT_EQ(Run({"verify", Out(), "--quiet"}).exit_code, kExitSolved);
 }

@@ -762,7 +762,7 @@ Solution DummySolution() {
 const std::vector<std::string> kExpectedColumns = {
     "x_p", "t",   "dx_p", "y_p", "dy_p", "l",   "dl",  "theta",        "dtheta",   "E_T",
     "E_H", "F_T", "F_H",  "P_T", "P_H",  "z_T", "z_H", "stack_height", "clearance",
-    "trolley_speed", "P_grid", "phase"};
+    "trolley_speed", "P_grid", "phase", "P_storage", "SOC"};
 
 TEST(SolutionJson, ColumnsAreTheDocumentedOnes) {
   int count = 0;

@@ -220,6 +220,40 @@ TEST(OldSolutionFile, WithoutThePhaseColumnReadsAsTheSpatialPhase) {
   EXPECT_TRUE(Verify(read).verified());
 }
 
+// Files from before the DC-bus store (issue 12) end their rows at "phase": they read, with no
+// store's columns, and their digest is that of their own 22 columns.
+TEST_F(SolutionFile, FromBeforeTheStoreWithoutItsColumnsReads) {
+  Json document = Json::parse(SolutionToJson(PaperSolution()));
+  Json& trajectory = document.at("trajectory");
+  const size_t before_store = trajectory.at("columns").size() - 2;
+  ASSERT_EQ(trajectory.at("columns")[before_store - 1], "phase");
+  const auto drop_store = [before_store](Json& array) {
+    array.erase(array.begin() + before_store, array.end());
+  };
+  drop_store(trajectory.at("columns"));
+  for (Json& row : trajectory.at("rows")) drop_store(row);
+  std::string csv;
+  for (const std::string& line : [&] {
+         std::vector<std::string> lines;
+         std::istringstream in(TrajectoryToCsv(PaperSolution()));
+         for (std::string l; std::getline(in, l);) lines.push_back(l);
+         return lines;
+       }()) {
+    std::string kept = line;
+    for (int drop = 0; drop < 2; ++drop) kept.erase(kept.rfind(','));
+    csv += kept + "\n";
+  }
+  document["trajectory_csv_sha256"] = util::Sha256Hex(csv);
+  std::ofstream(directory_ / "solution.json") << document.dump(1);
+  std::ofstream(directory_ / "trajectory.csv") << csv;
+  Solution read;
+  std::string error;
+  ASSERT_TRUE(ReadSolution(directory_.string(), &read, &error)) << error;
+  ASSERT_EQ(read.trajectory.size(), PaperSolution().trajectory.size());
+  EXPECT_EQ(read.trajectory.back().P_grid, PaperSolution().trajectory.back().P_grid);
+  EXPECT_EQ(read.storage.energy, 0.0);
+}
+
 TEST_F(SolutionFile, MissingFileNamesThePath) {
   Solution read;
   std::string error;
