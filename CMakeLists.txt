@@ -133,6 +133,8 @@ add_library(stsopt
   src/io/pareto_output.cpp
   src/report/gnuplot_figure.cpp
   src/report/pareto_figures.cpp
+  src/report/energy_shares.cpp
+  src/report/energy_share_figure.cpp
   src/report/solution_figures.cpp
   src/report/convergence_figure.cpp
   src/study/convergence_study.cpp

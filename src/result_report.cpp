@@ -2,6 +2,7 @@
 #include <cmath>
 #include <string>
 
+#include "report/energy_shares.h"
 #include "stsopt/solve.h"
 #include "util/format.h"
 #include "util/human_units.h"
@@ -37,6 +38,18 @@ std::string ResultReport(const Solution& s) {
                 util::FormatEnergy(s.energy_total(), energy).c_str(),
                 util::FormatEnergy(s.energy_trolley, energy).c_str(),
                 util::FormatEnergy(s.energy_hoist, energy).c_str(), auxiliary.c_str());
+  // Where it goes, with the drive model beyond the paper's (whose parts are the conversion and
+  // the motion alone).
+  const Drives& drives = s.scenario.drives;
+  if (!drives.trolley.Lossless() || !drives.hoist.Lossless() || drives.auxiliary_power != 0.0 ||
+      drives.storage) {
+    std::string parts;
+    for (const report::EnergyShare& share : report::EnergySharesOf(s)) {
+      parts += (parts.empty() ? "" : ", ") + share.name + " " +
+               util::FormatEnergy(share.energy, energy);
+    }
+    out += "  energy parts " + parts + "\n";
+  }
   const util::PowerUnit power = util::PowerUnitFor(std::max(
       {peaks.trolley, peaks.hoist, peaks.grid, peaks.grid_without_storage,
        -peaks.trolley_regenerating, -peaks.hoist_regenerating}));

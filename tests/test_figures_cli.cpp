@@ -20,8 +20,9 @@ namespace {
 
 using Json = nlohmann::json;
 
-const std::vector<std::string> kSolutionFigures = {"trajectories", "inputs", "energy",
-                                                   "hoist_sway",   "power",  "time_profiles"};
+const std::vector<std::string> kSolutionFigures = {"trajectories", "inputs",        "energy",
+                                                   "hoist_sway",   "power",         "time_profiles",
+                                                   "grid_power"};
 
 // The rows of the datablock $name in a gnuplot script.
 std::vector<std::vector<double>> DataBlock(const std::string& script, const std::string& name) {
@@ -119,8 +120,8 @@ TEST_F(FiguresCli, AOnePointFrontDrawsEveryFigure) {
                              "--phases", "spatial", "--intervals", "20", "--no-verify", "--format", "svg", "--out",
                              Out()});
   ASSERT_EQ(result.exit_code, 0) << result.err;
-  for (const char* name : {"pareto", "trajectories", "inputs", "energy", "hoist_sway", "power",
-                           "time_profiles"})
+  for (const char* name : {"pareto", "energy_shares", "trajectories", "inputs", "energy",
+                           "hoist_sway", "power", "time_profiles", "grid_power"})
     EXPECT_TRUE(Contains(ReadFile(fs::path(Out()) / (std::string(name) + ".svg")), "</svg>"))
         << name;
   // The range is set around the point: 1 (its own time over itself) +- 5 %.
@@ -166,6 +167,68 @@ TEST_F(FiguresCli, ThePositiveFrontIsRelativeAFrontWithEnergiesBelowZeroAbsolute
   EXPECT_TRUE(Contains(script, "set ylabel \"energy E [J] (absolute")) << script;
   EXPECT_FALSE(Contains(script, "relative"));
   ExpectFront(script, fs::path(Out()) / "pareto.csv", 1.0, 1.0);
+}
+
+// The paper with lossy drives, auxiliaries, a grid limit and a lossless DC-bus store.
+Json LossyPaperWithAStore() {
+  Json json = Json::parse(ReadFile(fs::path(STSOPT_SOURCE_DIR) / "scenarios" / "paper.json"));
+  json["drives"] = {{"auxiliary_power", 0.05},
+                    {"hoist", {{"motoring_efficiency", 0.9}, {"copper_loss", 3e-3}}},
+                    {"storage", {{"capacity", 1.0}, {"power", 3.0}, {"efficiency", 1.0},
+                                 {"initial_charge", 0.5}}}};
+  json["limits"]["grid_power"] = 4.5;
+  return json;
+}
+
+TEST_F(FiguresCli, TheEnergySharesAddUpToTheGridEnergyAndTheGridPowerIsTrajectoryCsvs) {
+  WriteFile(root_ / "stored.json", LossyPaperWithAStore().dump(2));
+  ASSERT_EQ(Run({"pareto", (root_ / "stored.json").string(), "--alphas", "0.3,0.9",
+                 "--highlight", "0.3,0.9", "--phases", "spatial", "--intervals", "20",
+                 "--no-verify", "--format", "svg", "--quiet", "--out", Out()})
+                .exit_code, 0);
+  EXPECT_TRUE(Contains(ReadFile(fs::path(Out()) / "energy_shares.svg"), "</svg>"));
+  const std::string script = Script("energy_shares");
+  const Json highlighted =
+      Json::parse(ReadFile(fs::path(Out()) / "pareto.json")).at("highlighted");
+  ASSERT_EQ(highlighted.size(), 2u);
+  // Bar j's parts (the last column, J at lab scale) sum to the grid energy of highlight j.
+  std::vector<double> sums(2, 0.0);
+  size_t parts = 0;
+  for (;; ++parts) {
+    const auto rows = DataBlock(script, "share" + std::to_string(parts));
+    if (rows.empty()) break;
+    for (const auto& row : rows) sums.at(static_cast<size_t>(row[0])) += row[6];
+  }
+  EXPECT_GE(parts, 4u) << "auxiliaries, copper, conversion and the motion at least";
+  for (const char* name : {"auxiliaries", "copper", "conversion", "motion"})
+    EXPECT_TRUE(Contains(script, std::string("title \"") + name + "\"")) << name;
+  const auto totals = DataBlock(script, "total");
+  ASSERT_EQ(totals.size(), 2u);
+  for (size_t j = 0; j < 2; ++j) {
+    const double energy = highlighted[j].at("energy_end").get<double>();
+    EXPECT_NEAR(sums[j], energy, 1e-8 * std::fabs(energy)) << j;
+    EXPECT_NEAR(totals[j][1], energy, 1e-8 * std::fabs(energy)) << j;
+    double parts_sum = 0.0;
+    for (const auto& [name, part] : highlighted[j].at("energy_parts").items())
+      parts_sum += part.get<double>();
+    EXPECT_NEAR(parts_sum, energy, 1e-12 * std::fabs(energy)) << j;
+  }
+  EXPECT_TRUE(Contains(ReadFile(fs::path(Out()) / "tradeoff.md"), "## Where the energy goes"));
+
+  // The grid power drawn against time is trajectory.csv's P_grid; the bus demand beside it
+  // is P_grid - P_storage, and the limit is drawn.
+  const std::string grid = Script("grid_power");
+  EXPECT_TRUE(Contains(grid, "grid power limit"));
+  const auto rows = ReadCsv(fs::path(Out()) / "alpha-0.30" / "trajectory.csv");
+  const auto drawn = DataBlock(grid, "q0a0"), bus = DataBlock(grid, "q1a0");
+  ASSERT_EQ(drawn.size(), rows.size());
+  ASSERT_EQ(bus.size(), rows.size());
+  for (size_t i = 0; i < rows.size(); ++i) {
+    const double p_grid = std::stod(rows[i].at("P_grid"));
+    EXPECT_NEAR(drawn[i][0], std::stod(rows[i].at("t")), 1e-9) << i;
+    EXPECT_NEAR(drawn[i][1], p_grid, 1e-9 * std::max(1.0, std::fabs(p_grid))) << i;
+    EXPECT_NEAR(bus[i][1], p_grid - std::stod(rows[i].at("P_storage")), 1e-8) << i;
+  }
 }
 
 TEST_F(FiguresCli, RealScaleAxesAndTextsReadKilowattHoursKilowattsAndKilonewtons) {

@@ -4,6 +4,7 @@
 
 #include "pareto/highlight_units.h"
 #include "pareto/point_json.h"
+#include "report/energy_shares.h"
 #include "stsopt/io.h"
 #include "util/format.h"
 
@@ -58,6 +59,11 @@ std::string ParetoToJson(const ParetoFront& front, int indent) {
       entry["energy_end"] = s.energy_total();  // E(x_end) = E_T + E_H at the end
       entry["energy_trolley"] = s.energy_trolley;
       entry["energy_hoist"] = s.energy_hoist;
+      // Where it goes (the energy_shares figure's bars): the parts add up to energy_end.
+      pareto::Json parts = pareto::Json::object();
+      for (const report::EnergyShare& share : report::EnergySharesOf(s))
+        parts[share.name] = share.energy;
+      entry["energy_parts"] = std::move(parts);
       entry["directory"] = AlphaDirectoryName(s.scenario.alpha);
       const Verification* v = front.verification_of(i);
       if (v != nullptr) {
@@ -80,6 +86,31 @@ std::string ParetoToJson(const ParetoFront& front, int indent) {
   json["tradeoffs"] = std::move(tradeoffs);
   return json.dump(indent, ' ', false, pareto::Json::error_handler_t::replace);
 }
+
+namespace {
+
+// Each converged highlight's grid energy by part (EnergySharesOf), as the energy_shares figure
+// draws it, with each part's share of what the grid delivers (when that is > 0).
+std::string EnergyPartsMarkdown(const ParetoFront& front, const util::Unit& unit) {
+  using util::Format;
+  std::string md = Format("\n## Where the energy goes\n\nEach part of E(x_end) [%s], and its "
+                          "share of it; they add up to E(x_end).\n\n", unit.name);
+  for (const Solution& s : front.highlighted) {
+    if (!s.summary.converged()) continue;
+    const double total = s.energy_total();
+    md += "- alpha = " + AlphaLabel(s.scenario.alpha) + ":";
+    const char* separator = " ";
+    for (const report::EnergyShare& share : report::EnergySharesOf(s)) {
+      md += separator + share.name + " " + util::FormatNumberIn(share.energy, unit);
+      if (total > 0) md += Format(" (%.1f %%)", 100.0 * share.energy / total);
+      separator = ", ";
+    }
+    md += "\n";
+  }
+  return md;
+}
+
+}  // namespace
 
 std::string TradeoffToMarkdown(const ParetoFront& front) {
   using util::Format;
@@ -114,6 +145,7 @@ std::string TradeoffToMarkdown(const ParetoFront& front) {
           "verification in its alpha-*/solution.json), so its time and energy are the plan's, "
           "not what the crane does.\n";
   }
+  md += EnergyPartsMarkdown(front, unit);
   md += "\n## Trade-offs\n\n";
   if (front.tradeoffs.empty()) md += "Fewer than two highlighted solutions converged.\n";
   for (const Tradeoff& t : front.tradeoffs)

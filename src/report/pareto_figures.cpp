@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 
+#include "report/energy_share_figure.h"
 #include "report/gnuplot_figure.h"
 #include "stsopt/figures.h"
 #include "util/format.h"
@@ -95,7 +96,7 @@ std::string ParetoScript(const ParetoFront& front, const std::vector<double>& hi
 
 const std::vector<std::string>& ParetoFigureNames() {
   static const std::vector<std::string> names = [] {
-    std::vector<std::string> all{"pareto"};
+    std::vector<std::string> all{"pareto", "energy_shares"};
     for (const std::string& name : SolutionFigureNames()) all.push_back(name);
     return all;
   }();
@@ -115,6 +116,17 @@ bool DrawParetoFigures(const std::string& directory, const ParetoFront& front,
   if (!report::DrawFigure(directory,
                           {"pareto", "Pareto front of time against energy (paper Fig. 4)", 900,
                            640, ParetoScript(front, highlight)},
+                          options, files, error))
+    return false;
+
+  // Where the energy of each converged highlighted solution goes.
+  std::vector<const Solution*> shared;
+  for (const Solution& s : front.highlighted)
+    if (s.summary.converged() && !s.trajectory.empty()) shared.push_back(&s);
+  if (!shared.empty() &&
+      !report::DrawFigure(directory,
+                          {"energy_shares", "each loss's share of the grid energy", 1000, 640,
+                           report::EnergyShareScript(shared)},
                           options, files, error))
     return false;
 

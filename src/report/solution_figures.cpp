@@ -155,11 +155,48 @@ std::string TrajectoryScript(const Scenario& sc, const std::vector<FigureSolutio
                              "lines lw 3 lc rgb \"#6b4f2a\" title \"ground\"");
 }
 
+// What the grid sees against time, with limits.grid_power when there is one; with a DC-bus
+// store also the bus demand it shaves (the same trajectory without it) and its charge.
+std::string GridPowerScript(const std::vector<FigureSolution>& solutions, const Quantity& by_t,
+                            const std::array<double, 2>& span, const util::Unit& power) {
+  const Scenario& scenario = solutions.front().solution->scenario;
+  const double kW = power.si;
+  const Quantity grid{WithUnit("grid power P_{grid}", power),
+                      [kW](const TrajectoryPoint& p) { return p.P_grid / kW; }, {}};
+  const Quantity bus{WithUnit("bus demand P_{grid} - P_{storage}", power),
+                     [kW](const TrajectoryPoint& p) { return (p.P_grid - p.P_storage) / kW; }, {}};
+  const bool stored = scenario.drives.storage.has_value();
+  const double capacity = stored ? scenario.drives.storage->capacity : 1.0;
+  const util::Unit charge_unit = util::EnergyUnitFor(capacity);
+  const double kWh = charge_unit.si;
+  const Quantity charge{WithUnit("stored charge SOC", charge_unit),
+                        [kWh](const TrajectoryPoint& p) { return p.SOC / kWh; }, {}};
+  std::string text = Format("set multiplot layout %d,1\n", stored ? 3 : 1);
+  text += Format("set xrange [%.10g:%.10g]\nset xlabel \"%s\"\n", span[0], span[1],
+                 by_t.label.c_str());
+  std::string limit;
+  if (scenario.limits.grid_power) {
+    limit = Format(", \\\n     %.10g with lines lw 1.5 dt 3 lc rgb \"#555555\" title "
+                   "\"grid power limit\"", *scenario.limits.grid_power / kW);
+  }
+  text += "set ylabel \"" + grid.label + "\"\nset key top right\n";
+  text += QuantityPlot(solutions, by_t, 0, grid, "", limit);
+  if (stored) {
+    text += "set ylabel \"" + bus.label + "\"\nunset key\n" +
+            QuantityPlot(solutions, by_t, 1, bus, "", limit);
+    text += "set ylabel \"" + charge.label + "\"\n" +
+            QuantityPlot(solutions, by_t, 2, charge,
+                         Format("set yrange [0:%.10g]\n", 1.05 * capacity / kWh));
+  }
+  return text + "unset multiplot\n";
+}
+
 }  // namespace
 
 const std::vector<std::string>& SolutionFigureNames() {
-  static const std::vector<std::string> names{"trajectories", "inputs", "energy",
-                                              "hoist_sway",   "power",  "time_profiles"};
+  static const std::vector<std::string> names{"trajectories", "inputs",        "energy",
+                                              "hoist_sway",   "power",         "time_profiles",
+                                              "grid_power"};
   return names;
 }
 
@@ -225,6 +262,8 @@ bool DrawSolutionFigures(const std::string& directory, const std::vector<FigureS
        PanelFigure(solutions, by_t, t_span, {trolley_power, hoist_power, grid_power}, 1)},
       {"time_profiles", "the transfer against time", 1200, 1000,
        PanelFigure(solutions, by_t, t_span, {height, energy, trolley_force, hoist_force, rope, sway}, 2)},
+      {"grid_power", "what the grid sees against time", 900,
+       scenario.drives.storage ? 1000 : 520, GridPowerScript(solutions, by_t, t_span, units.power)},
   };
   for (const report::GnuplotFigure& figure : figures)
     if (!report::DrawFigure(directory, figure, options, files, error)) return false;
