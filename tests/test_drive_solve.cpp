@@ -9,7 +9,6 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <map>
 #include <string>
 #include <vector>
 
@@ -21,6 +20,7 @@
 #include "stsopt/scenario.h"
 #include "stsopt/solve.h"
 #include "stsopt/verify.h"
+#include "solved_once.h"
 #include "verify/simpson.h"
 #include "lossy_drives.h"
 
@@ -39,14 +39,6 @@ double PeakOfTheRows(const Solution& solution) {
   double peak = -HUGE_VAL;
   for (const TrajectoryPoint& p : solution.trajectory) peak = std::max(peak, p.P_grid);
   return peak;
-}
-
-// One solve per case, shared by the tests.
-const Solution& Solved(const std::string& name, const Scenario& scenario) {
-  static std::map<std::string, Solution> solved;
-  auto found = solved.find(name);
-  if (found == solved.end()) found = solved.emplace(name, Solve(scenario, SolveOptions{})).first;
-  return found->second;
 }
 
 const Solution& LossySolution() { return Solved("lossy", Lossy()); }

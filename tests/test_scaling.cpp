@@ -129,30 +129,42 @@ void ExpectSameScaledProblem(const Scenario& a, const Scenario& b) {
   ExpectSame(ea.hessian, eb.hessian, "Hessian");
 }
 
+// The largest difference between Jacobian column i at x and its central finite difference.
+double ColumnError(const nlp::ScaledProblem& scaled, const std::vector<double>& x,
+                   const std::vector<double>& jacobian, int i) {
+  const int m = scaled.num_constraints();
+  const double step = 1e-6 * std::max(1.0, std::fabs(x[i]));
+  std::vector<double> xp = x, xm = x, g_plus(m), g_minus(m);
+  xp[i] += step, xm[i] -= step;
+  scaled.Constraints(xp.data(), g_plus.data());
+  scaled.Constraints(xm.data(), g_minus.data());
+  std::vector<double> column(m, 0.0);
+  const nlp::SparsityPattern& pattern = scaled.JacobianPattern();
+  for (int k = 0; k < pattern.size(); ++k)
+    if (pattern.cols[k] == i) column[pattern.rows[k]] += jacobian[k];
+  double worst = 0.0;
+  for (int j = 0; j < m; ++j)
+    worst = std::max(worst, std::fabs((g_plus[j] - g_minus[j]) / (2 * step) - column[j]));
+  return worst;
+}
+
 TEST(ScaledProblem, JacobianAndGradientMatchFiniteDifferencesOfTheScaledFunctions) {
   const Scenario scenario = Small(Restated(PaperScenario(kSpatialPhases), 0.02, 1e-3, 1.0));  // 50x, in g
   const transcription::CollocationProblem problem(scenario);
   const nlp::ScaledProblem scaled(problem, problem.scaling());
-  const int n = scaled.num_variables(), m = scaled.num_constraints();
-  std::vector<double> x(n), g(m), g_plus(m), g_minus(m), gradient(n);
+  const int n = scaled.num_variables();
+  std::vector<double> x(n), gradient(n);
   scaled.InitialPoint(x.data());
   std::vector<double> jacobian(scaled.JacobianPattern().size());
   scaled.JacobianValues(x.data(), jacobian.data());
   scaled.ObjectiveGradient(x.data(), gradient.data());
   // Dense finite-difference columns of the scaled rows, compared entry by entry.
-  const nlp::SparsityPattern& pattern = scaled.JacobianPattern();
   double worst = 0.0;
   for (int i = 0; i < n; i += 7) {
+    worst = std::max(worst, ColumnError(scaled, x, jacobian, i));
     const double step = 1e-6 * std::max(1.0, std::fabs(x[i]));
     std::vector<double> xp = x, xm = x;
     xp[i] += step, xm[i] -= step;
-    scaled.Constraints(xp.data(), g_plus.data());
-    scaled.Constraints(xm.data(), g_minus.data());
-    std::vector<double> column(m, 0.0);
-    for (int k = 0; k < pattern.size(); ++k)
-      if (pattern.cols[k] == i) column[pattern.rows[k]] += jacobian[k];
-    for (int j = 0; j < m; ++j)
-      worst = std::max(worst, std::fabs((g_plus[j] - g_minus[j]) / (2 * step) - column[j]));
     const double df = (scaled.Objective(xp.data()) - scaled.Objective(xm.data())) / (2 * step);
     EXPECT_NEAR(df, gradient[i], 1e-7);
   }
@@ -169,8 +181,7 @@ TEST(ScaledProblem, TheStoresJacobianMatchesFiniteDifferences) {
   scenario.objective.peak_weight = 0.05;
   const transcription::CollocationProblem problem(scenario);
   const nlp::ScaledProblem scaled(problem, problem.scaling());
-  const int n = scaled.num_variables(), m = scaled.num_constraints();
-  std::vector<double> x(n), g_plus(m), g_minus(m);
+  std::vector<double> x(scaled.num_variables());
   scaled.InitialPoint(x.data());
   const transcription::StorageLayout& layout = *problem.storage();
   for (int k = 0; k < layout.intervals(); ++k) {
@@ -179,7 +190,6 @@ TEST(ScaledProblem, TheStoresJacobianMatchesFiniteDifferences) {
   }
   std::vector<double> jacobian(scaled.JacobianPattern().size());
   scaled.JacobianValues(x.data(), jacobian.data());
-  const nlp::SparsityPattern& pattern = scaled.JacobianPattern();
   double worst = 0.0;
   // The store's variables, and every node's time (the store's rows hold t at interval ends).
   std::vector<int> columns;
@@ -187,18 +197,7 @@ TEST(ScaledProblem, TheStoresJacobianMatchesFiniteDifferences) {
   const transcription::VariableLayout& spatial = problem.layout();
   for (int node = 0; node < spatial.num_nodes(); ++node)
     columns.push_back(spatial.state(node, model::kTime));
-  for (int i : columns) {
-    const double step = 1e-6 * std::max(1.0, std::fabs(x[i]));
-    std::vector<double> xp = x, xm = x;
-    xp[i] += step, xm[i] -= step;
-    scaled.Constraints(xp.data(), g_plus.data());
-    scaled.Constraints(xm.data(), g_minus.data());
-    std::vector<double> column(m, 0.0);
-    for (int k = 0; k < pattern.size(); ++k)
-      if (pattern.cols[k] == i) column[pattern.rows[k]] += jacobian[k];
-    for (int j = 0; j < m; ++j)
-      worst = std::max(worst, std::fabs((g_plus[j] - g_minus[j]) / (2 * step) - column[j]));
-  }
+  for (int i : columns) worst = std::max(worst, ColumnError(scaled, x, jacobian, i));
   EXPECT_LT(worst, 1e-6);
 }
 

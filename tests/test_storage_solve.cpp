@@ -10,7 +10,6 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
-#include <map>
 #include <string>
 #include <vector>
 
@@ -20,6 +19,7 @@
 #include "stsopt/scenario.h"
 #include "stsopt/solve.h"
 #include "stsopt/verify.h"
+#include "solved_once.h"
 
 namespace stsopt {
 namespace {
@@ -46,14 +46,6 @@ DcBusStorage Store(double capacity, double efficiency, double initial_charge) {
 Scenario WithStore(Scenario s, const DcBusStorage& store) {
   s.drives.storage = store;
   return s;
-}
-
-// One solve per case, shared by the tests.
-const Solution& Solved(const std::string& name, const Scenario& scenario) {
-  static std::map<std::string, Solution> solved;
-  auto found = solved.find(name);
-  if (found == solved.end()) found = solved.emplace(name, Solve(scenario, SolveOptions{})).first;
-  return found->second;
 }
 
 const Solution& Free() { return Solved("free", Paper()); }
@@ -157,7 +149,8 @@ TEST(StorageSolve, TheEnergyBalanceHoldsIntervalByInterval) {
   EXPECT_NEAR(bus, s.storage.energy, 1e-9);
   // At least what the store must gain, paid through the charging efficiency.
   EXPECT_GE(s.storage.final_charge, 0.3 * (1 - 1e-8));
-  EXPECT_GE(s.storage.energy, (s.storage.final_charge - 0.1) / eta - 1e-7) << std::setprecision(12) << s.storage.energy << " " << s.storage.final_charge;
+  EXPECT_GE(s.storage.energy, (s.storage.final_charge - 0.1) / eta - 1e-7)
+      << std::setprecision(12) << s.storage.energy << " " << s.storage.final_charge;
   EXPECT_NEAR(s.storage.Loss(), s.storage.energy - (s.storage.final_charge - 0.1), 1e-15);
   EXPECT_GT(s.storage.Loss(), 0.0);
   // The grid pays the bus demand and the store.

@@ -37,7 +37,8 @@ void SetStorageBounds(const DcBusStorage& storage, const StorageLayout& layout,
 
 void SetStorageGuess(const DcBusStorage& storage, const StorageLayout& layout,
                      std::vector<double>* x) {
-  for (int k = 0; k < layout.intervals(); ++k) (*x)[layout.charge(k)] = (*x)[layout.discharge(k)] = 0.0;
+  for (int k = 0; k < layout.intervals(); ++k)
+    (*x)[layout.charge(k)] = (*x)[layout.discharge(k)] = 0.0;
   for (int j = 0; j <= layout.intervals(); ++j) {
     (*x)[layout.charge_state(j)] = storage.initial_charge;
     (*x)[layout.bus_energy(j)] = 0.0;
