@@ -107,6 +107,23 @@ TEST_F(FiguresCli, SolveWithoutReplayOrWithoutFigures) {
   EXPECT_EQ(FilesWritten(), (std::vector<std::string>{"out/solution.json", "out/trajectory.csv"}));
 }
 
+// A rerun replaces every figure the last one drew (grid_power and energy_shares were once not
+// known as stsopt's, and the rerun refused the folder with exit 5).
+TEST_F(FiguresCli, ARerunIntoTheSameFolderReplacesEveryFigure) {
+  for (int run = 0; run < 2; ++run) {
+    EXPECT_EQ(Run({"solve", "paper", "--phases", "spatial", "--intervals", "20", "--no-verify",
+                   "--format", "svg", "--quiet", "--out", Out()}).exit_code, 0) << run;
+    EXPECT_TRUE(fs::exists(fs::path(Out()) / "grid_power.svg"));
+  }
+  fs::remove_all(Out());
+  for (int run = 0; run < 2; ++run) {
+    EXPECT_EQ(Run({"pareto", "paper", "--alphas", "0.3,0.9", "--phases", "spatial",
+                   "--intervals", "20", "--no-verify", "--format", "svg", "--quiet", "--out",
+                   Out()}).exit_code, 0) << run;
+    EXPECT_TRUE(fs::exists(fs::path(Out()) / "energy_shares.svg"));
+  }
+}
+
 TEST_F(FiguresCli, SolveRefusesAnUnknownFormatBeforeSolving) {
   const Result result = Run({"solve", "paper", "--format", "jpg", "--out", Out()});
   ExpectBadInput(result, {"--format: 'jpg' is not one of png, svg"}, work_);

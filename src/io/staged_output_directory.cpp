@@ -11,8 +11,10 @@
 #include <filesystem>
 #include <string>
 #include <system_error>
+#include <vector>
 
 #include "io/temporary_names.h"
+#include "stsopt/figures.h"
 #include "stsopt/io.h"
 
 namespace stsopt {
@@ -33,9 +35,12 @@ bool WrittenByStsopt(const fs::directory_entry& entry) {
   static const char* const kFiles[] = {"solution.json", "trajectory.csv", "pareto.csv",
                                        "pareto.json",   "tradeoff.md",    "convergence.csv",
                                        "convergence.md"};
-  static const char* const kFigures[] = {"pareto",     "trajectories", "inputs",     "energy",
-                                         "hoist_sway", "power",        "time_profiles",
-                                         "convergence"};
+  // The figures' own lists, so that a figure added there is one this folder may replace.
+  static const std::vector<std::string> kFigures = [] {
+    std::vector<std::string> names = ParetoFigureNames();  // the front's and the solutions'
+    names.push_back("convergence");
+    return names;
+  }();
   const std::string name = entry.path().filename().string();
   std::error_code code;
   if (entry.is_directory(code))
@@ -45,8 +50,8 @@ bool WrittenByStsopt(const fs::directory_entry& entry) {
   if (name[0] == '.' && EndsWith(name, ".partial")) return true;  // a figure being drawn
   for (const char* file : kFiles)
     if (name == file) return true;
-  for (const char* figure : kFigures)
-    if (name == std::string(figure) + ".png" || name == std::string(figure) + ".svg") return true;
+  for (const std::string& figure : kFigures)
+    if (name == figure + ".png" || name == figure + ".svg") return true;
   return false;
 }
 
