@@ -54,6 +54,8 @@ add_library(stsopt
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenarios.cpp
   src/scenario.cpp
   src/scenario_drives.cpp
+  src/scenario_storage.cpp
+  src/validation_messages.cpp
   src/footprint.cpp
   src/solve.cpp
   src/failure_advice.cpp
@@ -83,6 +85,8 @@ add_library(stsopt
   src/transcription/collocation_defects.cpp
   src/transcription/epigraph_rows.cpp
   src/transcription/drive_limit_rows.cpp
+  src/transcription/storage_rows.cpp
+  src/transcription/storage_outcome.cpp
   src/transcription/state_bounds.cpp
   src/transcription/boundary_conditions.cpp
   src/transcription/collocation_problem.cpp
@@ -117,6 +121,7 @@ add_library(stsopt
   src/verify/planned_trajectory.cpp
   src/verify/clearance.cpp
   src/verify/replay_measures.cpp
+  src/verify/replay_storage.cpp
   src/verify/time_replay.cpp
   src/verify/plan_resolution.cpp
   src/verify/verification_report.cpp
@@ -129,6 +134,8 @@ add_library(stsopt
   src/io/pareto_output.cpp
   src/report/gnuplot_figure.cpp
   src/report/pareto_figures.cpp
+  src/report/energy_shares.cpp
+  src/report/energy_share_figure.cpp
   src/report/solution_figures.cpp
   src/report/convergence_figure.cpp
   src/study/convergence_study.cpp
