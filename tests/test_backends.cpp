@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <string>
 
 #include "linear_solver/ma27_api.h"
@@ -103,6 +104,14 @@ TEST(Backends, LdlReportsTheSingularJacobianAndIpoptRegularizesIt) {
   EXPECT_NEAR(result.solution.x[2], 0.0, 1e-8);
 }
 
+// A path under a folder of this run's own: a fixed name in /tmp would be shared by every build
+// tree on the machine, and two suites running at once would trip over each other's outputs.
+std::string FreshPath(const std::string& name) {
+  char pattern[] = "/tmp/stsopt_test_backends.XXXXXX";
+  if (mkdtemp(pattern) == nullptr) return ::testing::TempDir() + name;
+  return std::string(pattern) + "/" + name;
+}
+
 int ExitCode(const std::string& line) {
   const int status = std::system((std::string(STSOPT_CLI) + " " + line + " 2>/dev/null").c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -111,7 +120,7 @@ int ExitCode(const std::string& line) {
 TEST(Backends, EveryCommandThatSolvesTakesTheBackendOption) {
   // A regular file as the output's parent: the folder check fails (exit 5) right after the
   // options are taken, so a known backend gets that far and an unknown one stops at exit 2.
-  const std::string file = ::testing::TempDir() + "backend_not_a_folder";
+  const std::string file = FreshPath("backend_not_a_folder");
   std::FILE* f = std::fopen(file.c_str(), "w");
   ASSERT_NE(f, nullptr);
   std::fclose(f);
@@ -120,13 +129,17 @@ TEST(Backends, EveryCommandThatSolvesTakesTheBackendOption) {
     EXPECT_EQ(ExitCode(command + " --backend ipopt-ldl --out " + file + "/x"), 5) << command;
     EXPECT_EQ(ExitCode(command + " --backend ipopt-mumps --out " + file + "/x"), 5) << command;
   }
+  std::error_code ignored;
+  std::filesystem::remove_all(std::filesystem::path(file).parent_path(), ignored);
 }
 
 TEST(Backends, SolveCommandRunsWithIpoptLdl) {
-  const std::string out = ::testing::TempDir() + "backend_ldl";
+  const std::string out = FreshPath("backend_ldl");
   const std::string line = std::string(STSOPT_CLI) + " solve paper --backend ipopt-ldl " +
                            "--no-verify --quiet --out " + out;
   const int status = std::system(line.c_str());
+  std::error_code ignored;
+  std::filesystem::remove_all(std::filesystem::path(out).parent_path(), ignored);
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 0);
 }

@@ -172,6 +172,8 @@ std::string GridPowerScript(const std::vector<FigureSolution>& solutions, const 
   const Quantity charge{WithUnit("stored charge SOC", charge_unit),
                         [kWh](const TrajectoryPoint& p) { return p.SOC / kWh; }, {}};
   std::string text = Format("set multiplot layout %d,1\n", stored ? 3 : 1);
+  // Headroom on the autoscaled power axes: a limit on a tick would lie on the frame, unseen.
+  text += "set offsets 0, 0, graph 0.08, graph 0.08\n";
   text += Format("set xrange [%.10g:%.10g]\nset xlabel \"%s\"\n", span[0], span[1],
                  by_t.label.c_str());
   std::string limit;
