@@ -86,6 +86,8 @@ add_library(stsopt
   src/transcription/epigraph_rows.cpp
   src/transcription/drive_limit_rows.cpp
   src/transcription/storage_rows.cpp
+  src/transcription/storage_piece.cpp
+  src/transcription/peak_power_piece.cpp
   src/transcription/storage_outcome.cpp
   src/transcription/state_bounds.cpp
   src/transcription/boundary_conditions.cpp

@@ -10,7 +10,6 @@
 #include "transcription/epigraph_rows.h"
 #include "transcription/initial_guess.h"
 #include "transcription/state_bounds.h"
-#include "transcription/storage_rows.h"
 #include "transcription/time_phase_guess.h"
 #include "transcription/time_phase_rows.h"
 #include "transcription/vertical_phase_guess.h"
@@ -61,23 +60,21 @@ void SetSpatialGuess(const SpatialStages& stages, const InitialGuess& guess,
   }
 }
 
-// What every phase has at its points: the epigraph, grid power and trolley speed rows, and
-// the store's rows when there is one (`storage`; the phase's interval 0 is the move's
-// `first_interval`).
-std::vector<std::unique_ptr<RowFamily>> PointFamilies(const Scenario& scenario,
-                                                      const PhaseStages& stages,
-                                                      const CharacteristicScales& units,
-                                                      int peak_variable,
-                                                      const StorageLayout* storage,
-                                                      int first_interval) {
+// What every phase has at its points: the epigraph, grid power and trolley speed rows, then
+// the move pieces' rows (the phase's interval 0 is the move's `first_interval`).
+std::vector<std::unique_ptr<RowFamily>> PointFamilies(
+    const Scenario& scenario, const PhaseStages& stages, const CharacteristicScales& units,
+    const std::vector<std::unique_ptr<MovePiece>>& pieces, int first_interval) {
+  std::vector<const MovePiece*> in_grid_power;
+  for (const auto& piece : pieces) in_grid_power.push_back(piece.get());
   std::vector<std::unique_ptr<RowFamily>> made;
   made.push_back(std::make_unique<EpigraphRows>(scenario, stages, units));
-  made.push_back(std::make_unique<GridPowerRows>(scenario, stages, units, peak_variable, storage,
+  made.push_back(std::make_unique<GridPowerRows>(scenario, stages, units, std::move(in_grid_power),
                                                  first_interval));
   made.push_back(std::make_unique<TrolleySpeedRows>(scenario, stages, units));
-  if (storage != nullptr)
-    made.push_back(std::make_unique<StorageRows>(scenario, stages, units, *storage,
-                                                 first_interval));
+  for (const auto& piece : pieces)
+    for (auto& family : piece->PointFamilies(scenario, stages, units, first_interval))
+      made.push_back(std::move(family));
   return made;
 }
 
@@ -106,11 +103,18 @@ CollocationProblem::CollocationProblem(const Scenario& scenario)
       num_variables_ = hoist_lower_->layout().end();
     }
   }
-  if (scenario_.drives.storage) {
-    storage_ = std::make_unique<StorageLayout>(num_variables_, num_move_intervals());
-    num_variables_ = storage_->end();
-  }
-  if (scenario_.objective.peak_weight > 0.0) peak_variable_ = num_variables_++;
+  // The pieces that span the move, their variables after the phases'.
+  auto add = [this](auto piece) {
+    const auto* added = piece.get();
+    num_variables_ = piece->end();
+    pieces_.push_back(std::move(piece));
+    return added;
+  };
+  if (scenario_.drives.storage)
+    store_ = add(std::make_unique<StoragePiece>(*scenario_.drives.storage, num_variables_,
+                                                num_move_intervals()));
+  if (scenario_.objective.peak_weight > 0.0)
+    peak_ = add(std::make_unique<PeakPowerPiece>(num_variables_, scenario_.objective.peak_weight));
   // One guess per problem: its transfer time is the NLP's time scale, and it is the start. It
   // is the horizontal move's, between the top of the lift and the start of the lowering.
   const Scenario horizontal = HorizontalMove(scenario_);  // the guess keeps a reference
@@ -140,67 +144,34 @@ CollocationProblem::CollocationProblem(const Scenario& scenario)
     }
   }
 
-  if (storage_) SetStorageGuess(*scenario_.drives.storage, *storage_, &initial_point_);
-  if (peak_variable_ >= 0) initial_point_[peak_variable_] = GuessedPeak();
+  // In order, so that a piece's guess reads the grid power with the guesses before it.
+  const MoveGuess move{num_move_intervals(), [this](int move_interval, double tau) {
+                         return GridPowerAt(initial_point_.data(), move_interval, tau);
+                       }};
+  for (const auto& piece : pieces_) piece->SetGuess(move, &initial_point_);
 
   grid_conflict_ = timed_ends() ? plan_.conflict
                                 : RestPointConflict(scenario_, stages_.grid(), obstacles_);
   // Before the rows: InterpolatedBoundRows checks against them.
   SetBounds();
-  if (timed_ends())
-    AddTimedRowFamilies();
-  else
-    AddRowFamilies();
+  AddRowFamilies();
   scaling_.constraints = rows_.row_scales();
 
   SetObjective();
   ComputeVariableScales();
   scaling_.objective = ObjectiveScale();
   rows_.BuildSparsity();
-  // p couples every stage, and so does the store's chain of charges.
-  if (peak_variable_ >= 0 || storage_) stage_structure_ = {};
+  for (const auto& piece : pieces_)
+    if (piece->CouplesStages()) stage_structure_ = {};
 }
 
 CollocationProblem::~CollocationProblem() = default;
-
-void CollocationProblem::AddRowFamilies() {
-  auto family = [this](std::unique_ptr<RowFamily> made) {
-    families_.push_back(std::move(made));
-    return families_.back().get();
-  };
-  RowFamily* defects = family(std::make_unique<CollocationDefects>(scenario_, stages_, units_));
-  std::vector<RowFamily*> at_each_point;
-  for (auto& made : PointFamilies(scenario_, stages_, units_, peak_variable_, storage_.get(), 0))
-    at_each_point.push_back(family(std::move(made)));
-  RowFamily* bounds = family(std::make_unique<InterpolatedBoundRows>(
-      scenario_, stages_, obstacles_, units_, variable_lower_, variable_upper_, &grid_conflict_));
-
-  const std::vector<double>& collocation = stages_.collocation_points();
-  // The last Gauss point is not a node: its state is interpolated, so its bounds are rows.
-  const StageSchedule schedule = {{{0.0}, at_each_point},
-                                  {collocation, {defects}},
-                                  {collocation, at_each_point},
-                                  {{1.0}, at_each_point},
-                                  {{collocation.back()}, {bounds}}};
-  const VariableLayout& layout = stages_.layout();
-  for (int k = 0; k < layout.intervals(); ++k) {
-    stage_structure_.variable_begin.push_back(k == 0 ? 0 : layout.state(layout.node(k, 0), 0));
-    stage_structure_.row_begin.push_back(rows_.num_rows());
-    AddStageRows(schedule, k, &rows_);
-  }
-  // The end node, the last stage.
-  stage_structure_.variable_begin.push_back(layout.state(layout.num_nodes() - 1, 0));
-  stage_structure_.row_begin.push_back(rows_.num_rows());
-  stage_structure_.variable_begin.push_back(num_variables_);
-  stage_structure_.row_begin.push_back(rows_.num_rows());
-}
 
 void CollocationProblem::SetBounds() {
   variable_lower_.assign(num_variables_, -kInf);
   variable_upper_.assign(num_variables_, kInf);
   SetNodeBounds(scenario_, stages_, obstacles_, &variable_lower_, &variable_upper_);
-  if (storage_)
-    SetStorageBounds(*scenario_.drives.storage, *storage_, &variable_lower_, &variable_upper_);
+  for (const auto& piece : pieces_) piece->SetBounds(&variable_lower_, &variable_upper_);
   if (!timed_ends()) {
     FixRestPoints(scenario_, layout(), &variable_lower_, &variable_upper_);
     return;
@@ -213,7 +184,7 @@ void CollocationProblem::SetBounds() {
                min_junction_speed_, &variable_lower_, &variable_upper_);
 }
 
-void CollocationProblem::AddTimedRowFamilies() {
+void CollocationProblem::AddRowFamilies() {
   auto keep = [this](std::vector<std::unique_ptr<RowFamily>> made) {
     std::vector<RowFamily*> kept;
     for (auto& family : made) {
@@ -227,11 +198,11 @@ void CollocationProblem::AddTimedRowFamilies() {
     return families_.back().get();
   };
   const std::vector<double>& collocation = stages_.collocation_points();
-  // The spatial phase's schedule, as in AddRowFamilies.
+  // The spatial phase's schedule. The last Gauss point is not a node: its state is
+  // interpolated, so its bounds are rows.
   RowFamily* defects = family(std::make_unique<CollocationDefects>(scenario_, stages_, units_));
   const std::vector<RowFamily*> spatial_points =
-      keep(PointFamilies(scenario_, stages_, units_, peak_variable_, storage_.get(),
-                         FirstMoveInterval(kSpatialPhase)));
+      keep(PointFamilies(scenario_, stages_, units_, pieces_, FirstMoveInterval(kSpatialPhase)));
   RowFamily* bounds = family(std::make_unique<InterpolatedBoundRows>(
       scenario_, stages_, obstacles_, units_, variable_lower_, variable_upper_, &grid_conflict_));
   const StageSchedule spatial = {{{0.0}, spatial_points},
@@ -242,7 +213,7 @@ void CollocationProblem::AddTimedRowFamilies() {
   // A time phase's: the same steps in t, and the equal durations.
   auto time_schedule = [&](const TimeStages& phase, int first) {
     const std::vector<RowFamily*> points =
-        keep(PointFamilies(scenario_, phase, units_, peak_variable_, storage_.get(), first));
+        keep(PointFamilies(scenario_, phase, units_, pieces_, first));
     std::vector<RowFamily*> at_start = points;
     at_start.push_back(family(std::make_unique<EqualDurationRows>(phase, units_)));
     RowFamily* time_defects =
@@ -282,6 +253,7 @@ void CollocationProblem::AddTimedRowFamilies() {
     previous = &layout;
     previous_spatial = time_phase == nullptr;
   }
+  // The last phase's end node, the last stage.
   stage(previous->state(previous->num_nodes() - 1, 0));
   stage(num_variables_);
 }
@@ -386,22 +358,17 @@ void CollocationProblem::SetObjective() {
       time_weight + energy_weight * scenario_.drives.auxiliary_power;
   objective_gradient_[FinalState(model::kTrolleyEnergy)] = energy_weight;
   objective_gradient_[FinalState(model::kHoistEnergy)] = energy_weight;
-  if (peak_variable_ >= 0)
-    objective_gradient_[peak_variable_] = energy_weight * scenario_.objective.peak_weight;
-  // What the grid put into the store is grid energy too.
-  if (storage_) objective_gradient_[storage_->bus_energy(storage_->intervals())] = energy_weight;
+  for (const auto& piece : pieces_) piece->AddObjectiveGradient(energy_weight, &objective_gradient_);
 }
 
-double CollocationProblem::GuessedPeak() const {
-  double peak = -kInf;
+double CollocationProblem::GridPowerAt(const double* x, int move_interval, double tau) const {
   double z[kNumDrives];
-  for (int k = 0; k < num_move_intervals(); ++k) {
-    for (double tau : {0.0, 1.0}) {
-      MoveAuxAt(initial_point_.data(), k, tau, z);
-      peak = std::max(peak, z[0] + z[1] + scenario_.drives.auxiliary_power);
-    }
-  }
-  return peak;
+  MoveAuxAt(x, move_interval, tau, z);
+  double power = z[0] + z[1] + scenario_.drives.auxiliary_power;
+  for (const auto& piece : pieces_)
+    for (const auto& [variable, weight] : piece->GridPowerTerm(move_interval, tau))
+      power += weight * x[variable];
+  return power;
 }
 
 void CollocationProblem::ComputeVariableScales() {
@@ -415,8 +382,7 @@ void CollocationProblem::ComputeVariableScales() {
     for (int d = 0; d < kNumDrives; ++d)
       for (int m = 0; m < layout.aux_size(); ++m) scales[layout.aux(k, d, m)] = units_.Power(d);
   }
-  if (peak_variable_ >= 0) scales[peak_variable_] = units_.GridPower();
-  if (storage_) SetStorageScales(*storage_, units_, &scales);
+  for (const auto& piece : pieces_) piece->SetScales(units_, &scales);
   if (!timed_ends()) return;
   for (Phase each : PhasesInOrder()) {
     const TimeStages* phase = TimePhase(each);
@@ -442,13 +408,12 @@ double CollocationProblem::ObjectiveScale() const {
   const double energy = std::fabs(x[FinalState(model::kTrolleyEnergy)] +
                                   x[FinalState(model::kHoistEnergy)]);
   const double floor = 1e-3 * units_.energy;
-  // The peak's term at the guess, kept from vanishing likewise (the floor's power).
-  const double peak = peak_variable_ < 0 ? 0.0
-                                         : objective_gradient_[peak_variable_] *
-                                               std::max(std::fabs(x[peak_variable_]),
-                                                        floor / units_.time);
+  // The pieces' terms at the guess, kept from vanishing likewise.
+  double pieces = 0.0;
+  for (const auto& piece : pieces_)
+    pieces += piece->ObjectiveScaleShare(objective_gradient_, x, floor, units_);
   return objective_gradient_[FinalState(model::kTime)] * x[FinalState(model::kTime)] +
-         objective_gradient_[FinalState(model::kTrolleyEnergy)] * std::max(energy, floor) + peak;
+         objective_gradient_[FinalState(model::kTrolleyEnergy)] * std::max(energy, floor) + pieces;
 }
 
 void CollocationProblem::VariableBounds(double* lower, double* upper) const {

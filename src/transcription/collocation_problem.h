@@ -1,7 +1,8 @@
 // Direct Legendre collocation of the crane problem as an NLP: the phases of phase_plan.h (the
 // paper's spatial phase, section 3, alone, or between two time phases), the rows of the
 // families in row_family.h at the points of each phase's stages, the state and force bounds,
-// the rest points, the junctions between phases and the Mayer objective.
+// the rest points, the junctions between phases and the Mayer objective; and the pieces that
+// span the whole move (move_piece.h): the peak grid power and the DC-bus store.
 #pragma once
 
 #include <memory>
@@ -13,10 +14,12 @@
 #include "stsopt/scenario.h"
 #include "transcription/characteristic_scales.h"
 #include "transcription/grid_obstacles.h"
+#include "transcription/move_piece.h"
+#include "transcription/peak_power_piece.h"
 #include "transcription/phase_plan.h"
 #include "transcription/row_family.h"
 #include "transcription/spatial_stages.h"
-#include "transcription/storage_rows.h"
+#include "transcription/storage_piece.h"
 #include "transcription/term_assembly.h"
 #include "transcription/time_stages.h"
 #include "transcription/variable_layout.h"
@@ -115,24 +118,23 @@ class CollocationProblem final : public nlp::Problem {
 
   double FinalTime(const double* x) const;
   double FinalEnergy(const double* x, int drive) const;
-  // With objective.peak_weight > 0 the last variable is the peak grid power p, held above
-  // z_T + z_H + drives.auxiliary_power (+ the store's c - d) at the grid power rows' points;
-  // -1 without. It couples
-  // every stage, so the problem then declares no stage structure.
-  int peak_variable() const { return peak_variable_; }
-  // The DC-bus store's variables (storage_rows.h), before p; null without drives.storage.
-  const StorageLayout* storage() const { return storage_.get(); }
+  // [W] z_T + z_H + drives.auxiliary_power and the move pieces' terms (the store's c - d) at
+  // unit coordinate tau of a move interval: what the grid power rows bound.
+  double GridPowerAt(const double* x, int move_interval, double tau) const;
+  // With objective.peak_weight > 0 the last variable is the peak grid power p
+  // (peak_power_piece.h); -1 without.
+  int peak_variable() const { return peak_ != nullptr ? peak_->variable() : -1; }
+  // The DC-bus store's variables (storage_piece.h), before p; null without drives.storage.
+  const StorageLayout* storage() const { return store_ != nullptr ? &store_->layout() : nullptr; }
 
  private:
+  // Every phase's rows in time order, stage by stage (the spatial phase alone is one phase).
   void AddRowFamilies();
-  void AddTimedRowFamilies();
   void SetBounds();
   // Index of the move's final state `component` (model::SpatialState).
   int FinalState(int component) const;
   void SetObjective();
   void ComputeVariableScales();
-  // p at the guess: the largest z_T + z_H + auxiliary at the interval ends.
-  double GuessedPeak() const;
   double ObjectiveScale() const;
 
   Scenario scenario_;
@@ -141,8 +143,10 @@ class CollocationProblem final : public nlp::Problem {
   SpatialStages stages_;
   std::unique_ptr<TimeStages> set_down_, hoist_lower_;
   int num_variables_ = 0;
-  int peak_variable_ = -1;
-  std::unique_ptr<StorageLayout> storage_;
+  // In the order of their variables, after the phases'; the row families point into them.
+  std::vector<std::unique_ptr<MovePiece>> pieces_;
+  const StoragePiece* store_ = nullptr;   // among pieces_, or null
+  const PeakPowerPiece* peak_ = nullptr;  // among pieces_, or null
   double min_junction_speed_ = 0.0;
   GridObstacles obstacles_;
   std::string grid_conflict_;

@@ -2,6 +2,8 @@
 
 #include <limits>
 #include <optional>
+#include <utility>
+#include <vector>
 
 #include "transcription/model_functions.h"
 
@@ -24,7 +26,11 @@ void GridPowerRows::AddRows(int interval, double tau, TermAssembly* rows) {
   // A z of degree q <= 1 is largest at an end of the interval, so the rows there hold it at
   // every point in between (and a row at a collocation point would repeat them, a linearly
   // dependent active set); higher degrees get a row at each epigraph point.
-  if (!scenario_.limits.grid_power && peak_variable_ < 0) return;
+  std::vector<LinearCombination> ceilings;
+  for (const MovePiece* piece : pieces_)
+    if (LinearCombination ceiling = piece->GridPowerCeiling(); !ceiling.empty())
+      ceilings.push_back(std::move(ceiling));
+  if (!scenario_.limits.grid_power && ceilings.empty()) return;
   const int aux_degree = scenario_.discretization.aux_degree;
   if (aux_degree == 0 && tau != 0.0) return;
   if (aux_degree == 1 && tau != 0.0 && tau != 1.0) return;
@@ -36,9 +42,9 @@ void GridPowerRows::AddRows(int interval, double tau, TermAssembly* rows) {
                                  units_.GridPower());
     rows->AddLinear(row, grid, 1.0);
   }
-  if (peak_variable_ >= 0) {  // p - z_T - z_H (- c + d) >= auxiliary
+  for (const LinearCombination& ceiling : ceilings) {  // ceiling - grid >= auxiliary
     const int row = rows->AddRow(auxiliary, kInf, units_.GridPower());
-    rows->AddLinear(row, {{peak_variable_, 1.0}}, 1.0);
+    rows->AddLinear(row, ceiling, 1.0);
     rows->AddLinear(row, grid, -1.0);
   }
 }
@@ -49,9 +55,9 @@ LinearCombination GridPowerRows::GridPower(int interval, double tau) const {
     const LinearCombination z = stages_.AuxCombination(interval, tau, d);
     grid.insert(grid.end(), z.begin(), z.end());
   }
-  if (storage_ != nullptr) {
-    const LinearCombination net = storage_->NetPower(first_interval_ + interval);
-    grid.insert(grid.end(), net.begin(), net.end());
+  for (const MovePiece* piece : pieces_) {
+    const LinearCombination term = piece->GridPowerTerm(first_interval_ + interval, tau);
+    grid.insert(grid.end(), term.begin(), term.end());
   }
   return grid;
 }

@@ -4,10 +4,12 @@
 #pragma once
 
 #include <memory>
+#include <utility>
+#include <vector>
 
-#include "transcription/point_function.h"
+#include "transcription/move_piece.h"
 #include "transcription/phase_stages.h"
-#include "transcription/storage_rows.h"
+#include "transcription/point_function.h"
 
 namespace stsopt::transcription {
 
@@ -16,26 +18,24 @@ namespace stsopt::transcription {
 void AddPowerLimitRows(const Limits& limits, const CharacteristicScales& units, Term* powers,
                        TermAssembly* rows);
 
-// The grid power z_T + z_H + drives.auxiliary_power, linear in z, plus the store's net power
-// c - d when there is a store (`storage`, whose move interval `first_interval` is the phase's
-// interval 0): <= limits.grid_power, and <= the peak variable p (objective.peak_weight;
-// peak_variable < 0 when there is none).
+// The grid power z_T + z_H + drives.auxiliary_power, linear in z, plus the move pieces' terms
+// (move_piece.h; the phase's interval 0 is the move's interval `first_interval`):
+// <= limits.grid_power, and <= each piece's ceiling.
 class GridPowerRows final : public PhaseRowFamily {
  public:
+  // The pieces must outlive this object.
   GridPowerRows(const Scenario& scenario, const PhaseStages& stages,
-                const CharacteristicScales& units, int peak_variable,
-                const StorageLayout* storage = nullptr, int first_interval = 0)
+                const CharacteristicScales& units, std::vector<const MovePiece*> pieces,
+                int first_interval)
       : PhaseRowFamily(scenario, stages, units),
-        peak_variable_(peak_variable),
-        storage_(storage),
+        pieces_(std::move(pieces)),
         first_interval_(first_interval) {}
   void AddRows(int interval, double tau, TermAssembly* rows) override;
 
  private:
-  // z_T + z_H (+ c - d) at the point.
+  // z_T + z_H and the pieces' terms at the point.
   LinearCombination GridPower(int interval, double tau) const;
-  int peak_variable_;
-  const StorageLayout* storage_;
+  std::vector<const MovePiece*> pieces_;
   int first_interval_;
 };
 

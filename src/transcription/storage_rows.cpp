@@ -22,37 +22,6 @@ struct StorageStepFunction {
 
 double OneWayEfficiency(const DcBusStorage& storage) { return std::sqrt(storage.efficiency); }
 
-void SetStorageBounds(const DcBusStorage& storage, const StorageLayout& layout,
-                      std::vector<double>* lower, std::vector<double>* upper) {
-  for (int k = 0; k < layout.intervals(); ++k) {
-    for (int variable : {layout.charge(k), layout.discharge(k)})
-      (*lower)[variable] = 0.0, (*upper)[variable] = storage.power;
-  }
-  for (int j = 0; j <= layout.intervals(); ++j)
-    (*lower)[layout.charge_state(j)] = 0.0, (*upper)[layout.charge_state(j)] = storage.capacity;
-  (*lower)[layout.charge_state(0)] = (*upper)[layout.charge_state(0)] = storage.initial_charge;
-  (*lower)[layout.charge_state(layout.intervals())] = storage.RequiredFinalCharge();
-  (*lower)[layout.bus_energy(0)] = (*upper)[layout.bus_energy(0)] = 0.0;
-}
-
-void SetStorageGuess(const DcBusStorage& storage, const StorageLayout& layout,
-                     std::vector<double>* x) {
-  for (int k = 0; k < layout.intervals(); ++k)
-    (*x)[layout.charge(k)] = (*x)[layout.discharge(k)] = 0.0;
-  for (int j = 0; j <= layout.intervals(); ++j) {
-    (*x)[layout.charge_state(j)] = storage.initial_charge;
-    (*x)[layout.bus_energy(j)] = 0.0;
-  }
-}
-
-void SetStorageScales(const StorageLayout& layout, const CharacteristicScales& units,
-                      std::vector<double>* scales) {
-  for (int k = 0; k < layout.intervals(); ++k)
-    (*scales)[layout.charge(k)] = (*scales)[layout.discharge(k)] = units.GridPower();
-  for (int j = 0; j <= layout.intervals(); ++j)
-    (*scales)[layout.charge_state(j)] = (*scales)[layout.bus_energy(j)] = units.energy;
-}
-
 StorageRows::StorageRows(const Scenario& scenario, const PhaseStages& stages,
                          const CharacteristicScales& units, const StorageLayout& layout,
                          int first_interval)

@@ -1,9 +1,9 @@
-// The DC-bus store (drives.storage) in the NLP, a piece of its own beside the phases. Over each
-// interval k of the move (all phases in time order) the store charges at c_k and discharges at
-// d_k, both measured at the bus, held constant over the interval and in [0, power]. At every
-// interval end j it holds the state of charge s_j, in [0, capacity], and q_j, the bus energy
-// put into the store so far (charged less discharged). Both are integrated like the Mayer
-// energies, exactly for the piecewise-constant powers:
+// The DC-bus store (drives.storage) in the NLP, a piece of its own beside the phases
+// (storage_piece.h). Over each interval k of the move (all phases in time order) the store
+// charges at c_k and discharges at d_k, both measured at the bus, held constant over the
+// interval and in [0, power]. At every interval end j it holds the state of charge s_j, in
+// [0, capacity], and q_j, the bus energy put into the store so far (charged less discharged).
+// Both are integrated like the Mayer energies, exactly for the piecewise-constant powers:
 //   s_{k+1} = s_k + (eta c_k - d_k / eta) (t_{k+1} - t_k),  eta = sqrt(efficiency),
 //   q_{k+1} = q_k + (c_k - d_k) (t_{k+1} - t_k),
 // with s_0 = initial_charge, s_K >= final_charge (at least) and q_0 = 0. The grid sees the net,
@@ -43,16 +43,6 @@ class StorageLayout {
 
 // The share of the round trip lost each way.
 double OneWayEfficiency(const DcBusStorage& storage);
-
-// Powers in [0, power], charges in [0, capacity], s_0 and q_0 fixed, s_K >= final_charge.
-void SetStorageBounds(const DcBusStorage& storage, const StorageLayout& layout,
-                      std::vector<double>* lower, std::vector<double>* upper);
-// Idle: no power, the initial charge throughout.
-void SetStorageGuess(const DcBusStorage& storage, const StorageLayout& layout,
-                     std::vector<double>* x);
-// Powers by the grid's scale, charges and bus energies by the energy scale.
-void SetStorageScales(const StorageLayout& layout, const CharacteristicScales& units,
-                      std::vector<double>* scales);
 
 // The two integration rows of each interval of one phase, whose interval 0 is the move's
 // interval `first_interval`; added once per interval (at its start).
