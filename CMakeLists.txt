@@ -92,6 +92,7 @@ add_library(stsopt
   src/transcription/state_bounds.cpp
   src/transcription/boundary_conditions.cpp
   src/transcription/collocation_problem.cpp
+  src/transcription/interval_duration_rows.cpp
   src/transcription/trajectory_points.cpp
   src/transcription/initial_guess.cpp
   src/transcription/characteristic_scales.cpp

@@ -44,6 +44,11 @@ void DiscretizationArguments::AddTo(CLI::App* command) {
   command->add_option("--grading", grading,
                       "For --grid graded: 0 uniform .. 1 full cosine (default: the scenario's, "
                       "else 0.5)");
+  command->add_option("--max-interval-periods", max_interval_periods,
+                      "The longest an interval may last, as a share of the sway period "
+                      "2 pi sqrt(l/g), in (0, 1]; 0.5 keeps a slow, energy-heavy optimum "
+                      "resolved (default: the scenario's discretization.max_interval_periods, "
+                      "else no bound)");
 }
 
 bool DiscretizationArguments::ApplyTo(Scenario* scenario, std::string* error) const {
@@ -55,6 +60,7 @@ bool DiscretizationArguments::ApplyTo(Scenario* scenario, std::string* error) co
   if (grid) d.grid = *grid;
   if (grading) d.grading = *grading;
   if (time_intervals) d.time_intervals = *time_intervals;
+  if (max_interval_periods) d.max_interval_periods = *max_interval_periods;
   if (!scenario->IsValid(error)) return false;
   // A grading the grid ignores is a mistake, not a no-op.
   if (grading && d.grid != kGradedGrid) {

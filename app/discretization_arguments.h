@@ -1,5 +1,5 @@
 // The discretization overrides every solving command takes: --phases, --intervals, --degree,
-// --time-intervals, --aux-degree, --grid, --grading.
+// --time-intervals, --aux-degree, --grid, --grading, --max-interval-periods.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -14,7 +14,7 @@ namespace stsopt::cli {
 struct DiscretizationArguments {
   std::optional<int> intervals, degree, aux_degree, time_intervals;
   std::optional<std::string> grid, phases;
-  std::optional<double> grading;
+  std::optional<double> grading, max_interval_periods;
 
   // Declares the options on `command`, bound to this.
   void AddTo(CLI::App* command);

@@ -35,7 +35,11 @@ std::string FailureAdvice(const Scenario& scenario, SolveStatus status, bool war
   if (!ObjectiveScaleWarning(scenario, "").empty()) {
     advice.push_back("likely cause: no `objective` block at crane scale, so a second weighs as "
                      "much as a joule and the optimum is a very slow move; add " +
-                     ObjectiveBlockFor(scenario));
+                     ObjectiveBlockFor(scenario) +
+                     (scenario.discretization.max_interval_periods
+                          ? std::string()
+                          : std::string(", or keep the weights and bound the intervals to half "
+                                        "a sway period (--max-interval-periods 0.5)")));
   }
   if (status == SolveStatus::kInfeasible) {
     int stack = -1;

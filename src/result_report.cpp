@@ -28,6 +28,15 @@ std::string ResultReport(const Solution& s) {
                 s.summary.objective, alpha, s.final_time, scales.time_scale, 1.0 - alpha,
                 energy_term.c_str(), util::FormatEnergy(scales.energy_scale, scale_unit).c_str());
   out += Format("  final time   %.4f s\n", s.final_time);
+  if (s.intervals_at_resolution_bound > 0) {
+    out += Format("  resolution   %d interval%s at discretization.max_interval_periods (%.3g sway "
+                  "periods):\n"
+                  "               the grid, not the crane, limits how slow this move is; more "
+                  "intervals\n"
+                  "               may find a slower, cheaper one\n",
+                  s.intervals_at_resolution_bound, s.intervals_at_resolution_bound == 1 ? "" : "s",
+                  *s.scenario.discretization.max_interval_periods);
+  }
   std::string auxiliary =
       s.energy_auxiliary != 0.0
           ? Format(", auxiliaries %s", util::FormatEnergy(s.energy_auxiliary, energy).c_str())

@@ -264,6 +264,15 @@ bool Scenario::IsValid(std::string* error) const {
                            std::to_string(kMaxTimeIntervals) + " (got " +
                            std::to_string(discretization.time_intervals) + ")");
   }
+  if (discretization.max_interval_periods &&
+      !(*discretization.max_interval_periods > 0 &&
+        *discretization.max_interval_periods <= kMaxIntervalPeriods)) {
+    return Fail(error, util::Format("discretization.max_interval_periods: must be in (0, %g] "
+                                    "sway periods (more would let through plans the "
+                                    "verification refuses as under-resolved)",
+                                    kMaxIntervalPeriods) +
+                           Got(*discretization.max_interval_periods));
+  }
   if (discretization.phases == kTimedEndsPhases && discretization.intervals < 4) {
     return Fail(error, "discretization.intervals: must be >= 4 with \"phases\": \"timed_ends\" "
                        "(a time phase at each end and the spatial phase between; got " +
@@ -456,8 +465,12 @@ std::string DiscretizationLabel(const Discretization& d) {
   const std::string grid = d.grid == kGradedGrid
                                ? util::Format("graded grid (grading %.3g)", d.grading)
                                : d.grid + " grid";
-  return util::Format("%s, N %d, degree %d, aux_degree %d, %s", phases.c_str(), d.intervals,
-                      d.degree, d.aux_degree, grid.c_str());
+  const std::string bound =
+      d.max_interval_periods
+          ? util::Format(", intervals <= %.3g sway periods", *d.max_interval_periods)
+          : "";
+  return util::Format("%s, N %d, degree %d, aux_degree %d, %s%s", phases.c_str(), d.intervals,
+                      d.degree, d.aux_degree, grid.c_str(), bound.c_str());
 }
 
 Scenario PaperScenario(const std::string& phases) {

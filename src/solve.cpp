@@ -9,6 +9,7 @@
 #include "solver/ipopt_solver.h"
 #include "transcription/collocation_problem.h"
 #include "transcription/energy_breakdown.h"
+#include "transcription/interval_duration_rows.h"
 #include "transcription/storage_outcome.h"
 #include "transcription/solver_frame.h"
 
@@ -29,6 +30,7 @@ void FillFromIterate(const transcription::SolverFrame& frame,
   solution->power_peaks = transcription::PeaksOf(problem, x);
   solution->storage = transcription::StorageOf(problem, x);
   solution->trajectory = frame.Trajectory(problem, x);
+  solution->intervals_at_resolution_bound = transcription::IntervalsAtDurationBound(problem, x);
   solution->iterate = std::move(iterate);
 }
 

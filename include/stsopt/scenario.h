@@ -117,7 +117,15 @@ struct Discretization {
   std::string phases = kTimedEndsPhases;
   // With "timed_ends": intervals of each time phase's own time grid (1..kMaxTimeIntervals).
   int time_intervals = 8;
+  // The longest any interval may last, as a share of the payload's sway period 2 pi sqrt(l / g)
+  // there (0 < share <= kMaxIntervalPeriods). Absent: no bound (the paper's problem). 0.5 keeps
+  // a slow, energy-heavy optimum resolved (README, "The resolution bound").
+  std::optional<double> max_interval_periods;
 };
+
+// The verification's line for a resolved plan (one sway period per interval, verify.h), so a
+// bound above it could not make a plan pass.
+inline constexpr double kMaxIntervalPeriods = 1.0;
 
 // The defaults that go with a phase kind: what a scenario file or the command line gets for the
 // fields it leaves out once it names `phases`. An unknown kind gets the timed-ends defaults, with

@@ -175,6 +175,10 @@ struct Solution {
   PowerPeaks power_peaks;  // see PeakPowersOf
   std::vector<TrajectoryPoint> trajectory;
   NlpIterate iterate;
+  // The move intervals at discretization.max_interval_periods (within 1 %): where there are
+  // any, the grid, not the crane, limits how slow the move is, and more intervals may find a
+  // slower, cheaper one. 0 without the bound.
+  int intervals_at_resolution_bound = 0;
 };
 
 

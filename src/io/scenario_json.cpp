@@ -147,7 +147,7 @@ bool ReadScenario(const Json& root, Scenario* scenario, std::string* error) {
   Discretization& settings = scenario->discretization;
   if (!ReadObject(root, "discretization",
                   {"intervals", "degree", "aux_degree", "grid", "grading", "phases",
-                   "time_intervals"},
+                   "time_intervals", "max_interval_periods"},
                   false,
                   &discretization, error)) {
     return false;
@@ -167,7 +167,9 @@ bool ReadScenario(const Json& root, Scenario* scenario, std::string* error) {
         !ReadString(*discretization, key, "grid", &settings.grid, error, /*required=*/false) ||
         !ReadNumber(*discretization, key, "grading", &settings.grading, error,
                     /*required=*/false) ||
-        !ReadInteger(*discretization, key, "time_intervals", &settings.time_intervals, error)) {
+        !ReadInteger(*discretization, key, "time_intervals", &settings.time_intervals, error) ||
+        !ReadOptionalNumber(*discretization, key, "max_interval_periods",
+                            &settings.max_interval_periods, error)) {
       return false;
     }
   }
@@ -277,6 +279,9 @@ std::string ScenarioToJson(const Scenario& scenario, int indent) {
                             {"grading", scenario.discretization.grading},
                             {"phases", scenario.discretization.phases},
                             {"time_intervals", scenario.discretization.time_intervals}};
+  if (scenario.discretization.max_interval_periods)  // absent: no bound
+    json["discretization"]["max_interval_periods"] =
+        *scenario.discretization.max_interval_periods;
   json["objective"] = {{"time_scale", scenario.objective.time_scale},
                        {"energy_scale", scenario.objective.energy_scale}};
   // Only when given, so that files without a peak penalty read as before.

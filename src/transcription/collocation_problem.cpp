@@ -9,6 +9,7 @@
 #include "transcription/drive_limit_rows.h"
 #include "transcription/epigraph_rows.h"
 #include "transcription/initial_guess.h"
+#include "transcription/interval_duration_rows.h"
 #include "transcription/state_bounds.h"
 #include "transcription/time_phase_guess.h"
 #include "transcription/time_phase_rows.h"
@@ -72,6 +73,8 @@ std::vector<std::unique_ptr<RowFamily>> PointFamilies(
   made.push_back(std::make_unique<GridPowerRows>(scenario, stages, units, std::move(in_grid_power),
                                                  first_interval));
   made.push_back(std::make_unique<TrolleySpeedRows>(scenario, stages, units));
+  if (scenario.discretization.max_interval_periods)
+    made.push_back(std::make_unique<IntervalDurationRows>(scenario, stages, units));
   for (const auto& piece : pieces)
     for (auto& family : piece->PointFamilies(scenario, stages, units, first_interval))
       made.push_back(std::move(family));
