@@ -10,6 +10,7 @@ endif()
 
 option(STSOPT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(STSOPT_BUILD_BENCHMARKS "Build the Google Benchmark timings" ON)
+option(STSOPT_BUILD_PYTHON "Build the Python module stsopt (pybind11)" ON)
 # `make test-sanitize` and `make fuzz` (README, "Robustness checks") build in their own folders
 # with these; every target, the library included, is instrumented alike.
 set(STSOPT_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined")
@@ -181,6 +182,17 @@ target_compile_options(stsopt_cli PRIVATE -Wall -Wextra)
 if(STSOPT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(STSOPT_BUILD_PYTHON)
+  # Debian's interpreter, whose python3-numpy the bindings' tests import (a python3 earlier on
+  # PATH, e.g. pyenv's, has neither Debian's numpy nor its pybind11).
+  if(NOT DEFINED PYTHON_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the bindings are for")
+  endif()
+  find_package(pybind11 CONFIG REQUIRED)
+  # The library goes into a shared module.
+  set_target_properties(stsopt PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  add_subdirectory(python)
 endif()
 if(STSOPT_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -58,7 +58,7 @@ SANITIZE_BUILD_DIR ?= build-sanitize
 SANITIZE_LABEL_EXCLUDE ?= solve-heavy
 test-sanitize: deps
 	@cmake -S . -B $(SANITIZE_BUILD_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-	  -DSTSOPT_SANITIZE=address,undefined -DSTSOPT_BUILD_BENCHMARKS=OFF \
+	  -DSTSOPT_SANITIZE=address,undefined -DSTSOPT_BUILD_BENCHMARKS=OFF -DSTSOPT_BUILD_PYTHON=OFF \
 	  -DSTSOPT_BUILD_SOLVE_HEAVY_TESTS=$(if $(findstring solve-heavy,$(SANITIZE_LABEL_EXCLUDE)),OFF,ON) \
 	  $(CMAKE_LAUNCHER_FLAG) >/dev/null
 	@cmake --build $(SANITIZE_BUILD_DIR) -j $(JOBS)

@@ -13,7 +13,7 @@ launcher=()
 if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
   -DSTSOPT_SANITIZE=address,undefined -DSTSOPT_BUILD_FUZZERS=ON -DSTSOPT_BUILD_TESTS=OFF \
-  -DSTSOPT_BUILD_BENCHMARKS=OFF "${launcher[@]}" >/dev/null
+  -DSTSOPT_BUILD_BENCHMARKS=OFF -DSTSOPT_BUILD_PYTHON=OFF "${launcher[@]}" >/dev/null
 cmake --build "$build_dir" -j "$jobs" \
   --target scenario_fuzzer solution_fuzzer solution_directory_fuzzer
 

@@ -13,6 +13,7 @@ packages=(
   fonts-dejavu-core     # the font the figures name (pngcairo needs one installed)
   libsuitesparse-dev    # AMD ordering and LDL factorization: the banded backend's KKT solve
   libgtest-dev libbenchmark-dev
+  python3-dev python3-pybind11 python3-numpy  # the Python module and its tests
   clang libclang-rt-14-dev  # make fuzz: clang and its libFuzzer, ASan and UBSan runtimes
 )
 missing=()

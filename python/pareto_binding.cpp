@@ -1,0 +1,73 @@
+#include <pybind11/stl.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bindings.h"
+#include "solve_arguments.h"
+#include "stsopt/pareto.h"
+
+namespace stsopt::python {
+namespace {
+
+py::dict PointDict(const ParetoPoint& point) {
+  py::dict d;
+  d["alpha"] = point.alpha;
+  d["status"] = ToString(point.status);
+  d["converged"] = point.converged();
+  d["objective"] = point.objective;
+  d["final_time"] = point.final_time;
+  d["energy"] = point.energy_total();
+  d["energy_trolley"] = point.energy_trolley;
+  d["energy_hoist"] = point.energy_hoist;
+  d["iterations"] = point.iterations;
+  d["dominated"] = point.dominated;
+  d["start"] = ToString(point.start);
+  d["message"] = point.message;
+  return d;
+}
+
+py::list Pareto(const Scenario& scenario, std::optional<std::vector<double>> alphas, int jobs,
+                bool continuation, bool verify, const std::string& backend, double time_limit,
+                const std::map<std::string, py::object>& ipopt_options, py::kwargs overrides) {
+  const Scenario swept = WithOverrides(scenario, overrides);
+  ParetoOptions options;
+  if (alphas) {
+    options.alphas = *alphas;
+    options.highlight = DefaultHighlights(options.alphas);
+  }
+  options.jobs = jobs;
+  options.continuation = continuation;
+  options.verify = verify;
+  options.solve = SolveOptionsFrom(backend, time_limit, ipopt_options);
+  std::string error;
+  if (!options.IsValid(&error)) throw py::value_error(error);
+  ParetoFront front;
+  {
+    py::gil_scoped_release unlocked;
+    front = SweepParetoFront(swept, options, &error);
+  }
+  if (!error.empty()) throw py::value_error(error);
+  py::list points;
+  for (const ParetoPoint& point : front.points) points.append(PointDict(point));
+  return points;
+}
+
+}  // namespace
+
+void BindPareto(py::module_& module) {
+  module.def("default_alphas", &DefaultParetoAlphas, "The sweep's default alphas (0.01..0.99).");
+  module.def("pareto", &Pareto, py::arg("scenario"), py::arg("alphas") = py::none(),
+             py::kw_only(), py::arg("jobs") = 1, py::arg("continuation") = true,
+             py::arg("verify") = true, py::arg("backend") = "ipopt-mumps",
+             py::arg("time_limit") = 0.0,
+             py::arg("ipopt_options") = std::map<std::string, py::object>{},
+             "Sweeps alpha as `stsopt pareto` does and returns one dict per alpha (ascending): "
+             "alpha, status, converged, objective, final_time [s], energy [J], energy_trolley, "
+             "energy_hoist, iterations, dominated, start, message. A point that did not "
+             "converge is in the list with its status, never as a solution. The keywords of "
+             "solve() override the scenario. Releases the GIL while sweeping.");
+}
+
+}  // namespace stsopt::python
