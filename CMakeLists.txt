@@ -106,6 +106,12 @@ add_library(stsopt
   src/linear_solver/pivoting_ldlt.cpp
   src/linear_solver/ma27_api.cpp
   src/io/scenario_json.cpp
+  src/io/scenario_sections.cpp
+  src/io/bay_json.cpp
+  src/bay/stowage.cpp
+  src/bay/bay_validation.cpp
+  src/bay/move_order.cpp
+  src/bay/bay_legs.cpp
   src/io/drives_json.cpp
   src/io/solution_json.cpp
   src/io/atomic_file.cpp

@@ -32,7 +32,26 @@ void FillFromIterate(const transcription::SolverFrame& frame,
   solution->iterate = std::move(iterate);
 }
 
+// The transcription's refusal of a grid, in the user's frame; empty when there is none.
+std::string GridConflict(const transcription::SolverFrame& frame,
+                         const transcription::CollocationProblem& problem) {
+  if (problem.grid_conflict().empty()) return "";
+  std::string message = problem.grid_conflict();
+  if (frame.mirrored()) message += " (positions of the loading move's mirror image, x -> -x)";
+  return message;
+}
+
 }  // namespace
+
+bool CheckSolvable(const Scenario& scenario, std::string* error) {
+  if (!scenario.IsValid(error)) return false;
+  const transcription::SolverFrame frame(scenario);
+  const transcription::CollocationProblem problem(frame.scenario());
+  const std::string conflict = GridConflict(frame, problem);
+  if (conflict.empty()) return true;
+  if (error != nullptr) *error = conflict;
+  return false;
+}
 
 Solution SolutionFromIterate(const Scenario& scenario, const SolveSummary& summary,
                              NlpIterate iterate) {
@@ -68,12 +87,10 @@ Solution Solve(const Scenario& scenario, const SolveOptions& options,
   // A point payload moving in +x (solver_frame.h); warm starts are in that frame too.
   const transcription::SolverFrame frame(scenario);
   const transcription::CollocationProblem problem(frame.scenario());
-  if (!problem.grid_conflict().empty()) {
+  if (const std::string conflict = GridConflict(frame, problem); !conflict.empty()) {
     summary.status = SolveStatus::kInvalidInput;
     summary.solver_status = "Invalid_Input";
-    summary.message = problem.grid_conflict();
-    if (frame.mirrored())
-      summary.message += " (positions of the loading move's mirror image, x -> -x)";
+    summary.message = conflict;
     return solution;
   }
   summary.num_variables = problem.num_variables();

@@ -194,6 +194,12 @@ std::string ResultReport(const Solution& solution);
 Solution Solve(const Scenario& scenario, const SolveOptions& options,
                const NlpIterate* warm_start = nullptr);
 
+// What Solve() refuses before solving (kInvalidInput) that the scenario alone decides:
+// Scenario::IsValid and the transcription's own checks (a grid that cannot keep a rest
+// point's window or the container's footprint clear). For a check of many scenarios before any
+// solve; names the field on failure.
+bool CheckSolvable(const Scenario& scenario, std::string* error);
+
 // The solution at the NLP point `iterate` of `scenario`'s transcription: final time, energies
 // and trajectory, as Solve() reports them. `iterate.x` must have the transcription's size
 // (else the solution has no trajectory). For results that crossed a process or a file.

@@ -9,6 +9,7 @@
 #include "io/builtin_scenarios.h"
 #include "io/drives_json.h"
 #include "io/json_fields.h"
+#include "io/scenario_sections.h"
 #include "stsopt/io.h"
 
 namespace stsopt {
@@ -16,36 +17,6 @@ namespace stsopt {
 namespace {
 
 using namespace io;  // the strict field readers
-
-bool ToRange(const Json& value, const std::string& path, Range* range, std::string* error) {
-  if (!value.is_array() || value.size() != 2) {
-    const std::string got = value.is_array()
-                                ? "an array of " + std::to_string(value.size()) + " elements"
-                                : std::string(value.type_name());
-    return Fail(error, path + ": expected an array of two numbers [min, max], got " + got);
-  }
-  return ToNumber(value[0], Index(path, 0), &range->min, error) &&
-         ToNumber(value[1], Index(path, 1), &range->max, error);
-}
-
-bool ReadRange(const Json& object, const std::string& path, const char* key, Range* range,
-               std::string* error) {
-  const Json* field = nullptr;
-  if (!FindField(object, path, key, true, &field, error)) return false;
-  return ToRange(*field, Join(path, key), range, error);
-}
-
-// An optional number that stays absent (std::nullopt) when the file does not give it.
-bool ReadOptionalNumber(const Json& object, const std::string& path, const char* key,
-                        std::optional<double>* number, std::string* error) {
-  const Json* field = nullptr;
-  if (!FindField(object, path, key, false, &field, error)) return false;
-  if (field == nullptr) return true;
-  double value = 0.0;
-  if (!ToNumber(*field, Join(path, key), &value, error)) return false;
-  *number = value;
-  return true;
-}
 
 // `vertical`: the optional straight lift ("lift" at the start, "lower" at the end).
 bool ReadRestPoint(const Json& root, const char* key, const char* vertical, RestPoint* point,
@@ -55,28 +26,6 @@ bool ReadRestPoint(const Json& root, const char* key, const char* vertical, Rest
          ReadNumber(*object, key, "x", &point->x, error) &&
          ReadNumber(*object, key, "depth", &point->depth, error) &&
          ReadNumber(*object, key, vertical, &point->vertical_travel, error, /*required=*/false);
-}
-
-bool ReadStacks(const Json& root, std::vector<Stack>* stacks, std::string* error) {
-  const Json* array = nullptr;
-  if (!FindField(root, "", "stacks", true, &array, error)) return false;
-  if (!array->is_array()) {
-    return Fail(error, std::string("stacks: expected an array, got ") + array->type_name());
-  }
-  stacks->clear();
-  for (size_t i = 0; i < array->size(); ++i) {
-    const std::string path = Index("stacks", i);
-    const Json& object = (*array)[i];
-    Stack stack;
-    if (!CheckObject(object, path, {"from", "to", "height"}, error) ||
-        !ReadNumber(object, path, "from", &stack.from, error) ||
-        !ReadNumber(object, path, "to", &stack.to, error) ||
-        !ReadNumber(object, path, "height", &stack.height, error)) {
-      return false;
-    }
-    stacks->push_back(stack);
-  }
-  return true;
 }
 
 bool ReadScenario(const Json& root, Scenario* scenario, std::string* error) {
@@ -103,32 +52,11 @@ bool ReadScenario(const Json& root, Scenario* scenario, std::string* error) {
   if (!ReadNumber(root, "", "rail_height", &scenario->rail_height, error) ||
       !ReadRestPoint(root, "start", "lift", &scenario->start, error) ||
       !ReadRestPoint(root, "end", "lower", &scenario->end, error) ||
-      !ReadStacks(root, &scenario->stacks, error)) {
+      !ReadStacks(root, "stacks", &scenario->stacks, error)) {
     return false;
   }
 
-  const Json* limits = nullptr;
-  Limits& bounds = scenario->limits;
-  if (!ReadObject(root, "limits",
-                  {"min_depth", "rope_length", "sway_angle", "trolley_force", "hoist_force",
-                   "clearance", "trolley_speed", "hoist_speed", "trolley_power", "hoist_power",
-                   "grid_power"},
-                  true, &limits, error) ||
-      !ReadNumber(*limits, "limits", "min_depth", &bounds.min_depth, error) ||
-      !ReadRange(*limits, "limits", "rope_length", &bounds.rope_length, error) ||
-      !ReadNumber(*limits, "limits", "sway_angle", &bounds.sway_angle, error) ||
-      !ReadRange(*limits, "limits", "trolley_force", &bounds.trolley_force, error) ||
-      !ReadRange(*limits, "limits", "hoist_force", &bounds.hoist_force, error) ||
-      // Optional: files from before it existed keep working, with no margin.
-      !ReadNumber(*limits, "limits", "clearance", &bounds.clearance, error, /*required=*/false) ||
-      // The drive limits: absent means the drive has none.
-      !ReadOptionalNumber(*limits, "limits", "trolley_speed", &bounds.trolley_speed, error) ||
-      !ReadOptionalNumber(*limits, "limits", "hoist_speed", &bounds.hoist_speed, error) ||
-      !ReadOptionalNumber(*limits, "limits", "trolley_power", &bounds.trolley_power, error) ||
-      !ReadOptionalNumber(*limits, "limits", "hoist_power", &bounds.hoist_power, error) ||
-      !ReadOptionalNumber(*limits, "limits", "grid_power", &bounds.grid_power, error)) {
-    return false;
-  }
+  if (!ReadLimits(root, &scenario->limits, error)) return false;
 
   // Optional (a point payload without it); when given, both keys are required.
   const Json* container = nullptr;
@@ -143,49 +71,8 @@ bool ReadScenario(const Json& root, Scenario* scenario, std::string* error) {
   }
 
   // Optional; each of its keys is optional too and keeps the default of its phase kind.
-  const Json* discretization = nullptr;
-  Discretization& settings = scenario->discretization;
-  if (!ReadObject(root, "discretization",
-                  {"intervals", "degree", "aux_degree", "grid", "grading", "phases",
-                   "time_intervals"},
-                  false,
-                  &discretization, error)) {
-    return false;
-  }
-  // The phase kind first: the fields left out take its defaults.
-  if (discretization != nullptr) {
-    std::string phases = settings.phases;
-    if (!ReadString(*discretization, "discretization", "phases", &phases, error,
-                    /*required=*/false)) {
-      return false;
-    }
-    settings = DefaultDiscretization(phases);
-    const char* const key = "discretization";
-    if (!ReadInteger(*discretization, key, "intervals", &settings.intervals, error) ||
-        !ReadInteger(*discretization, key, "degree", &settings.degree, error) ||
-        !ReadInteger(*discretization, key, "aux_degree", &settings.aux_degree, error) ||
-        !ReadString(*discretization, key, "grid", &settings.grid, error, /*required=*/false) ||
-        !ReadNumber(*discretization, key, "grading", &settings.grading, error,
-                    /*required=*/false) ||
-        !ReadInteger(*discretization, key, "time_intervals", &settings.time_intervals, error)) {
-      return false;
-    }
-  }
-
-  // Optional, and so is each of its keys (the paper's 1 s and 1 J).
-  const Json* objective = nullptr;
-  ObjectiveScales& scales = scenario->objective;
-  if (!ReadObject(root, "objective", {"time_scale", "energy_scale", "peak_weight"}, false,
-                  &objective, error)) {
-    return false;
-  }
-  if (objective != nullptr &&
-      (!ReadNumber(*objective, "objective", "time_scale", &scales.time_scale, error,
-                   /*required=*/false) ||
-       !ReadNumber(*objective, "objective", "energy_scale", &scales.energy_scale, error,
-                   /*required=*/false) ||
-       !ReadNumber(*objective, "objective", "peak_weight", &scales.peak_weight, error,
-                   /*required=*/false))) {
+  if (!ReadDiscretization(root, &scenario->discretization, error) ||
+      !ReadObjective(root, &scenario->objective, error)) {
     return false;
   }
 

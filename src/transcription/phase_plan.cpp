@@ -82,6 +82,15 @@ Limits PlanLimits(const Scenario& scenario) {
   return limits;
 }
 
+namespace {
+// The deepest a time phase's horizontal move may begin or end at: limits.clearance above the
+// highest stack in its window, with the window's slack.
+double WindowSafeDepth(const Scenario& scenario, const TimeWindow& window) {
+  const double slack = kWindowSlack * (window.to - window.from);
+  return scenario.SafeDepthOver(HighestStackOn(scenario, window.from - slack, window.to + slack));
+}
+}  // namespace
+
 PhasePlan PlanPhases(const Scenario& scenario) {
   PhasePlan plan;
   std::vector<double> grid = GridOf(scenario);
@@ -112,6 +121,13 @@ PhasePlan PlanPhases(const Scenario& scenario) {
   plan.lift = VerticalWindow(scenario.start);
   plan.lower = VerticalWindow(scenario.end);
   return plan;
+}
+
+VerticalTravel LeastVerticalTravel(const Scenario& scenario) {
+  const PhasePlan plan = PlanPhases(scenario);
+  if (!plan.timed_ends) return {};
+  return {std::max(0.0, scenario.start.depth - WindowSafeDepth(scenario, plan.lift_off)),
+          std::max(0.0, scenario.end.depth - WindowSafeDepth(scenario, plan.set_down))};
 }
 
 }  // namespace stsopt::transcription

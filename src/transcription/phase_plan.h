@@ -58,4 +58,13 @@ struct PhasePlan {
 
 PhasePlan PlanPhases(const Scenario& scenario);
 
+// The least start.lift and end.lower (vertical_travel) with which PlanPhases finds no conflict:
+// each rest point's depth less the safe depth over the highest stack in its time phase's window;
+// 0 where the rest point is already above it, and both 0 without timed ends. `scenario` is in
+// the solver's frame (SolverFrame::scenario()); a bay sizes each leg's lifts with it.
+struct VerticalTravel {
+  double lift = 0.0, lower = 0.0;
+};
+VerticalTravel LeastVerticalTravel(const Scenario& scenario);
+
 }  // namespace stsopt::transcription
