@@ -112,6 +112,8 @@ add_library(stsopt
   src/bay/bay_validation.cpp
   src/bay/move_order.cpp
   src/bay/bay_legs.cpp
+  src/bay/plan_run.cpp
+  src/io/plan_output.cpp
   src/io/drives_json.cpp
   src/io/solution_json.cpp
   src/io/atomic_file.cpp
@@ -176,6 +178,7 @@ add_executable(stsopt_cli
   app/alpha_command.cpp
   app/option_suggestion.cpp
   app/sweep_eta.cpp
+  app/plan_command.cpp
 )
 set_target_properties(stsopt_cli PROPERTIES OUTPUT_NAME stsopt)
 target_link_libraries(stsopt_cli PRIVATE stsopt CLI11::CLI11)

@@ -10,6 +10,7 @@
 #include "convergence_command.h"
 #include "option_suggestion.h"
 #include "pareto_command.h"
+#include "plan_command.h"
 #include "solve_command.h"
 #include "verify_command.h"
 
@@ -38,6 +39,8 @@ int main(int argc, char** argv) {
   CLI::App* verify_command = AddVerifyCommand(&app, &verify);
   AlphaArguments alpha;
   CLI::App* alpha_command = AddAlphaCommand(&app, &alpha);
+  PlanArguments plan;
+  CLI::App* plan_command = AddPlanCommand(&app, &plan);
 
   try {
     app.parse(argc, argv);
@@ -53,5 +56,6 @@ int main(int argc, char** argv) {
   if (convergence_command->parsed()) return RunConvergence(convergence);
   if (verify_command->parsed()) return RunVerify(verify);
   if (alpha_command->parsed()) return RunAlpha(alpha);
+  if (plan_command->parsed()) return RunPlan(plan);
   return Fail(kExitBadInput, "no command given; see stsopt --help");
 }

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "cli_harness.h"
 #include "stsopt/bay.h"
 #include "stsopt/io.h"
 
@@ -229,6 +230,24 @@ TEST(BayFile, AFileThatIsNotThereIsNamed) {
   EXPECT_FALSE(LoadBay(broken, &bay, &error));
   EXPECT_EQ(error.rfind(broken + ": ", 0), 0u) << error;
   EXPECT_NE(error.find("line 2"), std::string::npos) << error;
+}
+
+class PlanCommand : public testing::CliTest {};
+
+// `stsopt plan` refuses a bad bay, or a bad option, before any solve: exit 2, nothing written.
+TEST_F(PlanCommand, BadInputExitsTwoAndWritesNothing) {
+  Json json = SmallBayJson();
+  json["ship"]["rows"][0]["boxes"][1]["mass"] = 70000.0;
+  const std::string heavy = (root_ / "heavy.json").string();
+  testing::WriteFile(heavy, json.dump());
+  testing::ExpectBadInput(Run({"plan", heavy, "--out", Out()}),
+                          {heavy + ": move 2, laden leg", "limits.hoist_force"}, work_);
+  testing::ExpectBadInput(Run({"plan", kSmallBay, "--alphas", "0,0.5", "--out", Out()}),
+                          {"--alphas"}, work_);
+  testing::ExpectBadInput(Run({"plan", kSmallBay, "--jobs", "0", "--out", Out()}),
+                          {"--jobs: must be >= 1"}, work_);
+  testing::ExpectBadInput(Run({"plan", (root_ / "missing.json").string(), "--out", Out()}),
+                          {"cannot read bay file"}, work_);
 }
 
 }  // namespace

@@ -29,12 +29,13 @@ bool EndsWith(const std::string& text, const std::string& tail) {
   return text.size() >= tail.size() && text.compare(text.size() - tail.size(), tail.size(), tail) == 0;
 }
 
-// What solve, pareto and convergence write at the top of their folders (and the temporary
+// What solve, pareto, convergence and plan write at the top of their folders (and the temporary
 // names of their writes): a folder holding anything else is not stsopt's to replace.
 bool WrittenByStsopt(const fs::directory_entry& entry) {
   static const char* const kFiles[] = {"solution.json", "trajectory.csv", "pareto.csv",
                                        "pareto.json",   "tradeoff.md",    "convergence.csv",
-                                       "convergence.md"};
+                                       "convergence.md", "plan.csv",       "plan.json",
+                                       "summary.md"};
   // The figures' own lists, so that a figure added there is one this folder may replace.
   static const std::vector<std::string> kFigures = [] {
     std::vector<std::string> names = ParetoFigureNames();  // the front's and the solutions'

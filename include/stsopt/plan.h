@@ -1,0 +1,87 @@
+// Planning a whole bay (issue 13; README, "Bay plans"): every leg of PlanLegs solved with
+// Solve() and verified like `stsopt solve`, at each alpha, and the bay's totals.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "stsopt/bay.h"
+#include "stsopt/solve.h"
+
+namespace stsopt {
+
+// One leg solved at one alpha.
+struct LegResult {
+  int move = 0;  // 0-based, as BayLeg::move; files and reports count from 1
+  LegKind kind = LegKind::kLaden;
+  std::string box;            // BayLeg::box
+  double payload_mass = 0.0;  // [kg]
+  std::string from, to;       // PlaceName
+  double alpha = 0.0;
+  SolveStatus status = SolveStatus::kFailed;
+  std::string solver_status;
+  std::string message;      // the solver's diagnosis when not converged
+  bool verified = false;    // converged and the drive replay bears it out
+  std::string not_verified; // Verification::reason when converged and not verified
+  double time = 0.0;        // [s] final_time
+  double energy = 0.0;      // [J] what the grid delivers (Solution::energy_total)
+  double peak_power = 0.0;  // [W] the largest grid power (PowerPeaks::grid)
+  int iterations = 0;
+  double wall_time = 0.0;   // [s] the solve, not the verification
+  bool converged() const { return status == SolveStatus::kConverged; }
+};
+
+// The bay at one alpha: the sums over its legs (only meaningful when every leg converged).
+struct PlanTotals {
+  double alpha = 0.0;
+  int legs = 0, converged = 0, verified = 0;
+  double time = 0.0;        // [s] the bay's legs one after the other
+  double energy = 0.0;      // [J]
+  double peak_power = 0.0;  // [W] the largest of the legs'
+  double moves_per_hour = 0.0;    // moves / (time / 3600 s)
+  double energy_per_move = 0.0;   // [J]
+  bool complete() const { return converged == legs; }
+};
+
+struct PlanOptions {
+  std::vector<double> alphas;  // each in (0, 1]; empty: the bay's own alpha
+  int jobs = 1;                // worker processes; 1 solves in this process
+  SolveOptions solve;
+  bool verify = true;          // replay every converged leg (Verify)
+  // After every finished leg, in this process: the result, how many are done of how many.
+  std::function<void(const LegResult& leg, int done, int total)> progress;
+  bool IsValid(std::string* error) const;
+};
+
+struct BayPlan {
+  std::string bay;  // Bay::name
+  int moves = 0;
+  std::vector<double> alphas;     // ascending, as solved
+  std::vector<LegResult> legs;    // for each alpha (in that order) every leg in order
+  std::vector<PlanTotals> totals; // one per alpha
+  int jobs = 1;
+  bool verify = true;      // PlanOptions::verify: false, and no leg is verified
+  double wall_time = 0.0;  // [s] the whole plan
+  int converged_count() const;
+  int verified_count() const;
+};
+
+// Plans the bay: PlanLegs, then every leg at every alpha, each a cold Solve() in a worker
+// process of its own (util/worker_processes.h) when options.jobs > 1, verified when
+// options.verify. A refused bay or options: legs empty, *error says why.
+BayPlan PlanBay(const Bay& bay, const PlanOptions& options, std::string* error);
+
+// plan.csv: one row per leg and alpha: move, leg, box, mass, from, to, alpha, status,
+// verified, t_s, energy_kWh, peak_kW, iterations; every number exact.
+std::string PlanToCsv(const BayPlan& plan);
+// plan.json: the same legs (SI: time_s, energy_J, peak_power_W), the totals per alpha and how
+// the plan ran.
+std::string PlanToJson(const BayPlan& plan, int indent = 2);
+// summary.md: per alpha moves per hour, kWh per move, peak kW, the bay's time and energy, and
+// sentences comparing the alphas.
+std::string PlanSummaryMarkdown(const BayPlan& plan);
+// Writes DIR/plan.csv, DIR/summary.md and DIR/plan.json (last), each atomically.
+bool WritePlanResults(const std::string& directory, const BayPlan& plan, std::string* error);
+
+}  // namespace stsopt
