@@ -3,7 +3,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <vector>
 
+#include "stsopt/bay.h"
 #include "stsopt/io.h"
 
 namespace stsopt::fuzz {
@@ -38,6 +40,23 @@ bool ReadScenarioText(const std::string& text) {
     Broken("a scenario it read does not read back from ScenarioToJson: " + error);
   }
   if (ScenarioToJson(again) != written) Broken("ScenarioToJson changed on a round trip");
+  return true;
+}
+
+bool ReadBayText(const std::string& text) {
+  Bay bay;
+  std::string error;
+  if (!ParseBay(text, &bay, &error)) return Refused("ParseBay", error);
+  std::vector<BayLeg> legs;
+  std::vector<ResolvedMove> moves;
+  if (!ResolveMoves(bay, &moves, &error) || !PlanLegs(bay, &legs, &error))
+    Broken("a bay ParseBay took has no legs: " + error);
+  if (legs.size() != 2 * moves.size() - 1) Broken("a bay's legs are not 2n - 1 of n moves");
+  for (const BayLeg& leg : legs) {
+    Scenario again;
+    if (!ParseScenario(ScenarioToJson(leg.scenario), &again, &error))
+      Broken("a leg's scenario does not read back from ScenarioToJson: " + error);
+  }
   return true;
 }
 

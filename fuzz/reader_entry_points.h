@@ -11,6 +11,11 @@ namespace stsopt::fuzz {
 // takes must survive ScenarioToJson and ParseScenario again, unchanged.
 bool ReadScenarioText(const std::string& text);
 
+// A bay file's text: ParseBay (JSON -> Bay, BayIsValid: the bay's fields, then every leg).
+// What it takes must give PlanLegs' 2n - 1 legs, each of which writes and reads back as a
+// scenario (ScenarioToJson, ParseScenario).
+bool ReadBayText(const std::string& text);
+
 // A solution.json's text: ParseSolution (scenario, summary, NLP point checked against the
 // scenario's transcription, the trajectory recomputed from it).
 bool ReadSolutionText(const std::string& text);

@@ -15,7 +15,7 @@ cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILE
   -DSTSOPT_SANITIZE=address,undefined -DSTSOPT_BUILD_FUZZERS=ON -DSTSOPT_BUILD_TESTS=OFF \
   -DSTSOPT_BUILD_BENCHMARKS=OFF "${launcher[@]}" >/dev/null
 cmake --build "$build_dir" -j "$jobs" \
-  --target scenario_fuzzer solution_fuzzer solution_directory_fuzzer
+  --target scenario_fuzzer bay_fuzzer solution_fuzzer solution_directory_fuzzer
 
 # Seeds: every scenario and solution file of the tests, and the crashes kept as regressions.
 separator=$'\n--- trajectory.csv ---\n'  # fuzz/reader_entry_points.h, kTrajectorySeparator
@@ -26,6 +26,7 @@ seed() {  # target, files...
   return 0
 }
 seed scenario_fuzzer scenarios/*.json tests/data/*.json tests/data/fuzz-regressions/scenario/*
+seed bay_fuzzer tests/data/*bay*.json tests/data/fuzz-regressions/bay/*
 seed solution_fuzzer tests/data/*/solution.json tests/data/fuzz-regressions/solution/*
 seed solution_directory_fuzzer tests/data/fuzz-regressions/solution_directory/*
 for dir in tests/data/*/; do
@@ -40,7 +41,7 @@ export ASAN_OPTIONS=${ASAN_OPTIONS:-abort_on_error=1:detect_leaks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 status=0
 summary=()
-for target in scenario_fuzzer solution_fuzzer solution_directory_fuzzer; do
+for target in scenario_fuzzer bay_fuzzer solution_fuzzer solution_directory_fuzzer; do
   crashes="$build_dir/crashes/$target"
   mkdir -p "$crashes"
   log="$build_dir/$target.log"

@@ -180,6 +180,19 @@ TEST(BayFile, BadInputNamesTheField) {
          for (Json& row : (*j)["ship"]["rows"]) row["boxes"] = Json::array();
        },
        "ship.rows: no box to discharge"},
+      {"too many boxes",
+       [](Json* j) {
+         Json& boxes = (*j)["ship"]["rows"][0]["boxes"];
+         while (boxes.size() <= kMaxBayBoxes) boxes.push_back(boxes[0]);
+       },
+       "ship.rows and quay.lanes: at most 2000 (boxes in all; a mega-max bay holds about 600; "
+       "got 2004)"},
+      {"too many lanes",
+       [](Json* j) {
+         Json& lanes = (*j)["quay"]["lanes"];
+         for (int k = 0; k < kMaxBayLanes; ++k) lanes.push_back({{"x", -20.0 - 3 * k}, {"surface", 1.5}});
+       },
+       "quay.lanes: at most 20 (a crane serves a few; got 22)"},
       // A leg's own scenario check, named by its move and leg.
       {"box too heavy to lift",
        [](Json* j) { (*j)["ship"]["rows"][0]["boxes"][1]["mass"] = 70000.0; },

@@ -42,6 +42,8 @@ TEST(FuzzRegressions, ScenarioReaderRefusesEach) {
   ExpectEachRefused("scenario", fuzz::ReadScenarioText);
 }
 
+TEST(FuzzRegressions, BayReaderRefusesEach) { ExpectEachRefused("bay", fuzz::ReadBayText); }
+
 TEST(FuzzRegressions, SolutionReaderRefusesEach) {
   ExpectEachRefused("solution", fuzz::ReadSolutionText);
 }

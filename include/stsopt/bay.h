@@ -16,6 +16,14 @@ inline constexpr double kIsoContainerWidth = 2.438;
 // [m] boxes whose tops are this close are one tier (the discharge order's rule).
 inline constexpr double kTierTolerance = 0.01;
 
+// Upper bounds of BayIsValid, so that a typo or a generated file fails at once (exit 2) instead
+// of building thousands of legs. Each leaves ample room: a mega-max ship has about 25 rows and
+// 24 tiers (hold and deck), some 600 boxes a bay, and a crane serves a few lanes.
+inline constexpr int kMaxBayRows = 100;
+inline constexpr int kMaxBayBoxes = 2000;  // aboard and on the lanes together
+inline constexpr int kMaxBayLanes = 20;
+inline constexpr int kMaxBayMoves = 2 * kMaxBayBoxes;  // an explicit list
+
 // The payload mass comes per box, not from the crane.
 struct BayCrane {
   double trolley_mass = 0.0;  // [kg]

@@ -176,16 +176,20 @@ bool PlanLegs(const Bay& bay, std::vector<BayLeg>* legs, std::string* error) {
   if (!ResolveMoves(bay, &moves, error)) return false;
   bay::Stowage stowage(bay.ship);
   std::vector<BayLeg> planned;
-  for (size_t m = 0; m < moves.size(); ++m) {
-    const int index = static_cast<int>(m);
-    if (m > 0) planned.push_back(bay::EmptyLeg(bay, index, moves[m - 1], moves[m], stowage));
-    planned.push_back(bay::LadenLeg(bay, index, moves[m], &stowage));
-  }
-  for (BayLeg& leg : planned) {
-    leg.scenario.name = bay.name + "-move-" + std::to_string(leg.move + 1) + "-" + ToString(leg.kind);
+  // Each leg checked as it is built: a bad one is refused before the rest are made.
+  const auto add = [&](BayLeg leg) {
+    leg.scenario.name =
+        bay.name + "-move-" + std::to_string(leg.move + 1) + "-" + ToString(leg.kind);
     std::string leg_error;
     if (!CheckSolvable(leg.scenario, &leg_error))
       return validation::Fail(error, bay::LegLabel(leg) + ": " + leg_error);
+    planned.push_back(std::move(leg));
+    return true;
+  };
+  for (size_t m = 0; m < moves.size(); ++m) {
+    const int index = static_cast<int>(m);
+    if (m > 0 && !add(bay::EmptyLeg(bay, index, moves[m - 1], moves[m], stowage))) return false;
+    if (!add(bay::LadenLeg(bay, index, moves[m], &stowage))) return false;
   }
   *legs = std::move(planned);
   return true;

@@ -155,9 +155,35 @@ bool CheckSequence(const Bay& bay, std::string* error) {
   return true;
 }
 
+// Before anything walks the lists: a huge one is refused, not checked item by item.
+bool CheckSizes(const Bay& bay, std::string* error) {
+  const auto too_many = [error](const std::string& path, size_t count, int limit,
+                                const char* real) {
+    return Fail(error, path + ": at most " + std::to_string(limit) + " (" + real + "; got " +
+                           std::to_string(count) + ")");
+  };
+  if (bay.ship.rows.size() > static_cast<size_t>(kMaxBayRows))
+    return too_many("ship.rows", bay.ship.rows.size(), kMaxBayRows, "a mega-max ship has 25");
+  if (bay.lanes.size() > static_cast<size_t>(kMaxBayLanes))
+    return too_many("quay.lanes", bay.lanes.size(), kMaxBayLanes, "a crane serves a few");
+  if (bay.obstacles.size() > static_cast<size_t>(kMaxStacks))
+    return too_many("obstacles", bay.obstacles.size(), kMaxStacks, "the stacks of a scenario");
+  if (bay.sequence.moves.size() > static_cast<size_t>(kMaxBayMoves))
+    return too_many("sequence", bay.sequence.moves.size(), kMaxBayMoves, "twice the boxes");
+  size_t boxes = 0;
+  for (const ShipRow& row : bay.ship.rows) boxes += row.boxes.size();
+  for (const QuayLane& lane : bay.lanes) boxes += lane.boxes.size();
+  if (boxes > static_cast<size_t>(kMaxBayBoxes)) {
+    return too_many("ship.rows and quay.lanes", boxes, kMaxBayBoxes,
+                    "boxes in all; a mega-max bay holds about 600");
+  }
+  return true;
+}
+
 }  // namespace
 
 bool BayFieldsAreValid(const Bay& bay, std::string* error) {
+  if (!CheckSizes(bay, error)) return false;
   if (!CheckPositive("crane.trolley_mass", bay.crane.trolley_mass, "kg", error) ||
       !CheckPositive("crane.gravity", bay.crane.gravity, "m/s^2", error) ||
       !CheckPositive("rail_height", bay.rail_height, "m", error)) {
