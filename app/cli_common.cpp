@@ -15,7 +15,8 @@ const char* const kExitCodesHelp =
     "written, with \"verified\": false and the reason), 5 results or figures could not be\n"
     "written (the output folder is checked before solving; the message names the path and the\n"
     "reason), or another stsopt run is writing the same output folder (its pid is named).\n"
-    "pareto: 3 when some alpha did not converge (the others are written).";
+    "pareto: 3 when some alpha did not converge (the others are written). plan: 3 when some\n"
+    "leg did not converge, 4 when some converged leg is not verified (the plan is written).";
 
 int CoreCount() {
   const long cores = sysconf(_SC_NPROCESSORS_ONLN);
