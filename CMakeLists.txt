@@ -155,7 +155,7 @@ add_library(stsopt
   src/util/run_process.cpp
 )
 target_include_directories(stsopt
-  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(stsopt PUBLIC Eigen3::Eigen PRIVATE PkgConfig::IPOPT nlohmann_json::nlohmann_json)
 target_compile_options(stsopt PRIVATE -Wall -Wextra)
@@ -209,3 +209,4 @@ endif()
 if(STSOPT_BUILD_FUZZERS)
   add_subdirectory(fuzz)
 endif()
+include(cmake/install.cmake)

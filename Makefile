@@ -9,7 +9,7 @@ COMPILER_LAUNCHER ?= $(shell command -v ccache 2>/dev/null)
 CMAKE_LAUNCHER_FLAG := $(if $(COMPILER_LAUNCHER),-DCMAKE_CXX_COMPILER_LAUNCHER=$(COMPILER_LAUNCHER))
 
 .PHONY: deps configure build cli demo demo-real test test-sanitize fuzz bench study-random figures \
-  clean
+  install clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -50,6 +50,12 @@ figures: cli
 
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
+
+# The CLI, the library with its headers and CMake package, and the Python module (README,
+# "Installing").
+PREFIX ?= /usr/local
+install: build
+	cmake --install $(BUILD_DIR) --prefix $(PREFIX)
 
 # The unit tests under AddressSanitizer and UndefinedBehaviorSanitizer, in their own build
 # folder (README, "Robustness checks"). SANITIZE_LABEL_EXCLUDE: the ctest labels left out; the

@@ -47,3 +47,13 @@ foreach(source ${test_sources})
 endforeach()
 target_include_directories(test_cli_units PRIVATE ${PROJECT_SOURCE_DIR}/app)
 target_include_directories(test_fuzz_regressions PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
+
+# make install, used by a project of its own (tests/consumer) and by the installed CLI. Not
+# under the sanitizers: the consumer is built without them and could not link their library.
+if(NOT STSOPT_SANITIZE)
+  find_program(STSOPT_TEST_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  add_test(NAME install_and_use
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR}
+                   ${PROJECT_SOURCE_DIR} ${STSOPT_TEST_PYTHON})
+  set_tests_properties(install_and_use PROPERTIES LABELS unit TIMEOUT 600)
+endif()
