@@ -12,7 +12,7 @@ scenario = stsopt.Scenario("paper")
 points = [p for p in stsopt.pareto(scenario, [a / 20 for a in range(1, 20)], verify=False)
           if p["converged"] and not p["dominated"]]
 for p in points:
-    print(f"alpha {p['alpha']:.2f}: {p['final_time']:.4f} s, {p['energy']:.5f} J")
+    print(f"alpha {p['alpha']:.2f}: {p['final_time']:.4f} s, {p['energy_total']:.5f} J")
 
 try:
     import matplotlib
@@ -23,9 +23,9 @@ except ImportError:
     sys.exit(0)
 
 figure, axes = plt.subplots()
-axes.plot([p["final_time"] for p in points], [p["energy"] for p in points], "o-")
+axes.plot([p["final_time"] for p in points], [p["energy_total"] for p in points], "o-")
 for p in (points[0], points[len(points) // 2], points[-1]):
-    axes.annotate(f"  alpha {p['alpha']:.2f}", (p["final_time"], p["energy"]))
+    axes.annotate(f"  alpha {p['alpha']:.2f}", (p["final_time"], p["energy_total"]))
 axes.set_xlabel("final time t_f [s]")
 axes.set_ylabel("grid energy E [J]")
 axes.set_title(f"Time against energy: {scenario.name}")

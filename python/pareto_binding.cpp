@@ -5,26 +5,17 @@
 #include <vector>
 
 #include "bindings.h"
+#include "pareto/point_json.h"
 #include "solve_arguments.h"
 #include "stsopt/pareto.h"
 
 namespace stsopt::python {
 namespace {
 
+// pareto.json's point (its field names), with `converged` beside the status.
 py::dict PointDict(const ParetoPoint& point) {
-  py::dict d;
-  d["alpha"] = point.alpha;
-  d["status"] = ToString(point.status);
+  py::dict d = JsonToPython(pareto::PointToJson(point).dump());
   d["converged"] = point.converged();
-  d["objective"] = point.objective;
-  d["final_time"] = point.final_time;
-  d["energy"] = point.energy_total();
-  d["energy_trolley"] = point.energy_trolley;
-  d["energy_hoist"] = point.energy_hoist;
-  d["iterations"] = point.iterations;
-  d["dominated"] = point.dominated;
-  d["start"] = ToString(point.start);
-  d["message"] = point.message;
   return d;
 }
 
@@ -63,9 +54,10 @@ void BindPareto(py::module_& module) {
              py::arg("verify") = true, py::arg("backend") = "ipopt-mumps",
              py::arg("time_limit") = 0.0,
              py::arg("ipopt_options") = std::map<std::string, py::object>{},
-             "Sweeps alpha as `stsopt pareto` does and returns one dict per alpha (ascending): "
-             "alpha, status, converged, objective, final_time [s], energy [J], energy_trolley, "
-             "energy_hoist, iterations, dominated, start, message. A point that did not "
+             "Sweeps alpha as `stsopt pareto` does and returns one dict per alpha (ascending), "
+             "pareto.json's point with `converged` beside it: alpha, status, final_time [s], "
+             "energy_trolley, energy_hoist, energy_total [J], objective, iterations, "
+             "dominated, start, ... A point that did not "
              "converge is in the list with its status, never as a solution. The keywords of "
              "solve() override the scenario. Releases the GIL while sweeping.");
 }

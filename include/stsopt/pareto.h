@@ -67,6 +67,10 @@ struct Tradeoff {
 // default sweep; both for two alphas; the one for one.
 std::vector<double> DefaultHighlights(const std::vector<double>& alphas);
 
+// Each alpha in (0, 1], no two within 1e-9 of each other; else *error names the one at fault
+// ("alphas: ...").
+bool AlphasAreValid(const std::vector<double>& alphas, std::string* error);
+
 struct ParetoOptions {
   std::vector<double> alphas = DefaultParetoAlphas();  // each in (0, 1], no repeats
   std::vector<double> highlight{0.01, 0.5, 0.99};      // each one of `alphas` (see above)

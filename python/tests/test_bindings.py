@@ -134,12 +134,12 @@ class Pareto(unittest.TestCase):
                 cli = list(csv.DictReader(f))
         self.assertEqual(len(cli), len(points))
         for point, row in zip(points, cli):
-            self.assertTrue(point["converged"], point["message"])
+            self.assertTrue(point["converged"], point.get("message"))
             self.assertEqual(row["status"], "converged")
             self.assertEqual(point["iterations"], int(row["iterations"]))
             self.assertLessEqual(abs(point["final_time"] - float(row["final_time"])),
                                  1e-12 * point["final_time"])
-            self.assertTrue(math.isclose(point["energy"],
+            self.assertTrue(math.isclose(point["energy_total"],
                                          point["energy_trolley"] + point["energy_hoist"]))
 
 

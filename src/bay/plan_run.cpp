@@ -9,6 +9,7 @@
 
 #include "pareto/point_json.h"
 #include "stsopt/plan.h"
+#include "stsopt/pareto.h"
 #include "stsopt/verify.h"
 #include "util/format.h"
 #include "util/worker_processes.h"
@@ -20,11 +21,8 @@ namespace {
 using Json = util::Json;
 using validation::Fail;
 
-// One cold solve, verified as `stsopt solve` verifies.
-LegResult SolveLeg(const BayLeg& leg, double alpha, const PlanOptions& options) {
-  Scenario scenario = leg.scenario;
-  scenario.alpha = alpha;
-  const Solution solution = Solve(scenario, options.solve);
+// What a leg is before it is solved: the fields a failed worker still reports.
+LegResult Unsolved(const BayLeg& leg, double alpha) {
   LegResult result;
   result.move = leg.move;
   result.kind = leg.kind;
@@ -33,6 +31,15 @@ LegResult SolveLeg(const BayLeg& leg, double alpha, const PlanOptions& options) 
   result.from = PlaceName(leg.from);
   result.to = PlaceName(leg.to);
   result.alpha = alpha;
+  return result;
+}
+
+// One cold solve, verified as `stsopt solve` verifies.
+LegResult SolveLeg(const BayLeg& leg, double alpha, const PlanOptions& options) {
+  Scenario scenario = leg.scenario;
+  scenario.alpha = alpha;
+  const Solution solution = Solve(scenario, options.solve);
+  LegResult result = Unsolved(leg, alpha);
   result.status = solution.summary.status;
   result.solver_status = solution.summary.solver_status;
   result.message = solution.summary.message;
@@ -74,18 +81,6 @@ LegResult ResultFromJson(LegResult result, const Json& json) {
   return result;
 }
 
-// What a leg is before it is solved: the fields a failed worker still reports.
-LegResult Unsolved(const BayLeg& leg, double alpha) {
-  LegResult result;
-  result.move = leg.move;
-  result.kind = leg.kind;
-  result.box = leg.box;
-  result.payload_mass = leg.payload_mass;
-  result.from = PlaceName(leg.from);
-  result.to = PlaceName(leg.to);
-  result.alpha = alpha;
-  return result;
-}
 
 PlanTotals TotalsOf(const std::vector<LegResult>& legs, double alpha, int moves) {
   PlanTotals totals;
@@ -108,16 +103,7 @@ PlanTotals TotalsOf(const std::vector<LegResult>& legs, double alpha, int moves)
 }  // namespace
 
 bool PlanOptions::IsValid(std::string* error) const {
-  for (double alpha : alphas) {
-    if (!std::isfinite(alpha) || !(alpha > 0.0) || alpha > 1.0)
-      return Fail(error, util::Format("alphas: %g is outside (0, 1]", alpha));
-  }
-  std::vector<double> sorted = alphas;
-  std::sort(sorted.begin(), sorted.end());
-  for (size_t i = 1; i < sorted.size(); ++i) {
-    if (sorted[i] - sorted[i - 1] <= 1e-9)
-      return Fail(error, util::Format("alphas: %g is given twice", sorted[i]));
-  }
+  if (!AlphasAreValid(alphas, error)) return false;
   if (jobs < 1) return Fail(error, util::Format("jobs: must be >= 1 (got %d)", jobs));
   std::string solve_error;
   if (!solve.IsValid(&solve_error)) return Fail(error, "solve." + solve_error);

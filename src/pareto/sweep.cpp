@@ -28,8 +28,7 @@ int IndexOf(const std::vector<double>& sorted_alphas, double alpha) {
 
 }  // namespace
 
-bool ParetoOptions::IsValid(std::string* error) const {
-  if (alphas.empty()) return Fail(error, "alphas: the list is empty");
+bool AlphasAreValid(const std::vector<double>& alphas, std::string* error) {
   for (double alpha : alphas) {
     if (!std::isfinite(alpha) || !(alpha > 0.0) || alpha > 1.0)
       return Fail(error, util::Format("alphas: %g is outside (0, 1]", alpha));
@@ -40,6 +39,14 @@ bool ParetoOptions::IsValid(std::string* error) const {
     if (sorted[i] - sorted[i - 1] <= 1e-9)
       return Fail(error, util::Format("alphas: %g is given twice", sorted[i]));
   }
+  return true;
+}
+
+bool ParetoOptions::IsValid(std::string* error) const {
+  if (alphas.empty()) return Fail(error, "alphas: the list is empty");
+  if (!AlphasAreValid(alphas, error)) return false;
+  std::vector<double> sorted = alphas;
+  std::sort(sorted.begin(), sorted.end());
   std::set<std::string> labels;
   for (double alpha : highlight) {
     if (IndexOf(sorted, alpha) < 0)
