@@ -35,6 +35,10 @@ find_package(Boost 1.71 REQUIRED)  # header-only: Boost.Odeint for the time-doma
 find_path(SUITESPARSE_INCLUDE_DIR suitesparse/amd.h REQUIRED)
 find_library(AMD_LIBRARY amd REQUIRED)
 find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
+# LAPACKE (Debian's liblapacke-dev, on the reference LAPACK and BLAS MUMPS already uses): the
+# dense Bunch-Kaufman factorization (dsytrf / dsytrs) of the stage-ordered LDL^T.
+find_path(LAPACKE_INCLUDE_DIR lapacke.h REQUIRED)
+find_library(LAPACKE_LIBRARY lapacke REQUIRED)
 find_package(OpenSSL REQUIRED)  # libcrypto: the SHA-256 tying trajectory.csv to solution.json
 
 # The built-in real-scale scenarios: scenarios/<file>.json, compiled in as <file> with '-' for '_'.
@@ -106,6 +110,7 @@ add_library(stsopt
   src/linear_solver/sparse_ldlt.cpp
   src/linear_solver/block_ldlt.cpp
   src/linear_solver/pivoting_ldlt.cpp
+  src/linear_solver/stage_ldlt.cpp
   src/linear_solver/ma27_api.cpp
   src/io/scenario_json.cpp
   src/io/drives_json.cpp
@@ -150,8 +155,8 @@ target_include_directories(stsopt
 target_link_libraries(stsopt PUBLIC Eigen3::Eigen PRIVATE PkgConfig::IPOPT nlohmann_json::nlohmann_json)
 target_compile_options(stsopt PRIVATE -Wall -Wextra)
 target_link_libraries(stsopt PRIVATE Boost::headers OpenSSL::Crypto
-  ${AMD_LIBRARY} ${SUITESPARSECONFIG_LIBRARY})
-target_include_directories(stsopt PRIVATE ${SUITESPARSE_INCLUDE_DIR})
+  ${AMD_LIBRARY} ${SUITESPARSECONFIG_LIBRARY} ${LAPACKE_LIBRARY})
+target_include_directories(stsopt PRIVATE ${SUITESPARSE_INCLUDE_DIR} ${LAPACKE_INCLUDE_DIR})
 
 add_executable(stsopt_cli
   app/main.cpp

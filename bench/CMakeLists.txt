@@ -1,10 +1,11 @@
 find_package(benchmark REQUIRED)
 add_executable(stsopt_bench solve_benchmark.cpp pareto_benchmark.cpp real_scale_benchmark.cpp
-  kkt_benchmark.cpp)
+  kkt_benchmark.cpp stage_ldlt_benchmark.cpp)
 target_link_libraries(stsopt_bench PRIVATE stsopt benchmark::benchmark)
 target_compile_definitions(stsopt_bench PRIVATE STSOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-# src/: the linear_solver statistics
-target_include_directories(stsopt_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
+# src/: the linear_solver statistics and factorizations; tests/: the stage KKT matrices
+target_include_directories(stsopt_bench PRIVATE ${PROJECT_SOURCE_DIR}/src
+  ${PROJECT_SOURCE_DIR}/tests)
 
 # The random-scenario study's scenario files (`make study-random`, README "Robustness checks"):
 # the tests' generator, not run by `make test`.

@@ -12,6 +12,7 @@ packages=(
   gnuplot-nox           # the figures of stsopt pareto
   fonts-dejavu-core     # the font the figures name (pngcairo needs one installed)
   libsuitesparse-dev    # AMD ordering and LDL factorization: the banded backend's KKT solve
+  liblapacke-dev        # dense Bunch-Kaufman (dsytrf) per stage: the stage-ordered LDL^T
   libgtest-dev libbenchmark-dev
   clang libclang-rt-14-dev  # make fuzz: clang and its libFuzzer, ASan and UBSan runtimes
 )

@@ -1,0 +1,390 @@
+#include "linear_solver/stage_ldlt.h"
+
+#include <Eigen/Dense>
+#include <lapacke.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <string>
+#include <type_traits>
+#include <utility>
+
+namespace stsopt::linear_solver {
+
+static_assert(std::is_same<lapack_int, int>::value, "StageLdlt keeps LAPACK's pivots as int");
+
+namespace {
+
+using MatrixMap = Eigen::Map<Eigen::MatrixXd>;
+using ConstMatrixMap = Eigen::Map<const Eigen::MatrixXd>;
+
+// Inertia of one BK factorization's D and how many of its eigenvalues count as zero against
+// `scale` (by the block's local row).
+struct BlockInertia {
+  int positive = 0, negative = 0;
+  std::vector<int> zero_rows, weak_rows;  // local rows of the zero and the weak D blocks
+};
+
+// The two eigenvalues of [a b; b c], the small one without cancellation.
+std::pair<double, double> TwoByTwoEigenvalues(double a, double b, double c) {
+  const double mean = 0.5 * (a + c), radius = std::hypot(0.5 * (a - c), b);
+  const double big = mean + std::copysign(radius, mean);
+  if (big == 0.0) return {0.0, 0.0};
+  return {big, (a * c - b * b) / big};
+}
+
+// A D block is zero with an eigenvalue at most `tolerance` times its rows' scale, weak with
+// one at most `weak` times it.
+BlockInertia InertiaOfD(int n, const double* factor, const int* pivots,
+                        const std::vector<double>& scale, double tolerance, double weak) {
+  BlockInertia inertia;
+  // The block's local row that each D position pivots on (LAPACK's interchanges in order).
+  std::vector<int> row(n);
+  std::iota(row.begin(), row.end(), 0);
+  bool zero = false, is_weak = false;
+  auto count = [&](double eigenvalue, double row_scale) {
+    if (std::abs(eigenvalue) <= tolerance * row_scale)
+      zero = true;
+    else if (eigenvalue > 0)
+      ++inertia.positive;
+    else
+      ++inertia.negative;
+    is_weak = is_weak || std::abs(eigenvalue) <= weak * row_scale;
+  };
+  auto classify = [&](int first, int count_rows) {
+    for (int r = first; r < first + count_rows; ++r) {
+      if (zero) inertia.zero_rows.push_back(row[r]);
+      if (is_weak) inertia.weak_rows.push_back(row[r]);
+    }
+    zero = is_weak = false;
+  };
+  for (int k = 0; k < n;) {
+    if (pivots[k] > 0) {
+      std::swap(row[k], row[pivots[k] - 1]);
+      count(factor[k + static_cast<size_t>(k) * n], scale[row[k]]);
+      classify(k, 1);
+      ++k;
+    } else {
+      std::swap(row[k + 1], row[-pivots[k] - 1]);
+      const double a = factor[k + static_cast<size_t>(k) * n];
+      const double b = factor[k + 1 + static_cast<size_t>(k) * n];
+      const double c = factor[k + 1 + static_cast<size_t>(k + 1) * n];
+      const double row_scale = std::max(scale[row[k]], scale[row[k + 1]]);
+      const auto [first, second] = TwoByTwoEigenvalues(a, b, c);
+      count(first, row_scale);
+      count(second, row_scale);
+      classify(k, 2);
+      k += 2;
+    }
+  }
+  return inertia;
+}
+
+}  // namespace
+
+StagePartition StagesInMatrixOrder(std::vector<int> stage_begin) {
+  StagePartition partition;
+  const int n = stage_begin.empty() ? 0 : stage_begin.back();
+  partition.row_at.resize(n);
+  std::iota(partition.row_at.begin(), partition.row_at.end(), 0);
+  partition.stage_begin = std::move(stage_begin);
+  return partition;
+}
+
+bool StageLdlt::Analyse(const SymmetricMatrix& matrix, StagePartition partition,
+                        std::string* error) {
+  const int n = matrix.dimension();
+  groups_.clear();
+  singular_ = false;
+  if (static_cast<int>(partition.row_at.size()) != n) {
+    *error = "the stage order lists " + std::to_string(partition.row_at.size()) +
+             " rows, the matrix has " + std::to_string(n);
+    return false;
+  }
+  const std::vector<int>& begin = partition.stage_begin;
+  if (begin.size() < 2 || begin.front() != 0 || begin.back() != n ||
+      !std::is_sorted(begin.begin(), begin.end())) {
+    *error = "stage_begin must rise from 0 to the dimension " + std::to_string(n);
+    return false;
+  }
+  position_of_.assign(n, -1);
+  for (int p = 0; p < n; ++p) {
+    const int row = partition.row_at[p];
+    if (row < 0 || row >= n || position_of_[row] >= 0) {
+      *error = "the stage order must list every row once (row " + std::to_string(row) + ")";
+      return false;
+    }
+    position_of_[row] = p;
+  }
+  // Empty stages dropped, so that neighbours in the list are neighbours in the matrix.
+  partition.stage_begin.erase(std::unique(partition.stage_begin.begin(),
+                                          partition.stage_begin.end()),
+                              partition.stage_begin.end());
+  partition_ = std::move(partition);
+  const int stages = partition_.num_stages();
+  stage_of_position_.resize(n);
+  for (int s = 0; s < stages; ++s)
+    std::fill(stage_of_position_.begin() + partition_.stage_begin[s],
+              stage_of_position_.begin() + partition_.stage_begin[s + 1], s);
+  coupled_rows_.assign(stages, {});
+  const std::vector<int>& start = matrix.column_start();
+  const std::vector<int>& row_index = matrix.row_index();
+  for (int p = 0; p < n; ++p) {
+    const int stage = stage_of_position_[p], column = partition_.row_at[p];
+    bool coupled = false;
+    for (int k = start[column]; k < start[column + 1]; ++k) {
+      const int other = stage_of_position_[position_of_[row_index[k]]];
+      if (std::abs(other - stage) > 1) {
+        *error = "entry (" + std::to_string(row_index[k] + 1) + ", " +
+                 std::to_string(column + 1) + ") couples stages " + std::to_string(other) +
+                 " and " + std::to_string(stage) + ", which are not neighbours";
+        return false;
+      }
+      coupled = coupled || other == stage - 1;
+    }
+    if (coupled) coupled_rows_[stage].push_back(p);
+  }
+  return true;
+}
+
+StageFactorResult StageLdlt::Factor(const SymmetricMatrix& matrix,
+                                    const StageFactorOptions& options) {
+  StageFactorResult result;
+  groups_.clear();
+  singular_ = false;
+  const int n = dimension(), stages = partition_.num_stages();
+  const std::vector<int>& stage_begin = partition_.stage_begin;
+  const std::vector<int>& start = matrix.column_start();
+  const std::vector<int>& row_index = matrix.row_index();
+  const std::vector<double>& value = matrix.value();
+  const std::vector<double>& row_max = matrix.row_max();
+  // What the stages before leave to the next: the rows delayed (positions), their Schur
+  // complement so far (dense, delayed x delayed) and how many stages each has been delayed
+  // through; the update -C W to the rows it couples with (positions, dense).
+  std::vector<int> delayed, delays, updated;
+  std::vector<double> delayed_base, update;
+  std::vector<int> local_of(n, -1);
+  std::vector<int> block_rows, block_delays, eliminated, next_delayed, next_delays, carried_rows;
+  std::vector<double> block, scale, factor, coupling, carried, product, next_base;
+  for (int s = 0; s < stages; ++s) {
+    const bool last = s + 1 == stages;
+    // The block: the delayed rows, then the stage's own; full symmetric, column-major.
+    block_rows = delayed;
+    block_delays = delays;
+    for (int p = stage_begin[s]; p < stage_begin[s + 1]; ++p) {
+      block_rows.push_back(p);
+      block_delays.push_back(0);
+    }
+    const int size = static_cast<int>(block_rows.size()), carried_in = delayed.size();
+    for (int i = 0; i < size; ++i) local_of[block_rows[i]] = i;
+    block.assign(static_cast<size_t>(size) * size, 0.0);
+    auto at = [&](int i, int j) -> double& { return block[i + static_cast<size_t>(j) * size]; };
+    for (int j = 0; j < carried_in; ++j)
+      for (int i = 0; i < carried_in; ++i) at(i, j) = delayed_base[i + static_cast<size_t>(j) * carried_in];
+    for (int q = carried_in; q < size; ++q) {
+      const int column = partition_.row_at[block_rows[q]];
+      for (int k = start[column]; k < start[column + 1]; ++k) {
+        const int p = local_of[position_of_[row_index[k]]];
+        if (p >= 0) at(p, q) = at(q, p) = value[k];
+      }
+    }
+    const int update_size = updated.size();
+    for (int j = 0; j < update_size; ++j)
+      for (int i = 0; i < update_size; ++i)
+        at(local_of[updated[i]], local_of[updated[j]]) -= update[i + static_cast<size_t>(j) * update_size];
+    // A pivot's scale: its row's largest entry, original or Schur-complemented.
+    scale.assign(size, 0.0);
+    for (int q = 0; q < size; ++q) {
+      scale[q] = row_max[partition_.row_at[block_rows[q]]];
+      for (int p = 0; p < size; ++p) scale[q] = std::max(scale[q], std::abs(at(p, q)));
+    }
+    // Factor the block without the delayed-out rows until no zero pivot is left (and no weak
+    // one where the update grows too much).
+    std::vector<char> delay_out(size, 0);
+    Group group;
+    BlockInertia inertia;
+    int carried_out = 0;
+    double growth = 0;
+    for (bool first_try = true;; first_try = false) {
+      if (!first_try) ++result.refactorizations;
+      eliminated.clear();
+      for (int i = 0; i < size; ++i)
+        if (!delay_out[i]) eliminated.push_back(i);
+      const int m = eliminated.size();
+      factor.resize(static_cast<size_t>(std::max(m, 1)) * std::max(m, 1));
+      std::vector<double> eliminated_scale(m);
+      for (int j = 0; j < m; ++j) {
+        eliminated_scale[j] = scale[eliminated[j]];
+        for (int i = 0; i < m; ++i)
+          factor[i + static_cast<size_t>(j) * m] = at(eliminated[i], eliminated[j]);
+      }
+      group.pivots.assign(std::max(m, 1), 0);
+      work_.resize(std::max<size_t>(1, 64 * static_cast<size_t>(m)));
+      if (m > 0)
+        LAPACKE_dsytrf_work(LAPACK_COL_MAJOR, 'L', m, factor.data(), m, group.pivots.data(),
+                            work_.data(), static_cast<int>(work_.size()));
+      // An exact zero in D (dsytrf's INFO > 0) is a zero pivot like any tiny one.
+      inertia = InertiaOfD(m, factor.data(), group.pivots.data(), eliminated_scale,
+                           options.pivot_tolerance, 1.0 / options.growth_limit);
+      bool can_delay = !last;
+      for (int r : inertia.zero_rows)
+        can_delay = can_delay && block_delays[eliminated[r]] < options.max_delays;
+      if (!inertia.zero_rows.empty()) {
+        if (!can_delay) {
+          singular_ = true;
+          result.factor.singular = true;
+          result.factor.rank += inertia.positive + inertia.negative;
+          result.zero_eigenvalues = inertia.zero_rows.size();
+          for (int i = 0; i < size; ++i) local_of[block_rows[i]] = -1;
+          return result;
+        }
+        for (int r : inertia.zero_rows) delay_out[eliminated[r]] = 1;
+        result.delayed_rows += inertia.zero_rows.size();
+        continue;
+      }
+      // The rows the next block takes from this one: those delayed out, then the next stage's
+      // rows coupled to this one. C^T (m x carried_out) and W = S^-1 C^T.
+      carried_rows.clear();
+      for (int i = 0; i < size; ++i)
+        if (delay_out[i]) carried_rows.push_back(block_rows[i]);
+      const int delayed_out = carried_rows.size();
+      if (!last)
+        carried_rows.insert(carried_rows.end(), coupled_rows_[s + 1].begin(),
+                            coupled_rows_[s + 1].end());
+      carried_out = carried_rows.size();
+      coupling.assign(static_cast<size_t>(m) * carried_out, 0.0);
+      for (int j = 0; j < delayed_out; ++j)
+        for (int i = 0; i < m; ++i)
+          coupling[i + static_cast<size_t>(j) * m] = at(eliminated[i], local_of[carried_rows[j]]);
+      std::vector<int> eliminated_of(size, -1);
+      for (int i = 0; i < m; ++i) eliminated_of[eliminated[i]] = i;
+      for (int j = delayed_out; j < carried_out; ++j) {
+        const int column = partition_.row_at[carried_rows[j]];
+        for (int k = start[column]; k < start[column + 1]; ++k) {
+          const int p = local_of[position_of_[row_index[k]]];
+          if (p >= 0 && eliminated_of[p] >= 0)
+            coupling[eliminated_of[p] + static_cast<size_t>(j) * m] = value[k];
+        }
+      }
+      carried = coupling;
+      if (carried_out > 0 && m > 0)
+        LAPACKE_dsytrs_work(LAPACK_COL_MAJOR, 'L', m, carried_out, factor.data(), m,
+                            group.pivots.data(), carried.data(), m);
+      product.resize(static_cast<size_t>(carried_out) * carried_out);
+      MatrixMap(product.data(), carried_out, carried_out).noalias() =
+          ConstMatrixMap(coupling.data(), m, carried_out).transpose() *
+          ConstMatrixMap(carried.data(), m, carried_out);
+      // Growth: the update's entries against the rows' largest entries (the delayed rows'
+      // Schur-complemented ones).
+      std::vector<double> carried_scale(carried_out);
+      for (int j = 0; j < carried_out; ++j)
+        carried_scale[j] = j < delayed_out ? scale[local_of[carried_rows[j]]]
+                                           : row_max[partition_.row_at[carried_rows[j]]];
+      growth = 0;
+      for (int j = 0; j < carried_out; ++j)
+        for (int i = 0; i < carried_out; ++i) {
+          const double entry = std::abs(product[i + static_cast<size_t>(j) * carried_out]);
+          const double reference = std::max(carried_scale[i], carried_scale[j]);
+          if (entry > 0) growth = std::max(growth, reference > 0 ? entry / reference : HUGE_VAL);
+        }
+      if (growth > options.growth_limit) {
+        bool delay_weak = !last && !inertia.weak_rows.empty();
+        for (int r : inertia.weak_rows)
+          delay_weak = delay_weak && block_delays[eliminated[r]] < options.max_delays;
+        if (delay_weak) {
+          for (int r : inertia.weak_rows) delay_out[eliminated[r]] = 1;
+          result.delayed_rows += inertia.weak_rows.size();
+          continue;
+        }
+        ++result.growth_accepted;
+      }
+      result.largest_growth = std::max(result.largest_growth, growth);
+      break;
+    }
+    // Accept: the group, and what the next block takes.
+    const int m = eliminated.size();
+    group.eliminated.resize(m);
+    for (int i = 0; i < m; ++i) group.eliminated[i] = block_rows[eliminated[i]];
+    group.factor.assign(factor.begin(), factor.begin() + static_cast<size_t>(m) * m);
+    group.carried_rows = carried_rows;
+    group.carried = carried;
+    next_delayed.clear();
+    next_delays.clear();
+    for (int i = 0; i < size; ++i)
+      if (delay_out[i]) {
+        next_delayed.push_back(block_rows[i]);
+        next_delays.push_back(block_delays[i] + 1);
+      }
+    const int d = next_delayed.size();
+    next_base.resize(static_cast<size_t>(d) * d);
+    for (int j = 0; j < d; ++j)
+      for (int i = 0; i < d; ++i)
+        next_base[i + static_cast<size_t>(j) * d] =
+            at(local_of[next_delayed[i]], local_of[next_delayed[j]]);
+    for (int i = 0; i < size; ++i) local_of[block_rows[i]] = -1;
+    delayed.swap(next_delayed);
+    delays.swap(next_delays);
+    delayed_base.swap(next_base);
+    updated = carried_rows;
+    update.swap(product);
+    result.factor.rank += inertia.positive + inertia.negative;
+    result.factor.positive_eigenvalues += inertia.positive;
+    result.factor.negative_eigenvalues += inertia.negative;
+    groups_.push_back(std::move(group));
+  }
+  return result;
+}
+
+void StageLdlt::SolveOnce(double* b) const {
+  const int n = dimension();
+  std::vector<double>& z = work_;
+  z.resize(n);
+  for (int p = 0; p < n; ++p) z[p] = b[partition_.row_at[p]];
+  std::vector<double>& local = correction_local_;
+  // Forward: z_carried -= W^T z_eliminated; then z_eliminated = S^-1 z_eliminated.
+  for (const Group& g : groups_) {
+    const int m = g.eliminated.size();
+    local.resize(m);
+    for (int i = 0; i < m; ++i) local[i] = z[g.eliminated[i]];
+    for (size_t j = 0; j < g.carried_rows.size(); ++j) {
+      const double* w = g.carried.data() + j * m;
+      double dot = 0;
+      for (int i = 0; i < m; ++i) dot += w[i] * local[i];
+      z[g.carried_rows[j]] -= dot;
+    }
+    if (m > 0)
+      LAPACKE_dsytrs_work(LAPACK_COL_MAJOR, 'L', m, 1, g.factor.data(), m, g.pivots.data(),
+                          local.data(), m);
+    for (int i = 0; i < m; ++i) z[g.eliminated[i]] = local[i];
+  }
+  // Backward: z_eliminated -= W z_carried.
+  for (auto g = groups_.rbegin(); g != groups_.rend(); ++g) {
+    const int m = g->eliminated.size();
+    for (size_t j = 0; j < g->carried_rows.size(); ++j) {
+      const double* w = g->carried.data() + j * m;
+      const double x = z[g->carried_rows[j]];
+      for (int i = 0; i < m; ++i) z[g->eliminated[i]] -= w[i] * x;
+    }
+  }
+  for (int p = 0; p < n; ++p) b[partition_.row_at[p]] = z[p];
+}
+
+SolveReport StageLdlt::Solve(const SymmetricMatrix& matrix, double* b) const {
+  if (singular_) {
+    SolveReport report;
+    report.relative_residual = 1.0;
+    return report;
+  }
+  return RefinedSolve(matrix, b, [this](double* v) { SolveOnce(v); }, &residual_, &correction_);
+}
+
+long long StageLdlt::factor_entries() const {
+  long long entries = 0;
+  for (const Group& g : groups_)
+    entries += static_cast<long long>(g.eliminated.size()) * (g.eliminated.size() + 1) / 2 +
+               static_cast<long long>(g.carried.size());
+  return entries;
+}
+
+}  // namespace stsopt::linear_solver
