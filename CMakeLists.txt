@@ -104,6 +104,7 @@ add_library(stsopt
   src/solver/ipopt_solver.cpp
   src/solver/ipopt_cold_retry.cpp
   src/solver/kkt_backend.cpp
+  src/solver/kkt_stage_order.cpp
   src/backend.cpp
   src/linear_solver/symmetric_matrix.cpp
   src/linear_solver/amd_ordering.cpp

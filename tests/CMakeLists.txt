@@ -47,3 +47,5 @@ foreach(source ${test_sources})
 endforeach()
 target_include_directories(test_cli_units PRIVATE ${PROJECT_SOURCE_DIR}/app)
 target_include_directories(test_fuzz_regressions PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
+# Records IPOPT's MA27 calls (HSLLoader.h's LSL_setMA27).
+target_link_libraries(test_kkt_stage_order PRIVATE PkgConfig::IPOPT)

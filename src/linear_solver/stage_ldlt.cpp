@@ -22,7 +22,7 @@ using ConstMatrixMap = Eigen::Map<const Eigen::MatrixXd>;
 // Inertia of one BK factorization's D and how many of its eigenvalues count as zero against
 // `scale` (by the block's local row).
 struct BlockInertia {
-  int positive = 0, negative = 0;
+  int positive = 0, negative = 0, zero = 0;
   std::vector<int> zero_rows, weak_rows;  // local rows of the zero and the weak D blocks
 };
 
@@ -45,7 +45,7 @@ BlockInertia InertiaOfD(int n, const double* factor, const int* pivots,
   bool zero = false, is_weak = false;
   auto count = [&](double eigenvalue, double row_scale) {
     if (std::abs(eigenvalue) <= tolerance * row_scale)
-      zero = true;
+      zero = true, ++inertia.zero;
     else if (eigenvalue > 0)
       ++inertia.positive;
     else
@@ -193,12 +193,9 @@ StageFactorResult StageLdlt::Factor(const SymmetricMatrix& matrix,
     for (int j = 0; j < update_size; ++j)
       for (int i = 0; i < update_size; ++i)
         at(local_of[updated[i]], local_of[updated[j]]) -= update[i + static_cast<size_t>(j) * update_size];
-    // A pivot's scale: its row's largest entry, original or Schur-complemented.
+    // A pivot's scale: its row's largest original entry.
     scale.assign(size, 0.0);
-    for (int q = 0; q < size; ++q) {
-      scale[q] = row_max[partition_.row_at[block_rows[q]]];
-      for (int p = 0; p < size; ++p) scale[q] = std::max(scale[q], std::abs(at(p, q)));
-    }
+    for (int q = 0; q < size; ++q) scale[q] = row_max[partition_.row_at[block_rows[q]]];
     // Factor the block without the delayed-out rows until no zero pivot is left (and no weak
     // one where the update grows too much).
     std::vector<char> delay_out(size, 0);
@@ -235,7 +232,7 @@ StageFactorResult StageLdlt::Factor(const SymmetricMatrix& matrix,
           singular_ = true;
           result.factor.singular = true;
           result.factor.rank += inertia.positive + inertia.negative;
-          result.zero_eigenvalues = inertia.zero_rows.size();
+          result.zero_eigenvalues = inertia.zero;
           for (int i = 0; i < size; ++i) local_of[block_rows[i]] = -1;
           return result;
         }

@@ -6,23 +6,26 @@
 // coupling to the next stage is carried into the next stage's Schur complement:
 //   S_0 = A_00,  S_k+1 = A_k+1,k+1 - C_k S_k^-1 C_k^T,  C_k = A_k+1,k.
 // Only the rows of stage k + 1 that have an entry in C_k (the next stage's first node, as a
-// transcription couples its stages) take part in the update.
+// transcription couples its stages), and the rows delayed (below), take part in the update.
 // - Inertia: A is congruent to diag(S_0, S_1, ...) (Haynsworth), and each S_k to its BK D
 //   (Sylvester); a 1x1 block counts by its sign, a 2x2 block by its two eigenvalues. Exact as
 //   long as no eigenvalue of a D block is tiny.
-// - A D block with an eigenvalue at most `pivot_tolerance` times its rows' largest entry counts
-//   as zero. A stage's block can be singular on its own while the matrix is not (a constraint
-//   row whose variables all lie in the next stage's first node). So the rows of a zero pivot
-//   are delayed, as a multifrontal code delays pivots: the stage is factored again without
-//   them, and they join the next stage's block with their Schur complement so far, where BK
-//   pivots them against the rows they couple with. Likewise when the update carried to the
-//   next stage has an entry above `growth_limit` times its rows' largest entries (S_k nearly
-//   singular): the rows of the D blocks with an eigenvalue below 1 / growth_limit of their
-//   rows' entries are delayed. A row may be delayed through at most `max_delays` stages; a zero
-//   pivot left after that, or in the last stage, reports the matrix singular (as MA27's
-//   INFO(1) = 3, so IPOPT perturbs delta_c). Growth that delaying cannot remove is accepted
-//   and counted (`growth_accepted`); refinement and the residual the solve reports then say
-//   what accuracy is left.
+// - A D block with an eigenvalue at most `pivot_tolerance` times its rows' largest original
+//   entry counts as zero (the original entries, as BlockLdlt: measured against the Schur
+//   complement's, which late IPOPT iterations inflate by 1e10 and more, a regular matrix of the
+//   paper looked singular). A stage's block can be singular on its own while the matrix is not
+//   (a constraint row whose variables all lie in the next stage's first node, or whose own
+//   variables IPOPT fixed). So the rows of a zero pivot are delayed, as a multifrontal code
+//   delays pivots: the stage is factored again without them, and they join the next stage's
+//   block with their Schur complement so far, where BK pivots them against the rows they
+//   couple with. Likewise when the update carried to the next stage has an entry above
+//   `growth_limit` times its rows' largest entries (S_k nearly singular): the rows of the D
+//   blocks with an eigenvalue below 1 / growth_limit of their rows' entries are delayed. A row
+//   may be delayed through at most `max_delays` stages (IPOPT's first iterations on the paper,
+//   with a zero Hessian, delay rows through up to 10); a zero pivot left after that, or in the
+//   last stage, reports the matrix singular (as MA27's INFO(1) = 3, so IPOPT perturbs
+//   delta_c). Growth that delaying cannot remove is accepted and counted (`growth_accepted`);
+//   refinement and the residual the solve reports then say what accuracy is left.
 // - Solve: block forward and backward substitution with the stored S_k^-1 C_k^T, then
 //   iterative refinement against the original matrix; the relative residual is reported.
 #pragma once
@@ -51,12 +54,12 @@ StagePartition StagesInMatrixOrder(std::vector<int> stage_begin);
 struct StageFactorOptions {
   double pivot_tolerance = 1e-14;
   double growth_limit = 1e8;  // IPOPT's default ma27_pivtol u = 1e-8 as a growth bound
-  int max_delays = 3;
+  int max_delays = 20;
 };
 
 struct StageFactorResult {
   FactorResult factor;  // singular, rank, inertia (`unstable` is not used)
-  int zero_eigenvalues = 0;  // in the group that stopped the factorization (when singular)
+  int zero_eigenvalues = 0;  // in the stage that stopped the factorization (when singular)
   int delayed_rows = 0;      // rows delayed into the next stage, counted at each delay
   int refactorizations = 0;  // stage blocks factored again without their delayed rows
   int growth_accepted = 0;   // couplings whose growth exceeded the limit, left as they were
