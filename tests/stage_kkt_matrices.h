@@ -26,6 +26,9 @@ struct StageKktShape {
   // Every stage but the last gets a constraint row on the next node alone: that stage's block
   // is singular on its own (with delta = 0) though the matrix is not.
   bool next_node_rows = false;
+  // Per stage, slack rows as IPOPT's: a barrier term 10^U(-6, 2) on the diagonal and -1 to one
+  // constraint row of the stage each.
+  int slacks = 0;
 };
 
 // Lower-triangle MA27 triplets (1-based), each entry once; `unscaled` holds the values before
@@ -36,6 +39,7 @@ struct RandomStageKkt {
   std::vector<double> values, unscaled;
   std::vector<int> stage_begin;
   std::vector<int> constraint_rows;  // 0-based, ascending
+  int slack_rows = 0;
 };
 
 inline RandomStageKkt MakeStageKkt(const StageKktShape& shape, std::mt19937* random) {
@@ -49,7 +53,8 @@ inline RandomStageKkt MakeStageKkt(const StageKktShape& shape, std::mt19937* ran
     const int rows = size(*random);
     variables[s] = std::max(shape.node, (3 * rows + 4) / 5);
     constraints[s] = std::max(shape.node, rows - variables[s]);
-    kkt.stage_begin.push_back(kkt.stage_begin.back() + variables[s] + constraints[s]);
+    kkt.stage_begin.push_back(kkt.stage_begin.back() + variables[s] + constraints[s] +
+                              std::min(shape.slacks, constraints[s]));
   }
   kkt.dimension = kkt.stage_begin.back();
   auto add = [&](int i, int j, double v) {  // 0-based, any triangle
@@ -84,6 +89,13 @@ inline RandomStageKkt MakeStageKkt(const StageKktShape& shape, std::mt19937* ran
       kkt.constraint_rows.push_back(c0 + r);
       add(c0 + r, c0 + r, -shape.delta);
       for (const auto& [column, value] : row[r]) add(c0 + r, column, value);
+    }
+    std::uniform_real_distribution<double> barrier(-6.0, 2.0);
+    for (int r = 0; r < std::min(shape.slacks, nc); ++r) {
+      const int slack = c0 + nc + r;
+      add(slack, slack, std::pow(10.0, barrier(*random)));
+      add(slack, c0 + nc - 1 - r, -1.0);
+      ++kkt.slack_rows;
     }
   }
   std::vector<double> scale(kkt.dimension);

@@ -8,15 +8,13 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
-#include <HSLLoader.h>
 
-#include <map>
 #include <random>
 #include <string>
 #include <vector>
 
-#include "linear_solver/ma27_api.h"
 #include "linear_solver/stage_ldlt.h"
+#include "ma27_recording.h"
 #include "linear_solver/symmetric_matrix.h"
 #include "solver/kkt_stage_order.h"
 #include "stsopt/scenario.h"
@@ -27,41 +25,8 @@
 namespace stsopt {
 namespace {
 
-struct Pattern {
-  int dimension = 0;
-  std::vector<int> rows, cols;
-};
-struct Factorization {
-  int pattern = 0;
-  std::vector<double> values;
-  int info1 = 0, negative = 0;  // what our MA27 functions told IPOPT
-};
-struct Recording {
-  std::vector<Pattern> patterns;
-  std::map<int, int> pattern_of_handle;  // IKEEP[1] -> patterns
-  std::vector<Factorization> factorizations;
-};
-Recording recording;
-
-void RecordingMa27ad(int* N, int* NZ, const int* IRN, const int* ICN, int* IW, int* LIW,
-                     int* IKEEP, int* IW1, int* NSTEPS, int* IFLAG, int* ICNTL, double* CNTL,
-                     int* INFO, double* OPS) {
-  stsopt_ma27ad(N, NZ, IRN, ICN, IW, LIW, IKEEP, IW1, NSTEPS, IFLAG, ICNTL, CNTL, INFO, OPS);
-  recording.patterns.push_back({*N, std::vector<int>(IRN, IRN + *NZ),
-                                std::vector<int>(ICN, ICN + *NZ)});
-  recording.pattern_of_handle[IKEEP[1]] = static_cast<int>(recording.patterns.size()) - 1;
-}
-void RecordingMa27bd(int* N, int* NZ, const int* IRN, const int* ICN, double* A, int* LA,
-                     int* IW, int* LIW, int* IKEEP, int* NSTEPS, int* MAXFRT, int* IW1,
-                     int* ICNTL, double* CNTL, int* INFO) {
-  Factorization f;
-  f.pattern = recording.pattern_of_handle.at(IKEEP[1]);
-  f.values.assign(A, A + *NZ);
-  stsopt_ma27bd(N, NZ, IRN, ICN, A, LA, IW, LIW, IKEEP, NSTEPS, MAXFRT, IW1, ICNTL, CNTL, INFO);
-  f.info1 = INFO[0];
-  f.negative = INFO[14];
-  recording.factorizations.push_back(std::move(f));
-}
+using linear_solver::RecordedFactorization;
+using linear_solver::RecordedPattern;
 
 TEST(KktStageOrder, IpoptsMatricesOfThePaperFactorStageByStageWithTheirInertia) {
   Scenario scenario = PaperScenario(kSpatialPhases);
@@ -73,12 +38,14 @@ TEST(KktStageOrder, IpoptsMatricesOfThePaperFactorStageByStageWithTheirInertia) 
   const std::optional<solver::KktStageOrder> order = solver::IpoptKktStageOrder(problem);
   ASSERT_TRUE(order.has_value());
 
-  linear_solver::InstallMa27Api();  // ours first (once), then the recording wrappers
-  LSL_setMA27(RecordingMa27ad, RecordingMa27bd, stsopt_ma27cd, stsopt_ma27id);
   SolveOptions options;
   options.backend = Backend::kIpoptLdl;
-  const Solution solution = Solve(scenario, options);
-  LSL_setMA27(stsopt_ma27ad, stsopt_ma27bd, stsopt_ma27cd, stsopt_ma27id);
+  Solution solution;
+  {
+    const linear_solver::RecordMa27Calls record;
+    solution = Solve(scenario, options);
+  }
+  const linear_solver::Ma27Recording& recording = linear_solver::TheMa27Recording();
   ASSERT_TRUE(solution.summary.converged()) << solution.summary.message;
 
   const int nx = order->free_variables, nd = order->inequalities, nc = order->equalities;
@@ -89,9 +56,9 @@ TEST(KktStageOrder, IpoptsMatricesOfThePaperFactorStageByStageWithTheirInertia) 
   ASSERT_GT(nd, 0);
 
   // The slack rows [nx, nx + nd): the diagonal and -1 at (nx + nd + nc + i, nx + i) only.
-  const Pattern& pattern = recording.patterns[main_system];
-  const Factorization* first = nullptr;
-  for (const Factorization& f : recording.factorizations)
+  const RecordedPattern& pattern = recording.patterns[main_system];
+  const RecordedFactorization* first = nullptr;
+  for (const RecordedFactorization& f : recording.factorizations)
     if (f.pattern == main_system && first == nullptr) first = &f;
   ASSERT_NE(first, nullptr);
   std::vector<int> slack_entries(nd, 0);
@@ -120,7 +87,7 @@ TEST(KktStageOrder, IpoptsMatricesOfThePaperFactorStageByStageWithTheirInertia) 
   std::mt19937 random(3);
   std::normal_distribution<double> normal;
   for (size_t k = 0; k < recording.factorizations.size(); ++k) {
-    const Factorization& f = recording.factorizations[k];
+    const RecordedFactorization& f = recording.factorizations[k];
     if (f.pattern != main_system || f.info1 != 0) continue;
     matrix.SetValues(f.values.data());
     const linear_solver::StageFactorResult result = ldlt.Factor(matrix, {});

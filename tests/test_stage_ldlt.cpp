@@ -325,6 +325,41 @@ TEST(StageLdlt, GrowthPastTheLimitDelaysTheWeakRow) {
   EXPECT_LT(CheckSolve(f, a, &random).backward_error, 1e-14);
 }
 
+// Slack rows (a barrier term and -1 to a constraint row): those whose barrier term passes the
+// threshold test against the -1 are eliminated first, the others stay in their stage's block;
+// the inertia and the solution are the dense ones either way.
+TEST(StageLdlt, SlackRowsAreLeavesWhereTheirPivotPassesTheThresholdTest) {
+  StageKktShape shape;
+  shape.stages = 10;
+  shape.slacks = 6;
+  shape.delta = 1e-9;
+  for (unsigned seed = 1; seed <= 4; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    std::mt19937 random(seed);
+    const RandomStageKkt kkt = MakeStageKkt(shape, &random);
+    const Eigen::MatrixXd a = Dense(kkt.dimension, kkt.rows, kkt.cols, kkt.values);
+    Factored f;
+    FactorKkt(kkt, &f);
+    ExpectInertia(f, DenseInertia(a));
+    // Diagonals from 1e-6 to 1e2: about 3 in 8 pass u = 0.1 against the -1.
+    const int slacks = kkt.slack_rows;
+    ASSERT_GT(slacks, shape.stages * 4);
+    EXPECT_GT(f.result.leaf_pivots, slacks / 8);
+    EXPECT_LT(f.result.leaf_pivots, slacks * 6 / 8);
+    const SolveCheck check = CheckSolve(f, a, &random);
+    EXPECT_LT(check.backward_error, 1e-14);
+    ExpectClaimedResidual(check);
+    // Every slack a leaf (u = 1e-12): the same inertia, the residual refinement reaches.
+    StageFactorOptions all_leaves;
+    all_leaves.leaf_threshold = 1e-12;
+    Factored g;
+    FactorKkt(kkt, &g, all_leaves);
+    EXPECT_GE(g.result.leaf_pivots, slacks);  // and variables in one constraint row alone
+    ExpectInertia(g, DenseInertia(a));
+    EXPECT_LT(CheckSolve(g, a, &random).backward_error, 1e-14);
+  }
+}
+
 TEST(StageLdlt, APartitionWhoseStagesAreNotNeighboursIsRefused) {
   SymmetricMatrix matrix;
   Eigen::MatrixXd a = Toeplitz(6, 2.0, 1.0);

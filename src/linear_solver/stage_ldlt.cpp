@@ -145,6 +145,30 @@ bool StageLdlt::Analyse(const SymmetricMatrix& matrix, StagePartition partition,
     }
     if (coupled) coupled_rows_[stage].push_back(p);
   }
+  // Leaves: rows with one off-diagonal entry, to a row of their stage that is not a leaf too.
+  leaf_partner_.assign(n, -1);
+  leaf_diagonal_slot_.assign(n, -1);
+  leaf_entry_slot_.assign(n, -1);
+  for (int p = 0; p < n; ++p) {
+    const int column = partition_.row_at[p];
+    int off_diagonal = 0;
+    for (int k = start[column]; k < start[column + 1]; ++k) {
+      if (row_index[k] == column) {
+        leaf_diagonal_slot_[p] = k;
+      } else {
+        ++off_diagonal;
+        leaf_entry_slot_[p] = k;
+      }
+    }
+    if (off_diagonal != 1) continue;
+    const int partner = position_of_[row_index[leaf_entry_slot_[p]]];
+    if (stage_of_position_[partner] == stage_of_position_[p]) leaf_partner_[p] = partner;
+  }
+  for (int p = 0; p < n; ++p) {
+    const int partner = leaf_partner_[p];
+    if (partner >= 0 && leaf_partner_[partner] == p) leaf_partner_[p] = leaf_partner_[partner] = -2;
+  }
+  for (int& partner : leaf_partner_) partner = std::max(partner, -1);
   return true;
 }
 
@@ -167,12 +191,31 @@ StageFactorResult StageLdlt::Factor(const SymmetricMatrix& matrix,
   std::vector<int> local_of(n, -1);
   std::vector<int> block_rows, block_delays, eliminated, next_delayed, next_delays, carried_rows;
   std::vector<double> block, scale, factor, coupling, carried, product, next_base;
+  // Leaves whose diagonal passes the threshold test against their one entry are eliminated
+  // first: a 1x1 pivot that only updates its partner's diagonal.
+  leaves_.clear();
+  std::vector<char> is_leaf(n, 0);
+  for (int p = 0; p < n; ++p) {
+    if (leaf_partner_[p] < 0) continue;
+    const double d = leaf_diagonal_slot_[p] >= 0 ? value[leaf_diagonal_slot_[p]] : 0.0;
+    const double a = value[leaf_entry_slot_[p]];
+    const double row = row_max[partition_.row_at[p]];
+    if (std::abs(d) <= std::max(options.pivot_tolerance * row, options.leaf_threshold * std::abs(a)))
+      continue;
+    leaves_.push_back({p, leaf_partner_[p], d, a});
+    is_leaf[p] = 1;
+    ++(d > 0 ? result.factor.positive_eigenvalues : result.factor.negative_eigenvalues);
+    ++result.factor.rank;
+  }
+  result.leaf_pivots = static_cast<int>(leaves_.size());
+  size_t next_leaf = 0;
   for (int s = 0; s < stages; ++s) {
     const bool last = s + 1 == stages;
     // The block: the delayed rows, then the stage's own; full symmetric, column-major.
     block_rows = delayed;
     block_delays = delays;
     for (int p = stage_begin[s]; p < stage_begin[s + 1]; ++p) {
+      if (is_leaf[p]) continue;
       block_rows.push_back(p);
       block_delays.push_back(0);
     }
@@ -193,6 +236,10 @@ StageFactorResult StageLdlt::Factor(const SymmetricMatrix& matrix,
     for (int j = 0; j < update_size; ++j)
       for (int i = 0; i < update_size; ++i)
         at(local_of[updated[i]], local_of[updated[j]]) -= update[i + static_cast<size_t>(j) * update_size];
+    for (; next_leaf < leaves_.size() && leaves_[next_leaf].row < stage_begin[s + 1]; ++next_leaf) {
+      const Leaf& leaf = leaves_[next_leaf];
+      at(local_of[leaf.partner], local_of[leaf.partner]) -= leaf.entry * leaf.entry / leaf.pivot;
+    }
     // A pivot's scale: its row's largest original entry.
     scale.assign(size, 0.0);
     for (int q = 0; q < size; ++q) scale[q] = row_max[partition_.row_at[block_rows[q]]];
@@ -338,6 +385,7 @@ void StageLdlt::SolveOnce(double* b) const {
   std::vector<double>& z = work_;
   z.resize(n);
   for (int p = 0; p < n; ++p) z[p] = b[partition_.row_at[p]];
+  for (const Leaf& leaf : leaves_) z[leaf.partner] -= leaf.entry / leaf.pivot * z[leaf.row];
   std::vector<double>& local = correction_local_;
   // Forward: z_carried -= W^T z_eliminated; then z_eliminated = S^-1 z_eliminated.
   for (const Group& g : groups_) {
@@ -364,6 +412,8 @@ void StageLdlt::SolveOnce(double* b) const {
       for (int i = 0; i < m; ++i) z[g->eliminated[i]] -= w[i] * x;
     }
   }
+  for (const Leaf& leaf : leaves_)
+    z[leaf.row] = (z[leaf.row] - leaf.entry * z[leaf.partner]) / leaf.pivot;
   for (int p = 0; p < n; ++p) b[partition_.row_at[p]] = z[p];
 }
 

@@ -26,6 +26,14 @@
 //   last stage, reports the matrix singular (as MA27's INFO(1) = 3, so IPOPT perturbs
 //   delta_c). Growth that delaying cannot remove is accepted and counted (`growth_accepted`);
 //   refinement and the residual the solve reports then say what accuracy is left.
+// - Leaves first: a row whose only off-diagonal entry a is to a row of its own stage (IPOPT's
+//   slack rows: the barrier term on the diagonal, -1 to the inequality's multiplier) is a 1x1
+//   pivot d eliminated before the stages when |d| > leaf_threshold |a| (the threshold test,
+//   growth at most 1 / leaf_threshold): its partner's diagonal takes -a^2 / d. A leaf that fails
+//   the test stays in its stage's block. At 0.1 it passes every IPOPT matrix of the paper
+//   (N 100) with the inertia our MA27 functions and Eigen find; at 1e-2 or below (every slack
+//   a leaf, 25 % smaller blocks) two nearly singular ones (|lambda| 1e-10 against 1e4) got the
+//   wrong inertia.
 // - Solve: block forward and backward substitution with the stored S_k^-1 C_k^T, then
 //   iterative refinement against the original matrix; the relative residual is reported.
 #pragma once
@@ -55,11 +63,13 @@ struct StageFactorOptions {
   double pivot_tolerance = 1e-14;
   double growth_limit = 1e8;  // IPOPT's default ma27_pivtol u = 1e-8 as a growth bound
   int max_delays = 20;
+  double leaf_threshold = 0.1;  // u of the threshold test a leaf's pivot must pass
 };
 
 struct StageFactorResult {
   FactorResult factor;  // singular, rank, inertia (`unstable` is not used)
   int zero_eigenvalues = 0;  // in the stage that stopped the factorization (when singular)
+  int leaf_pivots = 0;       // rows with one off-diagonal entry eliminated before the stages
   int delayed_rows = 0;      // rows delayed into the next stage, counted at each delay
   int refactorizations = 0;  // stage blocks factored again without their delayed rows
   int growth_accepted = 0;   // couplings whose growth exceeded the limit, left as they were
@@ -96,6 +106,15 @@ class StageLdlt {
   std::vector<int> position_of_, stage_of_position_;
   // Per stage s > 0: the positions of stage s with an entry in A_s,s-1.
   std::vector<std::vector<int>> coupled_rows_;
+  // Rows with a single off-diagonal entry, to a row of their own stage (IPOPT's slacks, whose
+  // one entry is the -1 to their inequality's multiplier): by position, the partner (-1 if not
+  // a leaf) and where the diagonal and the entry are in the matrix's values (-1: no diagonal).
+  std::vector<int> leaf_partner_, leaf_diagonal_slot_, leaf_entry_slot_;
+  struct Leaf {
+    int row = 0, partner = 0;  // positions
+    double pivot = 0, entry = 0;
+  };
+  std::vector<Leaf> leaves_;  // eliminated in the last factorization, by position
   std::vector<Group> groups_;
   bool singular_ = false;
   mutable std::vector<double> work_, residual_, correction_, correction_local_;
