@@ -238,6 +238,7 @@ void BM_StageLdltIpoptMatrices(benchmark::State& state) {
   state.counters["inertia_differs"] = inertia_differs;
   state.counters["delayed_per_matrix"] = delayed / count;
   state.counters["leaves_per_matrix"] = leaves / count;
+  state.counters["factor_entries"] = static_cast<double>(ldlt.factor_entries());  // the last
   state.counters["growth_accepted_per_matrix"] = growth_accepted / count;
   state.counters["worst_residual"] = worst_residual;
   state.counters["matrices_per_second"] =
