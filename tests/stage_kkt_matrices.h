@@ -79,7 +79,8 @@ inline RandomStageKkt MakeStageKkt(const StageKktShape& shape, std::mt19937* ran
     std::vector<std::vector<std::pair<int, double>>> row(nc);
     for (int r = 0; r < nc; ++r) {
       for (int j = 0; j < nv; ++j)
-        if (uniform(*random) < shape.density || j == r % nv) row[r].push_back({v0 + j, normal(*random)});
+        if (uniform(*random) < shape.density || j == r % nv)
+          row[r].push_back({v0 + j, normal(*random)});
       if (!last && r < shape.node) row[r].push_back({next0 + r, -1.0});
     }
     if (shape.next_node_rows && !last)

@@ -155,8 +155,8 @@ TEST(StageLdlt, TridiagonalToeplitzHasItsClosedFormInertiaForEveryStageSize) {
 }
 
 // With a zero diagonal, every 1x1 stage is a zero pivot alone, [0 1; 1 0] with its neighbour
-// is not: every other row is delayed into the next stage. For odd n, cos(k pi / (n + 1)) = 0 at k = (n + 1) / 2:
-// the matrix is singular and must be reported so.
+// is not: every other row is delayed into the next stage. For odd n, cos(k pi / (n + 1)) = 0
+// at k = (n + 1) / 2: the matrix is singular and must be reported so.
 TEST(StageLdlt, ZeroDiagonalRowsAreDelayedAndAnExactlySingularMatrixIsReported) {
   Factored even;
   FactorDense(Toeplitz(12, 0.0, 1.0), EvenStages(12, 1), &even);

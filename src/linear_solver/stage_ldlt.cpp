@@ -185,7 +185,7 @@ StageFactorResult StageLdlt::Factor(const SymmetricMatrix& matrix,
   const std::vector<double>& row_max = matrix.row_max();
   // What the stages before leave to the next: the rows delayed (positions), their Schur
   // complement so far (dense, delayed x delayed) and how many stages each has been delayed
-  // through; the update -C W to the rows it couples with (positions, dense).
+  // through; the update C W to subtract from the rows it couples with (positions, dense).
   std::vector<int> delayed, delays, updated;
   std::vector<double> delayed_base, update;
   std::vector<int> local_of(n, -1);
@@ -200,8 +200,8 @@ StageFactorResult StageLdlt::Factor(const SymmetricMatrix& matrix,
     const double d = leaf_diagonal_slot_[p] >= 0 ? value[leaf_diagonal_slot_[p]] : 0.0;
     const double a = value[leaf_entry_slot_[p]];
     const double row = row_max[partition_.row_at[p]];
-    if (std::abs(d) <= std::max(options.pivot_tolerance * row, options.leaf_threshold * std::abs(a)))
-      continue;
+    const double threshold = options.leaf_threshold * std::abs(a);
+    if (std::abs(d) <= std::max(options.pivot_tolerance * row, threshold)) continue;
     leaves_.push_back({p, leaf_partner_[p], d, a});
     is_leaf[p] = 1;
     ++(d > 0 ? result.factor.positive_eigenvalues : result.factor.negative_eigenvalues);
@@ -224,7 +224,8 @@ StageFactorResult StageLdlt::Factor(const SymmetricMatrix& matrix,
     block.assign(static_cast<size_t>(size) * size, 0.0);
     auto at = [&](int i, int j) -> double& { return block[i + static_cast<size_t>(j) * size]; };
     for (int j = 0; j < carried_in; ++j)
-      for (int i = 0; i < carried_in; ++i) at(i, j) = delayed_base[i + static_cast<size_t>(j) * carried_in];
+      for (int i = 0; i < carried_in; ++i)
+        at(i, j) = delayed_base[i + static_cast<size_t>(j) * carried_in];
     for (int q = carried_in; q < size; ++q) {
       const int column = partition_.row_at[block_rows[q]];
       for (int k = start[column]; k < start[column + 1]; ++k) {
@@ -235,7 +236,8 @@ StageFactorResult StageLdlt::Factor(const SymmetricMatrix& matrix,
     const int update_size = updated.size();
     for (int j = 0; j < update_size; ++j)
       for (int i = 0; i < update_size; ++i)
-        at(local_of[updated[i]], local_of[updated[j]]) -= update[i + static_cast<size_t>(j) * update_size];
+        at(local_of[updated[i]], local_of[updated[j]]) -=
+            update[i + static_cast<size_t>(j) * update_size];
     for (; next_leaf < leaves_.size() && leaves_[next_leaf].row < stage_begin[s + 1]; ++next_leaf) {
       const Leaf& leaf = leaves_[next_leaf];
       at(local_of[leaf.partner], local_of[leaf.partner]) -= leaf.entry * leaf.entry / leaf.pivot;
