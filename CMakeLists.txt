@@ -156,6 +156,7 @@ add_library(stsopt
   src/report/energy_share_figure.cpp
   src/report/solution_figures.cpp
   src/report/convergence_figure.cpp
+  src/report/animation.cpp
   src/study/convergence_study.cpp
   src/io/convergence_output.cpp
   src/util/run_process.cpp
@@ -189,6 +190,7 @@ add_executable(stsopt_cli
   app/option_suggestion.cpp
   app/sweep_eta.cpp
   app/plan_command.cpp
+  app/animate_command.cpp
 )
 set_target_properties(stsopt_cli PROPERTIES OUTPUT_NAME stsopt)
 target_link_libraries(stsopt_cli PRIVATE stsopt CLI11::CLI11)

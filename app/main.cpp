@@ -6,6 +6,7 @@
 #include <string>
 
 #include "alpha_command.h"
+#include "animate_command.h"
 #include "cli_common.h"
 #include "convergence_command.h"
 #include "option_suggestion.h"
@@ -41,6 +42,8 @@ int main(int argc, char** argv) {
   CLI::App* alpha_command = AddAlphaCommand(&app, &alpha);
   PlanArguments plan;
   CLI::App* plan_command = AddPlanCommand(&app, &plan);
+  AnimateArguments animate;
+  CLI::App* animate_command = AddAnimateCommand(&app, &animate);
 
   try {
     app.parse(argc, argv);
@@ -57,5 +60,6 @@ int main(int argc, char** argv) {
   if (verify_command->parsed()) return RunVerify(verify);
   if (alpha_command->parsed()) return RunAlpha(alpha);
   if (plan_command->parsed()) return RunPlan(plan);
+  if (animate_command->parsed()) return RunAnimate(animate);
   return Fail(kExitBadInput, "no command given; see stsopt --help");
 }

@@ -1,5 +1,5 @@
 // The figures of a sweep or a solve, drawn by gnuplot (the paper's Figs. 4-8, the powers, and
-// the same against time).
+// the same against time), and the animated GIF of one move.
 #pragma once
 
 #include <string>
@@ -57,5 +57,45 @@ bool DrawParetoFigures(const std::string& directory, const ParetoFront& front,
 bool DrawConvergenceFigure(const std::string& directory, const ConvergenceStudy& study,
                            const FigureOptions& options, std::vector<std::string>* files,
                            std::string* error);
+
+// The animated GIF of one solution (`stsopt animate`): frames at times spaced uniformly from 0
+// to the final time, each drawing the stacks (and their footprint widening with a container),
+// the rail, the trolley, the rope, the payload (its container, or a point) and the path so far.
+struct AnimationOptions {
+  int fps = 20;        // frames per second of playback, 1..50 (GIF delays are 1/100 s)
+  double speed = 1.0;  // playback speed, 0.25..4: 2 plays a 40 s move in 20 s
+  int width = 960, height = 540;  // pixels, each 200..4000
+  std::string gnuplot = "gnuplot";
+
+  bool IsValid(std::string* error) const;
+};
+
+// The most frames a GIF gets: a longer move plays faster than asked (AnimationTiming says).
+inline constexpr int kMaxAnimationFrames = 600;
+
+// How a move of `duration` seconds is shown: `frames` at move times duration * i / (frames - 1),
+// each shown for delay_centiseconds; `speed` is the playback speed that gives (the one asked,
+// up to the rounding of the frame count, or faster when `capped` at kMaxAnimationFrames).
+struct AnimationTiming {
+  int frames = 0;
+  int delay_centiseconds = 0;
+  double speed = 0;
+  bool capped = false;
+};
+AnimationTiming AnimationTimingFor(double duration, const AnimationOptions& options);
+
+// The crane's state at time t, linear in t between the trajectory's two points around it (a
+// trajectory point's own state where t is one); t is clamped to the trajectory's times.
+struct CraneState {
+  double t = 0, x_p = 0, dx_p = 0, y_p = 0, dy_p = 0, l = 0, dl = 0, theta = 0, dtheta = 0;
+};
+CraneState StateAtTime(const std::vector<TrajectoryPoint>& trajectory, double t);
+
+// Draws the animation with gnuplot's gif terminal into `path`, atomically (drawn in a
+// temporary folder, then written beside `path` and renamed into place); `timing` gets the
+// frames drawn. Fails, naming the reason, when the options are invalid, the solution has no
+// trajectory, or gnuplot is missing, exits non-zero or warns.
+bool DrawAnimation(const std::string& path, const Solution& solution,
+                   const AnimationOptions& options, AnimationTiming* timing, std::string* error);
 
 }  // namespace stsopt
