@@ -70,13 +70,13 @@ std::string ScenePreamble(const Solution& solution, const Scene& scene,
   const double h = scenario.rail_height;
   std::string text = Format(
       "# stsopt animate: %s, alpha %s, %d frames\n"
-      "set terminal gif animate delay %d loop 0 size %d,%d font \"DejaVu Sans,11\"\n"
+      "set terminal gif animate optimize delay %d loop 0 size %d,%d font \"DejaVu Sans,11\"\n"
       "set output \"%s\"\n"
       "set encoding utf8\n"
       "set grid lc rgb \"#e0e0e0\"\n"
       "set xrange [%.10g:%.10g]\nset yrange [%.10g:%.10g]\n"
       "set xlabel \"position x [m]\"\nset ylabel \"height above ground h - y [m]\"\n"
-      "set key below box samplen 2\n",
+      "set key below nobox samplen 2\n",
       scenario.name.c_str(), AlphaLabel(scenario.alpha).c_str(), timing.frames,
       timing.delay_centiseconds, options.width, options.height, output.c_str(), scene.x_min,
       scene.x_max, scene.y_min, scene.y_max);
@@ -94,14 +94,19 @@ std::string ScenePreamble(const Solution& solution, const Scene& scene,
   for (const TrajectoryPoint& p : solution.trajectory) path.push_back({p.x_p, h - p.y_p});
   text += report::DataBlock("path", path);
   if (scenario.container) {
-    // The step profile the payload point has to clear: every stack widened by w/2.
-    std::vector<std::array<double, 2>> steps;
+    // The step profile the payload point has to clear, every stack widened by w/2: one line,
+    // down to the ground only where the widened stacks leave a gap.
+    std::vector<std::array<double, 2>> steps{{scene.x_min, 0}};
     for (const Stack& stack : scenario.FootprintStacks()) {
-      steps.push_back({stack.from, 0});
+      if (stack.from > steps.back()[0]) {
+        steps.push_back({steps.back()[0], 0});
+        steps.push_back({stack.from, 0});
+      }
       steps.push_back({stack.from, stack.height});
       steps.push_back({stack.to, stack.height});
-      steps.push_back({stack.to, 0});
     }
+    steps.push_back({steps.back()[0], 0});
+    steps.push_back({scene.x_max, 0});
     text += report::DataBlock("footprint", steps);
   }
   return text;
