@@ -1,9 +1,11 @@
 #include "animate_command.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <string>
 #include <system_error>
+#include <vector>
 
 #include "cli_common.h"
 #include "stsopt/figures.h"
@@ -19,6 +21,19 @@ bool ParseSize(const std::string& text, int* width, int* height) {
   int consumed = 0;
   return std::sscanf(text.c_str(), "%dx%d%n", width, height, &consumed) == 2 &&
          consumed == static_cast<int>(text.size());
+}
+
+// A sweep's folder holds no solution.json of its own: the first of its alpha-*/ folders that
+// does, to name in the message; "" when there is none.
+std::string FirstAlphaFolder(const std::string& directory) {
+  std::error_code ignored;
+  std::vector<std::string> folders;
+  for (const fs::directory_entry& entry : fs::directory_iterator(directory, ignored)) {
+    if (entry.is_directory(ignored) && entry.path().filename().string().rfind("alpha-", 0) == 0 &&
+        fs::exists(SolutionJsonPath(entry.path().string()), ignored))
+      folders.push_back(entry.path().string());
+  }
+  return folders.empty() ? "" : *std::min_element(folders.begin(), folders.end());
 }
 
 }  // namespace
@@ -62,7 +77,12 @@ int RunAnimate(const AnimateArguments& args) {
   if (fs::is_directory(out, ignored))
     return Fail(kExitBadInput, "--out: '" + args.out + "' is a folder");
   Solution solution;
-  if (!ReadSolution(args.directory, &solution, &error)) return Fail(kExitBadInput, error);
+  if (!ReadSolution(args.directory, &solution, &error)) {
+    const std::string alpha_folder = FirstAlphaFolder(args.directory);
+    if (!alpha_folder.empty())
+      error += "; a sweep's folder: animate one of its alpha-*/ folders, e.g. " + alpha_folder;
+    return Fail(kExitBadInput, error);
+  }
 
   AnimationTiming timing;
   if (!DrawAnimation(args.out, solution, options, &timing, &error))

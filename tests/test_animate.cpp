@@ -192,5 +192,26 @@ TEST_F(AnimateCli, BadInputExitsTwoNamingTheOptionAndWritesNothing) {
   ExpectBadInput(Run({"animate", Solved()}), {"--out"}, work_);
 }
 
+TEST_F(AnimateCli, ASweepsAlphaFolderAnimatesAndTheSweepsOwnFolderNamesOne) {
+  const std::string sweep = (root_ / "sweep").string();
+  const Result pareto = Run({"pareto", "paper", "--phases", "spatial", "--intervals", "20",
+                             "--alphas", "0.3", "--no-figures", "--no-verify", "--out", sweep});
+  ASSERT_EQ(pareto.exit_code, 0) << pareto.err;
+  const std::string alpha_folder = sweep + "/alpha-0.30";
+  Solution solution;
+  std::string error;
+  ASSERT_TRUE(ReadSolution(alpha_folder, &solution, &error)) << error;
+  const std::string gif = (work_ / "move.gif").string();
+  ExpectBadInput(Run({"animate", sweep, "--out", gif}), {"alpha-*/", alpha_folder}, work_);
+
+  const Result result = Run({"animate", alpha_folder, "--out", gif, "--quiet"});
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const GifLayout layout = ParseGif(ReadFile(gif));
+  ASSERT_TRUE(layout.valid);
+  EXPECT_EQ(layout.width, 960);  // the default size
+  EXPECT_EQ(layout.height, 540);
+  EXPECT_EQ(layout.images, static_cast<int>(std::lround(solution.final_time / 0.05)) + 1);
+}
+
 }  // namespace
 }  // namespace stsopt::testing
