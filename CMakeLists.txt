@@ -123,6 +123,7 @@ add_library(stsopt
   src/bay/move_order.cpp
   src/bay/bay_legs.cpp
   src/bay/plan_run.cpp
+  src/bay/target_rate.cpp
   src/io/plan_output.cpp
   src/io/drives_json.cpp
   src/io/solution_json.cpp

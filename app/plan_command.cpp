@@ -36,6 +36,11 @@ void PrintTotals(const BayPlan& plan) {
                 AlphaLabel(t.alpha).c_str(), t.moves_per_hour, t.energy_per_move / 3.6e6,
                 t.peak_power / 1000.0, t.time, t.energy / 3.6e6, t.verified, t.legs);
   }
+  if (plan.target && plan.target->met) {
+    std::printf("  target %.1f moves per hour: alpha %s, %.1f moves per hour, %.3g kWh per move\n",
+                plan.target->target, AlphaLabel(plan.target->alpha).c_str(),
+                plan.target->moves_per_hour, plan.target->energy_per_move / 3.6e6);
+  }
 }
 
 }  // namespace
@@ -48,6 +53,10 @@ CLI::App* AddPlanCommand(CLI::App* app, PlanArguments* args) {
   command->add_option("--alphas", args->alphas,
                       "start:step:stop or a comma list, each in (0, 1] (default: the bay "
                       "file's alpha, 0.5 when it has none)");
+  command->add_option("--target-moves-per-hour", args->target_moves_per_hour,
+                      "Pick the cheapest alpha (least bay energy) whose moves per hour reach "
+                      "R, bisecting between the alphas that bracket it (at most 3 more); exit 3 "
+                      "when none does");
   command->add_option("--jobs", args->jobs,
                       "Worker processes solving legs side by side (default: the number of "
                       "cores)");
@@ -69,6 +78,7 @@ int RunPlan(const PlanArguments& args) {
   PlanOptions options;
   if (args.alphas && !ParseAlphaList("--alphas", *args.alphas, &options.alphas, &error))
     return Fail(kExitBadInput, error);
+  options.target_moves_per_hour = args.target_moves_per_hour;
   options.jobs = args.jobs ? *args.jobs : CoreCount();
   options.verify = !args.no_verify;
   if (!ApplyBackend(args.backend, &options.solve, &error)) return Fail(kExitBadInput, error);
@@ -103,6 +113,14 @@ int RunPlan(const PlanArguments& args) {
     return Fail(kExitNotConverged, std::to_string(failed) + " of " + std::to_string(total) +
                                        " leg solves did not converge (see " + out +
                                        "/plan.csv); the plan is written all the same");
+  }
+  if (plan.target && !plan.target->met) {
+    char target[32];
+    std::snprintf(target, sizeof target, "%.1f", plan.target->target);
+    return Fail(kExitNotConverged,
+                std::string("no alpha tried reaches the target of ") + target +
+                    " moves per hour with every leg converged (see " + out +
+                    "/summary.md for the rates); the plan is written all the same");
   }
   const int unverified = options.verify ? total - plan.verified_count() : 0;
   if (unverified > 0) {

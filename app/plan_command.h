@@ -13,6 +13,7 @@ struct PlanArguments {
   std::string bay;
   std::optional<std::string> alphas;  // default: the bay file's alpha
   std::optional<int> jobs;            // default: the number of cores
+  std::optional<double> target_moves_per_hour;
   std::string out;
   std::string backend;
   double time_limit = 0.0;  // [s] per leg, 0: none

@@ -1,5 +1,6 @@
 // `stsopt plan` through the library: every leg of the small bay solved at two alphas in two
 // worker processes, and plan.csv's numbers against an independent Solve of a leg.
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
@@ -11,6 +12,7 @@
 
 #include "cli_harness.h"
 #include "stsopt/bay.h"
+#include "stsopt/pareto.h"
 #include "stsopt/plan.h"
 #include "stsopt/solve.h"
 #include "stsopt/verify.h"
@@ -97,6 +99,115 @@ TEST(PlanBay, PlanCsvHoldsEachLegsOwnSolution) {
   fs::remove_all(folder);
 }
 
+// The bay's time and energy at each alpha, summed here from the plan's legs.
+struct LegSums {
+  double time = 0.0, energy = 0.0;
+  int legs = 0, converged = 0;
+};
+std::map<double, LegSums> SumLegs(const BayPlan& plan) {
+  std::map<double, LegSums> sums;
+  for (const LegResult& leg : plan.legs) {
+    LegSums& s = sums[leg.alpha];
+    ++s.legs;
+    if (!leg.converged()) continue;
+    ++s.converged;
+    s.time += leg.time;
+    s.energy += leg.energy;
+  }
+  return sums;
+}
+
+// Between 0.5 (127.7 moves per hour) and 0.9 (130.8): the search bisects, and its choice meets
+// the rate with the least energy of every alpha it tried that does.
+TEST(PlanBay, TargetRateMeetsItWithTheLeastEnergyTried) {
+  Bay bay;
+  std::string error;
+  ASSERT_TRUE(LoadBay(kSmallBay, &bay, &error)) << error;
+  PlanOptions options;
+  options.alphas = {0.5, 0.9};
+  options.jobs = 2;
+  const double target = 129.0;
+  options.target_moves_per_hour = target;
+  const BayPlan plan = PlanBay(bay, options, &error);
+  ASSERT_FALSE(plan.legs.empty()) << error;
+  ASSERT_TRUE(plan.target.has_value());
+  const TargetChoice& choice = *plan.target;
+  const std::map<double, LegSums> sums = SumLegs(plan);
+  ASSERT_EQ(sums.size(), plan.alphas.size());
+  // The given alphas bracket the target (else the search has nothing to do)...
+  ASSERT_EQ(sums.at(0.5).converged, sums.at(0.5).legs);
+  ASSERT_EQ(sums.at(0.9).converged, sums.at(0.9).legs);
+  ASSERT_LT(plan.moves * 3600.0 / sums.at(0.5).time, target);
+  ASSERT_GE(plan.moves * 3600.0 / sums.at(0.9).time, target);
+  // ... so it bisected inside them, at most three times.
+  ASSERT_FALSE(choice.bisected.empty());
+  EXPECT_LE(choice.bisected.size(), 3u);
+  for (double alpha : choice.bisected) {
+    EXPECT_GT(alpha, 0.5);
+    EXPECT_LT(alpha, 0.9);
+  }
+  EXPECT_EQ(plan.alphas.size(), 2 + choice.bisected.size());
+  ASSERT_TRUE(choice.met);
+  const LegSums& chosen = sums.at(choice.alpha);
+  ASSERT_EQ(chosen.converged, chosen.legs);
+  EXPECT_GE(plan.moves * 3600.0 / chosen.time, target);
+  EXPECT_NEAR(choice.moves_per_hour, plan.moves * 3600.0 / chosen.time, 1e-9);
+  EXPECT_NEAR(choice.energy_per_move, chosen.energy / plan.moves, 1e-6 * std::abs(chosen.energy));
+  for (const auto& [alpha, s] : sums) {
+    if (s.converged < s.legs || plan.moves * 3600.0 / s.time < target) continue;
+    EXPECT_LE(chosen.energy, s.energy) << "alpha " << alpha << " meets the rate for less energy";
+  }
+  // plan.json and summary.md say so.
+  const nlohmann::json json = nlohmann::json::parse(PlanToJson(plan));
+  EXPECT_EQ(json["target"]["target"].get<double>(), target);
+  EXPECT_TRUE(json["target"]["met"].get<bool>());
+  EXPECT_EQ(json["target"]["alpha"].get<double>(), choice.alpha);
+  EXPECT_EQ(json["target"]["bisected_alphas"].size(), choice.bisected.size());
+  const std::string summary = PlanSummaryMarkdown(plan);
+  EXPECT_NE(summary.find("Target 129.0 moves per hour: alpha " + AlphaLabel(choice.alpha) +
+                         " is the cheapest plan that meets it"),
+            std::string::npos)
+      << summary;
+}
+
+// A rate above every alpha's: no plan, and no bisection (nothing brackets it).
+TEST(PlanBay, TargetRateAboveEveryAlphaReportsNoPlan) {
+  Bay bay;
+  std::string error;
+  ASSERT_TRUE(LoadBay(kSmallBay, &bay, &error)) << error;
+  PlanOptions options;
+  options.alphas = {0.9};
+  options.jobs = 2;
+  options.target_moves_per_hour = 1000.0;
+  const BayPlan plan = PlanBay(bay, options, &error);
+  ASSERT_FALSE(plan.legs.empty()) << error;
+  ASSERT_TRUE(plan.target.has_value());
+  const LegSums sums = SumLegs(plan).at(0.9);
+  ASSERT_EQ(sums.converged, sums.legs);
+  EXPECT_LT(plan.moves * 3600.0 / sums.time, 1000.0);
+  EXPECT_FALSE(plan.target->met);
+  EXPECT_TRUE(plan.target->bisected.empty());
+  EXPECT_EQ(plan.alphas, std::vector<double>{0.9});
+  const nlohmann::json json = nlohmann::json::parse(PlanToJson(plan));
+  EXPECT_FALSE(json["target"]["met"].get<bool>());
+  EXPECT_FALSE(json["target"].contains("alpha"));
+  EXPECT_NE(PlanSummaryMarkdown(plan).find("Target 1000.0 moves per hour: no alpha tried (0.90)"),
+            std::string::npos);
+}
+
+TEST(PlanOptions, RefusesATargetRateThatIsNotPositive) {
+  PlanOptions options;
+  std::string error;
+  options.target_moves_per_hour = -5.0;
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_NE(error.find("target-moves-per-hour: must be a finite rate > 0"), std::string::npos)
+      << error;
+  options.target_moves_per_hour = 30.0;
+  options.target_bisections = 11;
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_NE(error.find("target-bisections"), std::string::npos) << error;
+}
+
 class PlanCli : public testing::CliTest {};
 
 // Two moves of the small bay (3 legs) from the command line, twice into the same folder.
@@ -119,6 +230,26 @@ TEST_F(PlanCli, WritesThePlanAndReplacesItsOwnFolder) {
   EXPECT_EQ(rows[2].at("box"), "ship.rows[1].boxes[1]");
   EXPECT_TRUE(fs::exists(fs::path(Out()) / "summary.md"));
   EXPECT_TRUE(fs::exists(fs::path(Out()) / "plan.json"));
+}
+
+// A target no alpha reaches: exit 3, said plainly, and the plan written all the same.
+TEST_F(PlanCli, TargetNoAlphaReachesIsExitThree) {
+  nlohmann::json json = nlohmann::json::parse(ReadFile(kSmallBay));
+  json["sequence"] = {{{"from", {{"row", 2}}}, {"to", {{"lane", 0}}}}};
+  const std::string bay = (root_ / "one_move.json").string();
+  testing::WriteFile(bay, json.dump());
+  const testing::Result result =
+      Run({"plan", bay, "--jobs", "1", "--target-moves-per-hour", "5000", "--out", Out()});
+  EXPECT_EQ(result.exit_code, 3) << result.err;
+  EXPECT_NE(result.err.find("no alpha tried reaches the target of 5000.0 moves per hour"),
+            std::string::npos)
+      << result.err;
+  const nlohmann::json plan = nlohmann::json::parse(ReadFile(fs::path(Out()) / "plan.json"));
+  EXPECT_FALSE(plan["target"]["met"].get<bool>());
+  const testing::Result bad = Run({"plan", bay, "--target-moves-per-hour", "0", "--out", Out()});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--target-moves-per-hour: must be a finite rate > 0"), std::string::npos)
+      << bad.err;
 }
 
 }  // namespace

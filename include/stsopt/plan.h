@@ -3,6 +3,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -49,9 +50,27 @@ struct PlanOptions {
   int jobs = 1;                // worker processes; 1 solves in this process
   SolveOptions solve;
   bool verify = true;          // replay every converged leg (Verify)
+  // [moves/h] > 0: find the cheapest plan (least total energy) whose moves per hour reach it.
+  // With the scales fixed, minimising the bay's energy subject to its total time gives every leg
+  // the same multiplier, so every leg shares one alpha and the search is over alpha alone
+  // (README, "The rate target"): the alphas solved, refined by bisection between the two
+  // adjacent ones that bracket the target.
+  std::optional<double> target_moves_per_hour;
+  int target_bisections = 3;   // at most this many extra alphas, each every leg; 0..10
   // After every finished leg, in this process: the result, how many are done of how many.
   std::function<void(const LegResult& leg, int done, int total)> progress;
   bool IsValid(std::string* error) const;
+};
+
+// The outcome of PlanOptions::target_moves_per_hour.
+struct TargetChoice {
+  double target = 0.0;  // [moves/h]
+  bool met = false;     // some alpha with every leg converged reaches the target
+  // When met: the chosen alpha (least bay energy among those reaching the target) and its totals.
+  double alpha = 0.0;
+  double moves_per_hour = 0.0;
+  double energy_per_move = 0.0;  // [J]
+  std::vector<double> bisected;  // the alphas the search added to PlanOptions::alphas, in order
 };
 
 struct BayPlan {
@@ -63,6 +82,7 @@ struct BayPlan {
   int jobs = 1;
   bool verify = true;      // PlanOptions::verify: false, and no leg is verified
   double wall_time = 0.0;  // [s] the whole plan
+  std::optional<TargetChoice> target;  // PlanOptions::target_moves_per_hour
   int converged_count() const;
   int verified_count() const;
 };

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "bay/target_rate.h"
 #include "pareto/point_json.h"
 #include "stsopt/plan.h"
 #include "stsopt/pareto.h"
@@ -105,6 +106,15 @@ PlanTotals TotalsOf(const std::vector<LegResult>& legs, double alpha, int moves)
 bool PlanOptions::IsValid(std::string* error) const {
   if (!AlphasAreValid(alphas, error)) return false;
   if (jobs < 1) return Fail(error, util::Format("jobs: must be >= 1 (got %d)", jobs));
+  if (target_moves_per_hour &&
+      !(std::isfinite(*target_moves_per_hour) && *target_moves_per_hour > 0.0)) {
+    return Fail(error, util::Format("target-moves-per-hour: must be a finite rate > 0 moves "
+                                    "per hour (got %g)", *target_moves_per_hour));
+  }
+  if (target_bisections < 0 || target_bisections > 10) {
+    return Fail(error, util::Format("target-bisections: must be in 0..10 (got %d)",
+                                    target_bisections));
+  }
   std::string solve_error;
   if (!solve.IsValid(&solve_error)) return Fail(error, "solve." + solve_error);
   return true;
@@ -120,33 +130,27 @@ int BayPlan::verified_count() const {
       std::count_if(legs.begin(), legs.end(), [](const LegResult& l) { return l.verified; }));
 }
 
-BayPlan PlanBay(const Bay& bay, const PlanOptions& options, std::string* error) {
-  const auto start = std::chrono::steady_clock::now();
-  BayPlan plan;
-  plan.bay = bay.name;
-  plan.verify = options.verify;
-  std::vector<BayLeg> legs;
-  if (!options.IsValid(error) || !PlanLegs(bay, &legs, error)) return plan;
-  plan.moves = legs.back().move + 1;
-  plan.alphas = options.alphas.empty() ? std::vector<double>{bay.alpha} : options.alphas;
-  std::sort(plan.alphas.begin(), plan.alphas.end());
+namespace {
 
+// Every leg at each of `alphas`: the results, for each alpha (in that order) every leg in
+// order. *done counts the finished solves across calls, `total` is what the plan knows of.
+std::vector<LegResult> SolveAlphas(const std::vector<BayLeg>& legs,
+                                   const std::vector<double>& alphas, int jobs,
+                                   const PlanOptions& options, int* done_count, int total) {
   const int leg_count = static_cast<int>(legs.size());
-  const int tasks = leg_count * static_cast<int>(plan.alphas.size());
-  plan.jobs = std::max(1, std::min(options.jobs, tasks));
+  const int tasks = leg_count * static_cast<int>(alphas.size());
   // Task t: leg t mod legs at alpha t / legs, so the results come in the files' order.
   const auto leg_of = [&](int task) -> const BayLeg& { return legs[task % leg_count]; };
-  const auto alpha_of = [&](int task) { return plan.alphas[task / leg_count]; };
+  const auto alpha_of = [&](int task) { return alphas[task / leg_count]; };
   std::vector<LegResult> results(tasks);
   std::vector<bool> done(tasks, false);
-  int done_count = 0;
   const auto record = [&](int task, const LegResult& result) {
     results[task] = result;
     done[task] = true;
-    ++done_count;
-    if (options.progress) options.progress(result, done_count, tasks);
+    ++*done_count;
+    if (options.progress) options.progress(result, *done_count, total);
   };
-  if (plan.jobs == 1) {
+  if (std::min(jobs, tasks) <= 1) {
     for (int task = 0; task < tasks; ++task)
       record(task, SolveLeg(leg_of(task), alpha_of(task), options));
   } else {
@@ -166,10 +170,57 @@ BayPlan PlanBay(const Bay& bay, const PlanOptions& options, std::string* error) 
       result.message = failure;
       record(task, result);
     };
-    util::RunInWorkerProcesses(tasks, plan.jobs, callbacks);
+    util::RunInWorkerProcesses(tasks, std::min(jobs, tasks), callbacks);
   }
-  plan.legs = std::move(results);
-  for (double alpha : plan.alphas) plan.totals.push_back(TotalsOf(plan.legs, alpha, plan.moves));
+  return results;
+}
+
+void UpdateTotals(BayPlan* plan) {
+  // Stable: each alpha's legs keep their order.
+  std::stable_sort(plan->legs.begin(), plan->legs.end(),
+                   [](const LegResult& a, const LegResult& b) { return a.alpha < b.alpha; });
+  std::sort(plan->alphas.begin(), plan->alphas.end());
+  plan->totals.clear();
+  for (double alpha : plan->alphas)
+    plan->totals.push_back(TotalsOf(plan->legs, alpha, plan->moves));
+}
+
+}  // namespace
+
+BayPlan PlanBay(const Bay& bay, const PlanOptions& options, std::string* error) {
+  const auto start = std::chrono::steady_clock::now();
+  BayPlan plan;
+  plan.bay = bay.name;
+  plan.verify = options.verify;
+  std::vector<BayLeg> legs;
+  if (!options.IsValid(error) || !PlanLegs(bay, &legs, error)) return plan;
+  plan.moves = legs.back().move + 1;
+  plan.alphas = options.alphas.empty() ? std::vector<double>{bay.alpha} : options.alphas;
+  std::sort(plan.alphas.begin(), plan.alphas.end());
+
+  const int leg_count = static_cast<int>(legs.size());
+  int total = leg_count * static_cast<int>(plan.alphas.size());
+  plan.jobs = std::max(1, std::min(options.jobs, total));
+  int done_count = 0;
+  plan.legs = SolveAlphas(legs, plan.alphas, plan.jobs, options, &done_count, total);
+  UpdateTotals(&plan);
+  if (options.target_moves_per_hour) {
+    const double target = *options.target_moves_per_hour;
+    std::vector<double> bisected;
+    for (int step = 0; step < options.target_bisections; ++step) {
+      const std::optional<double> alpha = bay::NextTargetAlpha(plan.totals, target);
+      if (!alpha) break;
+      total += leg_count;
+      std::vector<LegResult> more =
+          SolveAlphas(legs, {*alpha}, plan.jobs, options, &done_count, total);
+      plan.legs.insert(plan.legs.end(), more.begin(), more.end());
+      plan.alphas.push_back(*alpha);
+      bisected.push_back(*alpha);
+      UpdateTotals(&plan);
+    }
+    plan.target = bay::ChooseTarget(plan.totals, target);
+    plan.target->bisected = std::move(bisected);
+  }
   plan.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return plan;
 }

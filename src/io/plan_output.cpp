@@ -62,6 +62,28 @@ std::string Comparison(const PlanTotals& a, const PlanTotals& b) {
                 b.moves_per_hour);
 }
 
+// The target's sentence: the alpha chosen and what it costs, or that none reaches it.
+std::string TargetSentence(const BayPlan& plan) {
+  const TargetChoice& t = *plan.target;
+  std::string tried;
+  for (double alpha : plan.alphas) tried += (tried.empty() ? "" : ", ") + AlphaLabel(alpha);
+  std::string bisected;
+  for (double alpha : t.bisected) bisected += (bisected.empty() ? "" : ", ") + AlphaLabel(alpha);
+  const std::string added =
+      bisected.empty() ? "" : "; " + bisected + " added by bisection toward the target";
+  if (!t.met) {
+    return Format("Target %.1f moves per hour: no alpha tried (%s%s) reaches it with every leg "
+                  "converged; the fastest plan here is the most the bay gives at these "
+                  "settings.\n",
+                  t.target, tried.c_str(), added.c_str());
+  }
+  return Format("Target %.1f moves per hour: alpha %s is the cheapest plan that meets it, %.1f "
+                "moves per hour at %.3g kWh per move, the least energy among the alphas tried "
+                "that reach the target (%s%s).\n",
+                t.target, AlphaLabel(t.alpha).c_str(), t.moves_per_hour,
+                t.energy_per_move / kJoulesPerKwh, tried.c_str(), added.c_str());
+}
+
 }  // namespace
 
 std::string PlanToCsv(const BayPlan& plan) {
@@ -134,6 +156,17 @@ std::string PlanToJson(const BayPlan& plan, int indent) {
   json["verify"] = plan.verify;
   json["wall_s"] = plan.wall_time;
   json["totals"] = std::move(totals);
+  if (plan.target) {
+    const TargetChoice& t = *plan.target;
+    Ordered target{{"target", t.target}, {"met", t.met}, {"bisected_alphas", t.bisected}};
+    if (t.met) {
+      target["alpha"] = t.alpha;
+      target["moves_per_hour"] = t.moves_per_hour;
+      target["energy_per_move_J"] = t.energy_per_move;
+      target["kWh_per_move"] = t.energy_per_move / kJoulesPerKwh;
+    }
+    json["target"] = std::move(target);
+  }
   json["legs"] = std::move(legs);
   return json.dump(indent, ' ', false, Ordered::error_handler_t::replace);
 }
@@ -163,6 +196,7 @@ std::string PlanSummaryMarkdown(const BayPlan& plan) {
   }
   const std::vector<PlanTotals> complete = Complete(plan);
   md += "\n";
+  if (plan.target) md += TargetSentence(plan) + "\n";
   if (complete.size() < plan.totals.size()) {
     md += "An alpha with a leg that did not converge has no totals (see plan.csv).\n\n";
   }
