@@ -153,6 +153,7 @@ add_library(stsopt
   src/io/pareto_output.cpp
   src/report/gnuplot_figure.cpp
   src/report/pareto_figures.cpp
+  src/report/plan_figures.cpp
   src/report/energy_shares.cpp
   src/report/energy_share_figure.cpp
   src/report/solution_figures.cpp

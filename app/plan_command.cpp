@@ -8,6 +8,7 @@
 #include "progress_bar.h"
 #include "time_limit_argument.h"
 #include "stsopt/bay.h"
+#include "stsopt/figures.h"
 #include "stsopt/io.h"
 #include "stsopt/output_directory_lock.h"
 #include "stsopt/pareto.h"
@@ -68,6 +69,7 @@ CLI::App* AddPlanCommand(CLI::App* app, PlanArguments* args) {
   command->add_flag("--no-verify", args->no_verify,
                     "Do not replay the legs in the time domain (plan.csv says \"skipped\")");
   command->add_flag("--quiet", args->quiet, "No progress and no summary on success");
+  args->figures.AddTo(command, "Write the plan's files only");
   return command;
 }
 
@@ -84,6 +86,8 @@ int RunPlan(const PlanArguments& args) {
   if (!ApplyBackend(args.backend, &options.solve, &error)) return Fail(kExitBadInput, error);
   options.solve.time_limit = args.time_limit;
   if (!options.IsValid(&error)) return Fail(kExitBadInput, "--" + error);
+  FigureOptions figures;
+  if (!args.figures.ApplyTo(&figures, &error)) return Fail(kExitBadInput, error);
 
   const std::string out = args.out.empty() ? "results/" + bay.name + "-plan" : args.out;
   // Before the solves, not after them: an unwritable folder should not cost the whole plan.
@@ -100,12 +104,20 @@ int RunPlan(const PlanArguments& args) {
   if (plan.legs.empty()) return Fail(kExitBadInput, error);
 
   StagedOutputDirectory staged(out);
-  if (!staged.Begin(&error) || !WritePlanResults(staged.staging(), plan, &error) ||
-      !staged.Commit(&error))
+  if (!staged.Begin(&error) || !WritePlanResults(staged.staging(), plan, &error))
     return Fail(kExitOutputFailed, error);
+  const std::string staging = staged.staging();
+  std::vector<std::string> files;
+  std::string figure_error;
+  const bool drawn_all = args.figures.no_figures || plan.converged_count() == 0 ||
+                         DrawPlanFigures(staging, bay, plan, figures, &files, &figure_error);
+  if (!staged.Commit(&error)) return Fail(kExitOutputFailed, error);
+  if (!drawn_all) return Fail(kExitOutputFailed, figure_error);
+  files = InFolder(files, staging, out);
   if (!args.quiet) {
     PrintTotals(plan);
     std::printf("\nwrote %s/plan.csv, plan.json, summary.md\n", out.c_str());
+    PrintFigureFiles(files);
   }
   const int total = static_cast<int>(plan.legs.size());
   const int failed = total - plan.converged_count();

@@ -7,6 +7,8 @@
 #include <optional>
 #include <string>
 
+#include "figure_arguments.h"
+
 namespace stsopt::cli {
 
 struct PlanArguments {
@@ -19,6 +21,7 @@ struct PlanArguments {
   double time_limit = 0.0;  // [s] per leg, 0: none
   bool no_verify = false;
   bool quiet = false;
+  FigureArguments figures;
 };
 
 CLI::App* AddPlanCommand(CLI::App* app, PlanArguments* args);

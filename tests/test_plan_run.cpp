@@ -252,5 +252,51 @@ TEST_F(PlanCli, TargetNoAlphaReachesIsExitThree) {
       << bad.err;
 }
 
+// The figures: written, whole, in the formats asked for; none with --no-figures.
+TEST_F(PlanCli, DrawsTheTradeoffAndTheBayProfile) {
+  nlohmann::json json = nlohmann::json::parse(ReadFile(kSmallBay));
+  json["sequence"] = {{{"from", {{"row", 2}}}, {"to", {{"lane", 0}}}}};
+  const std::string bay = (root_ / "one_move.json").string();
+  testing::WriteFile(bay, json.dump());
+  const testing::Result result = Run({"plan", bay, "--jobs", "2", "--alphas", "0.5,0.9",
+                                      "--format", "png", "--out", Out()});
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  for (const char* name : {"plan_tradeoff", "bay_profile"}) {
+    const fs::path image = fs::path(Out()) / (std::string(name) + ".png");
+    ASSERT_TRUE(fs::exists(image)) << image;
+    EXPECT_GT(fs::file_size(image), 1000u) << image;
+    EXPECT_FALSE(fs::exists(fs::path(Out()) / (std::string(name) + ".svg")));
+    // The script holds the data: the profile the laden leg's path, the trade-off both alphas.
+    const std::string script = ReadFile(fs::path(Out()) / "gnuplot" / (std::string(name) + ".gp"));
+    EXPECT_NE(script.find(std::string(name) == "bay_profile" ? "$move1 << EOD" : "\"0.90\""),
+              std::string::npos)
+        << script;
+  }
+  EXPECT_NE(result.out.find("figures: "), std::string::npos) << result.out;
+
+  const testing::Result bare =
+      Run({"plan", bay, "--jobs", "1", "--no-figures", "--out", Out()});
+  ASSERT_EQ(bare.exit_code, 0) << bare.err;
+  EXPECT_FALSE(fs::exists(fs::path(Out()) / "bay_profile.png"));
+  EXPECT_TRUE(fs::exists(fs::path(Out()) / "plan.json"));
+}
+
+// A folder that cannot be replaced (a file stands there) or a bad format: refused before any
+// leg is solved, nothing written.
+TEST_F(PlanCli, RefusesABadOutputFolderBeforeSolving) {
+  const fs::path file = root_ / "a_file";
+  testing::WriteFile(file.string(), "not a folder");
+  const testing::Result result = Run({"plan", kSmallBay, "--out", file.string()});
+  EXPECT_EQ(result.exit_code, 5) << result.err;
+  EXPECT_EQ(result.out.find("solves in"), std::string::npos) << result.out;
+  EXPECT_EQ(result.err.find("move 1"), std::string::npos) << result.err;  // no leg's progress
+  EXPECT_EQ(ReadFile(file), "not a folder");
+  const testing::Result format = Run({"plan", kSmallBay, "--format", "jpg", "--out", Out()});
+  EXPECT_EQ(format.exit_code, 2) << format.err;
+  EXPECT_NE(format.err.find("--format: 'jpg' is not one of png, svg"), std::string::npos)
+      << format.err;
+  EXPECT_FALSE(fs::exists(Out()));
+}
+
 }  // namespace
 }  // namespace stsopt

@@ -7,6 +7,7 @@
 
 #include "stsopt/convergence.h"
 #include "stsopt/pareto.h"
+#include "stsopt/plan.h"
 
 namespace stsopt {
 
@@ -57,5 +58,16 @@ bool DrawParetoFigures(const std::string& directory, const ParetoFront& front,
 bool DrawConvergenceFigure(const std::string& directory, const ConvergenceStudy& study,
                            const FigureOptions& options, std::vector<std::string>* files,
                            std::string* error);
+
+// A bay plan's figures, "plan_tradeoff" and "bay_profile", in every format into DIR:
+// kWh per move against moves per hour, one labelled point per alpha with every leg converged
+// (and the target's rate and choice, when searched; not drawn when no alpha is complete), and
+// the bay's stacks at the start (hull and hatch covers, boxes aboard, lane decks, the rail) with
+// every converged laden leg's planned path at one alpha: the target's choice, else the lowest
+// complete alpha, else the lowest. Fails as DrawParetoFigures does.
+const std::vector<std::string>& PlanFigureNames();
+bool DrawPlanFigures(const std::string& directory, const Bay& bay, const BayPlan& plan,
+                     const FigureOptions& options, std::vector<std::string>* files,
+                     std::string* error);
 
 }  // namespace stsopt

@@ -2,6 +2,7 @@
 // Solve() and verified like `stsopt solve`, at each alpha, and the bay's totals.
 #pragma once
 
+#include <array>
 #include <functional>
 #include <optional>
 #include <string>
@@ -30,6 +31,9 @@ struct LegResult {
   double peak_power = 0.0;  // [W] the largest grid power (PowerPeaks::grid)
   int iterations = 0;
   double wall_time = 0.0;   // [s] the solve, not the verification
+  // [m] the payload's planned path, (x_p, height above the ground) at every trajectory point,
+  // when converged: what the bay's profile figure draws.
+  std::vector<std::array<double, 2>> path;
   bool converged() const { return status == SolveStatus::kConverged; }
 };
 

@@ -1,6 +1,7 @@
 // Solving a bay's legs at each alpha, in this process or in worker processes (README, "Bay
 // plans").
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -50,6 +51,8 @@ LegResult SolveLeg(const BayLeg& leg, double alpha, const PlanOptions& options) 
   result.time = solution.final_time;
   result.energy = solution.energy_total();
   result.peak_power = solution.power_peaks.grid;
+  for (const TrajectoryPoint& point : solution.trajectory)
+    result.path.push_back({point.x_p, scenario.rail_height - point.y_p});
   if (options.verify) {
     const Verification verification = Verify(solution);
     result.verified = verification.verified();
@@ -64,7 +67,8 @@ Json ResultToJson(const LegResult& r) {
               {"message", r.message},         {"verified", r.verified},
               {"not_verified", r.not_verified}, {"time", r.time},
               {"energy", r.energy},           {"peak_power", r.peak_power},
-              {"iterations", r.iterations},   {"wall_time", r.wall_time}};
+              {"iterations", r.iterations},   {"wall_time", r.wall_time},
+              {"path", r.path}};
 }
 
 // The leg's own fields are this process's; only the solve's outcome crosses.
@@ -79,6 +83,7 @@ LegResult ResultFromJson(LegResult result, const Json& json) {
   result.peak_power = json.at("peak_power").get<double>();
   result.iterations = json.at("iterations").get<int>();
   result.wall_time = json.at("wall_time").get<double>();
+  result.path = json.at("path").get<std::vector<std::array<double, 2>>>();
   return result;
 }
 

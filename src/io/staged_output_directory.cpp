@@ -40,6 +40,7 @@ bool WrittenByStsopt(const fs::directory_entry& entry) {
   static const std::vector<std::string> kFigures = [] {
     std::vector<std::string> names = ParetoFigureNames();  // the front's and the solutions'
     names.push_back("convergence");
+    for (const std::string& name : PlanFigureNames()) names.push_back(name);
     return names;
   }();
   const std::string name = entry.path().filename().string();
