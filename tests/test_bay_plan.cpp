@@ -320,5 +320,45 @@ TEST(BayMoveOrder, AnExplicitListIsKeptAsGiven) {
   EXPECT_NEAR(legs[1].scenario.end.depth, 40.0 - 1.5 - 2.591, 1e-12);
 }
 
+// The preset bay (bays/deck_16_rows.json, README "A preset bay"): what the issue asks of it,
+// checked on the file, and every leg built and accepted by Solve()'s input checks (not solved
+// here: 179 legs).
+TEST(PresetBay, SixteenRowsOfFourToSevenTiersAndTwoLanesAllBuildAsLegs) {
+  Bay bay;
+  std::string error;
+  ASSERT_TRUE(LoadBay(std::string(STSOPT_SOURCE_DIR) + "/bays/deck_16_rows.json", &bay, &error))
+      << error;
+  ASSERT_EQ(bay.ship.rows.size(), 16u);
+  size_t boxes = 0;
+  for (size_t i = 0; i < bay.ship.rows.size(); ++i) {
+    const ShipRow& row = bay.ship.rows[i];
+    if (i > 0) EXPECT_NEAR(row.x - bay.ship.rows[i - 1].x, 2.5, 1e-12) << i;
+    EXPECT_GT(row.base, 0.0) << i;  // on hatch covers
+    EXPECT_GE(row.boxes.size(), 4u) << i;
+    EXPECT_LE(row.boxes.size(), 7u) << i;
+    for (const BayBox& box : row.boxes) {
+      EXPECT_EQ(box.height, 2.591);
+      EXPECT_GE(box.mass, 10000.0);
+      EXPECT_LE(box.mass, 30000.0);
+    }
+    boxes += row.boxes.size();
+  }
+  EXPECT_EQ(bay.lanes.size(), 2u);
+  std::vector<BayLeg> legs;
+  ASSERT_TRUE(PlanLegs(bay, &legs, &error)) << error;
+  ASSERT_EQ(legs.size(), 2 * boxes - 1);
+  // Every box is carried once, with the spreader's mass on top of its own.
+  std::map<std::string, int> carried;
+  for (const BayLeg& leg : legs) {
+    if (leg.kind != LegKind::kLaden) continue;
+    ++carried[leg.box];
+    EXPECT_EQ(leg.payload_mass, leg.scenario.crane.payload_mass);
+    EXPECT_GE(leg.payload_mass, 10000.0 + bay.spreader.mass);
+    EXPECT_LE(leg.payload_mass, 30000.0 + bay.spreader.mass);
+  }
+  EXPECT_EQ(carried.size(), boxes);
+  for (const auto& [box, count] : carried) EXPECT_EQ(count, 1) << box;
+}
+
 }  // namespace
 }  // namespace stsopt
