@@ -123,6 +123,7 @@ add_library(stsopt
   src/bay/move_order.cpp
   src/bay/bay_legs.cpp
   src/bay/plan_run.cpp
+  src/bay/target_rate.cpp
   src/io/plan_output.cpp
   src/io/drives_json.cpp
   src/io/solution_json.cpp
@@ -152,6 +153,7 @@ add_library(stsopt
   src/io/pareto_output.cpp
   src/report/gnuplot_figure.cpp
   src/report/pareto_figures.cpp
+  src/report/plan_figures.cpp
   src/report/energy_shares.cpp
   src/report/energy_share_figure.cpp
   src/report/solution_figures.cpp

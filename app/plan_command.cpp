@@ -8,6 +8,7 @@
 #include "progress_bar.h"
 #include "time_limit_argument.h"
 #include "stsopt/bay.h"
+#include "stsopt/figures.h"
 #include "stsopt/io.h"
 #include "stsopt/output_directory_lock.h"
 #include "stsopt/pareto.h"
@@ -36,6 +37,11 @@ void PrintTotals(const BayPlan& plan) {
                 AlphaLabel(t.alpha).c_str(), t.moves_per_hour, t.energy_per_move / 3.6e6,
                 t.peak_power / 1000.0, t.time, t.energy / 3.6e6, t.verified, t.legs);
   }
+  if (plan.target && plan.target->met) {
+    std::printf("  target %.1f moves per hour: alpha %s, %.1f moves per hour, %.3g kWh per move\n",
+                plan.target->target, AlphaLabel(plan.target->alpha).c_str(),
+                plan.target->moves_per_hour, plan.target->energy_per_move / 3.6e6);
+  }
 }
 
 }  // namespace
@@ -48,6 +54,10 @@ CLI::App* AddPlanCommand(CLI::App* app, PlanArguments* args) {
   command->add_option("--alphas", args->alphas,
                       "start:step:stop or a comma list, each in (0, 1] (default: the bay "
                       "file's alpha, 0.5 when it has none)");
+  command->add_option("--target-moves-per-hour", args->target_moves_per_hour,
+                      "Pick the cheapest alpha (least bay energy) whose moves per hour reach "
+                      "R, bisecting between the alphas that bracket it (at most 3 more); exit 3 "
+                      "when none does");
   command->add_option("--jobs", args->jobs,
                       "Worker processes solving legs side by side (default: the number of "
                       "cores)");
@@ -59,6 +69,7 @@ CLI::App* AddPlanCommand(CLI::App* app, PlanArguments* args) {
   command->add_flag("--no-verify", args->no_verify,
                     "Do not replay the legs in the time domain (plan.csv says \"skipped\")");
   command->add_flag("--quiet", args->quiet, "No progress and no summary on success");
+  args->figures.AddTo(command, "Write the plan's files only");
   return command;
 }
 
@@ -69,11 +80,14 @@ int RunPlan(const PlanArguments& args) {
   PlanOptions options;
   if (args.alphas && !ParseAlphaList("--alphas", *args.alphas, &options.alphas, &error))
     return Fail(kExitBadInput, error);
+  options.target_moves_per_hour = args.target_moves_per_hour;
   options.jobs = args.jobs ? *args.jobs : CoreCount();
   options.verify = !args.no_verify;
   if (!ApplyBackend(args.backend, &options.solve, &error)) return Fail(kExitBadInput, error);
   options.solve.time_limit = args.time_limit;
   if (!options.IsValid(&error)) return Fail(kExitBadInput, "--" + error);
+  FigureOptions figures;
+  if (!args.figures.ApplyTo(&figures, &error)) return Fail(kExitBadInput, error);
 
   const std::string out = args.out.empty() ? "results/" + bay.name + "-plan" : args.out;
   // Before the solves, not after them: an unwritable folder should not cost the whole plan.
@@ -90,12 +104,20 @@ int RunPlan(const PlanArguments& args) {
   if (plan.legs.empty()) return Fail(kExitBadInput, error);
 
   StagedOutputDirectory staged(out);
-  if (!staged.Begin(&error) || !WritePlanResults(staged.staging(), plan, &error) ||
-      !staged.Commit(&error))
+  if (!staged.Begin(&error) || !WritePlanResults(staged.staging(), plan, &error))
     return Fail(kExitOutputFailed, error);
+  const std::string staging = staged.staging();
+  std::vector<std::string> files;
+  std::string figure_error;
+  const bool drawn_all = args.figures.no_figures || plan.converged_count() == 0 ||
+                         DrawPlanFigures(staging, bay, plan, figures, &files, &figure_error);
+  if (!staged.Commit(&error)) return Fail(kExitOutputFailed, error);
+  if (!drawn_all) return Fail(kExitOutputFailed, figure_error);
+  files = InFolder(files, staging, out);
   if (!args.quiet) {
     PrintTotals(plan);
     std::printf("\nwrote %s/plan.csv, plan.json, summary.md\n", out.c_str());
+    PrintFigureFiles(files);
   }
   const int total = static_cast<int>(plan.legs.size());
   const int failed = total - plan.converged_count();
@@ -103,6 +125,14 @@ int RunPlan(const PlanArguments& args) {
     return Fail(kExitNotConverged, std::to_string(failed) + " of " + std::to_string(total) +
                                        " leg solves did not converge (see " + out +
                                        "/plan.csv); the plan is written all the same");
+  }
+  if (plan.target && !plan.target->met) {
+    char target[32];
+    std::snprintf(target, sizeof target, "%.1f", plan.target->target);
+    return Fail(kExitNotConverged,
+                std::string("no alpha tried reaches the target of ") + target +
+                    " moves per hour with every leg converged (see " + out +
+                    "/summary.md for the rates); the plan is written all the same");
   }
   const int unverified = options.verify ? total - plan.verified_count() : 0;
   if (unverified > 0) {

@@ -7,6 +7,7 @@
 
 #include "stsopt/convergence.h"
 #include "stsopt/pareto.h"
+#include "stsopt/plan.h"
 
 namespace stsopt {
 
@@ -97,5 +98,16 @@ CraneState StateAtTime(const std::vector<TrajectoryPoint>& trajectory, double t)
 // trajectory, or gnuplot is missing, exits non-zero or warns.
 bool DrawAnimation(const std::string& path, const Solution& solution,
                    const AnimationOptions& options, AnimationTiming* timing, std::string* error);
+
+// A bay plan's figures, "plan_tradeoff" and "bay_profile", in every format into DIR:
+// kWh per move against moves per hour, one labelled point per alpha with every leg converged
+// (and the target's rate and choice, when searched; not drawn when no alpha is complete), and
+// the bay's stacks at the start (hull and hatch covers, boxes aboard, lane decks, the rail) with
+// every converged laden leg's planned path at one alpha: the target's choice, else the lowest
+// complete alpha, else the lowest. Fails as DrawParetoFigures does.
+const std::vector<std::string>& PlanFigureNames();
+bool DrawPlanFigures(const std::string& directory, const Bay& bay, const BayPlan& plan,
+                     const FigureOptions& options, std::vector<std::string>* files,
+                     std::string* error);
 
 }  // namespace stsopt
