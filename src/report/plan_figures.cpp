@@ -87,24 +87,20 @@ std::string ProfileScript(const Bay& bay, const BayPlan& plan) {
   };
   for (const Stack& obstacle : bay.obstacles)
     rectangle(obstacle.from, 0.0, obstacle.to, obstacle.height, "#9a9a9a");
-  for (const ShipRow& row : bay.ship.rows) {
-    const double x0 = row.x - row.width / 2, x1 = row.x + row.width / 2;
-    if (row.base > 0.0) rectangle(x0, 0.0, x1, row.base, "#9a9a9a");
-    double bottom = row.base;
-    for (const BayBox& box : row.boxes) {
+  // A ship row or a lane: its base (hatch cover, tank top or truck deck), then its boxes.
+  const auto column = [&](double x, double width, double base, const std::vector<BayBox>& boxes,
+                           const char* base_fill) {
+    const double x0 = x - width / 2, x1 = x + width / 2;
+    if (base > 0.0) rectangle(x0, 0.0, x1, base, base_fill);
+    double bottom = base;
+    for (const BayBox& box : boxes) {
       rectangle(x0, bottom, x1, bottom + box.height, "#d9c7a3");
       bottom += box.height;
     }
-  }
-  for (const QuayLane& lane : bay.lanes) {
-    const double x0 = lane.x - lane.width / 2, x1 = lane.x + lane.width / 2;
-    if (lane.surface > 0.0) rectangle(x0, 0.0, x1, lane.surface, "#7f9fbf");
-    double bottom = lane.surface;
-    for (const BayBox& box : lane.boxes) {
-      rectangle(x0, bottom, x1, bottom + box.height, "#d9c7a3");
-      bottom += box.height;
-    }
-  }
+  };
+  for (const ShipRow& row : bay.ship.rows) column(row.x, row.width, row.base, row.boxes, "#9a9a9a");
+  for (const QuayLane& lane : bay.lanes)
+    column(lane.x, lane.width, lane.surface, lane.boxes, "#7f9fbf");
   const double alpha = ProfileAlpha(plan);
   std::string plot;
   size_t drawn = 0;
