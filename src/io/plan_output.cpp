@@ -189,7 +189,7 @@ std::string PlanSummaryMarkdown(const BayPlan& plan) {
       md += "| " + AlphaLabel(t.alpha) + " | - | - | - | - | - | " + counts + " |\n";
       continue;
     }
-    md += Format("| %s | %.1f | %.3g | %.0f | %.0f s (%.2f h) | %.4g | %s |\n",
+    md += Format("| %s | %.2f | %.3g | %.0f | %.0f s (%.2f h) | %.4g | %s |\n",
                  AlphaLabel(t.alpha).c_str(), t.moves_per_hour,
                  t.energy_per_move / kJoulesPerKwh, t.peak_power / 1000.0, t.time,
                  t.time / 3600.0, t.energy / kJoulesPerKwh, counts.c_str());
