@@ -57,9 +57,15 @@ configure_file(src/io/builtin_scenarios.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/built
 
 add_library(stsopt
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenarios.cpp
-  src/scenario.cpp
-  src/scenario_drives.cpp
-  src/scenario_storage.cpp
+  src/scenario/scenario.cpp
+  src/scenario/discretization_checks.cpp
+  src/scenario/limit_checks.cpp
+  src/scenario/model_checks.cpp
+  src/scenario/number_checks.cpp
+  src/scenario/rest_point_checks.cpp
+  src/scenario/stack_checks.cpp
+  src/scenario/drive_checks.cpp
+  src/scenario/storage_checks.cpp
   src/validation_messages.cpp
   src/footprint.cpp
   src/solve.cpp

@@ -1,5 +1,5 @@
-// How Scenario::IsValid and its helpers (scenario_drives.cpp, scenario_storage.cpp) word a
-// refusal: one spelling of the numbers for every field.
+// How Scenario::IsValid and its checks (src/scenario/) and the bay's word a refusal: one
+// spelling of the numbers for every field.
 #pragma once
 
 #include <string>

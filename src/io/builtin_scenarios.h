@@ -1,5 +1,6 @@
-// The scenarios built into the binary, by name: "paper" (src/scenario.cpp) and the real-scale
-// presets of scenarios/*.json, which CMake compiles in (src/io/builtin_scenarios.cpp.in).
+// The scenarios built into the binary, by name: "paper" (src/scenario/scenario.cpp) and the
+// real-scale presets of scenarios/*.json, which CMake compiles in
+// (src/io/builtin_scenarios.cpp.in).
 #pragma once
 
 #include <vector>

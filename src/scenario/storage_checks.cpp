@@ -1,4 +1,4 @@
-#include "scenario_storage.h"
+#include "scenario/storage_checks.h"
 
 #include <cmath>
 #include <utility>

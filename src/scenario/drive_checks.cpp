@@ -1,4 +1,4 @@
-#include "scenario_drives.h"
+#include "scenario/drive_checks.h"
 
 #include <cmath>
 #include <utility>
