@@ -38,7 +38,7 @@ void PrintTotals(const BayPlan& plan) {
                 t.peak_power / 1000.0, t.time, t.energy / 3.6e6, t.verified, t.legs);
   }
   if (plan.target && plan.target->met) {
-    std::printf("  target %.1f moves per hour: alpha %s, %.1f moves per hour, %.3g kWh per move\n",
+    std::printf("  target %.2f moves per hour: alpha %s, %.2f moves per hour, %.3g kWh per move\n",
                 plan.target->target, AlphaLabel(plan.target->alpha).c_str(),
                 plan.target->moves_per_hour, plan.target->energy_per_move / 3.6e6);
   }
@@ -128,7 +128,7 @@ int RunPlan(const PlanArguments& args) {
   }
   if (plan.target && !plan.target->met) {
     char target[32];
-    std::snprintf(target, sizeof target, "%.1f", plan.target->target);
+    std::snprintf(target, sizeof target, "%.2f", plan.target->target);
     return Fail(kExitNotConverged,
                 std::string("no alpha tried reaches the target of ") + target +
                     " moves per hour with every leg converged (see " + out +

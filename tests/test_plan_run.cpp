@@ -164,7 +164,7 @@ TEST(PlanBay, TargetRateMeetsItWithTheLeastEnergyTried) {
   EXPECT_EQ(json["target"]["alpha"].get<double>(), choice.alpha);
   EXPECT_EQ(json["target"]["bisected_alphas"].size(), choice.bisected.size());
   const std::string summary = PlanSummaryMarkdown(plan);
-  EXPECT_NE(summary.find("Target 129.0 moves per hour: alpha " + AlphaLabel(choice.alpha) +
+  EXPECT_NE(summary.find("Target 129.00 moves per hour: alpha " + AlphaLabel(choice.alpha) +
                          " is the cheapest plan that meets it"),
             std::string::npos)
       << summary;
@@ -191,7 +191,7 @@ TEST(PlanBay, TargetRateAboveEveryAlphaReportsNoPlan) {
   const nlohmann::json json = nlohmann::json::parse(PlanToJson(plan));
   EXPECT_FALSE(json["target"]["met"].get<bool>());
   EXPECT_FALSE(json["target"].contains("alpha"));
-  EXPECT_NE(PlanSummaryMarkdown(plan).find("Target 1000.0 moves per hour: no alpha tried (0.90)"),
+  EXPECT_NE(PlanSummaryMarkdown(plan).find("Target 1000.00 moves per hour: no alpha tried (0.90)"),
             std::string::npos);
 }
 

@@ -1,7 +1,21 @@
 // The rate target's search over alpha (README, "The rate target").
 #include "bay/target_rate.h"
 
+#include <cstdlib>
+
+#include "util/format.h"
+
 namespace stsopt::bay {
+
+double ShortAlphaInside(double lower, double upper) {
+  const double middle = 0.5 * (lower + upper);
+  const double quarter = 0.25 * (upper - lower);
+  for (int decimals = 1; decimals <= 6; ++decimals) {
+    const double snapped = std::strtod(util::Format("%.*f", decimals, middle).c_str(), nullptr);
+    if (snapped >= lower + quarter && snapped <= upper - quarter) return snapped;
+  }
+  return middle;
+}
 
 std::optional<double> NextTargetAlpha(const std::vector<PlanTotals>& totals, double target) {
   for (size_t i = 0; i + 1 < totals.size(); ++i) {
@@ -10,7 +24,7 @@ std::optional<double> NextTargetAlpha(const std::vector<PlanTotals>& totals, dou
     if (!lower.complete() || !upper.complete()) continue;
     if (lower.moves_per_hour >= target || upper.moves_per_hour < target) continue;
     if (upper.alpha - lower.alpha < kMinTargetBracket) return std::nullopt;
-    return 0.5 * (lower.alpha + upper.alpha);
+    return ShortAlphaInside(lower.alpha, upper.alpha);
   }
   return std::nullopt;
 }
