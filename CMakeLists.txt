@@ -123,7 +123,14 @@ add_library(stsopt
   src/bay/move_order.cpp
   src/bay/bay_legs.cpp
   src/bay/plan_run.cpp
+  src/bay/plan_totals.cpp
+  src/bay/plan_merge.cpp
+  src/bay/leg_outcome_json.cpp
+  src/bay/leg_key.cpp
+  src/bay/leg_journal.cpp
+  src/bay/shard.cpp
   src/bay/target_rate.cpp
+  src/io/plan_shard_json.cpp
   src/io/plan_output.cpp
   src/io/drives_json.cpp
   src/io/solution_json.cpp
@@ -163,6 +170,9 @@ add_library(stsopt
   src/io/convergence_output.cpp
   src/util/run_process.cpp
 )
+# The journal's key holds stsopt's version: a new version solves its legs afresh.
+set_source_files_properties(src/bay/leg_key.cpp PROPERTIES
+  COMPILE_DEFINITIONS STSOPT_VERSION="${PROJECT_VERSION}")
 target_include_directories(stsopt
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -1,6 +1,7 @@
 #include "plan_command.h"
 
 #include <cstdio>
+#include <filesystem>
 
 #include "backend_argument.h"
 #include "cli_common.h"
@@ -26,6 +27,10 @@ std::string Describe(const LegResult& leg) {
 void PrintTotals(const BayPlan& plan) {
   std::printf("stsopt plan: %s, %d moves, %zu solves in %.1f s (%d workers)\n", plan.bay.c_str(),
               plan.moves, plan.legs.size(), plan.wall_time, plan.jobs);
+  if (!plan.shard.whole()) {
+    std::printf("  shard %d/%d: its %zu legs of %zu\n", plan.shard.index, plan.shard.count,
+                plan.legs.size(), plan.alphas.size() * plan.legs_per_alpha);
+  }
   for (const PlanTotals& t : plan.totals) {
     if (!t.complete()) {
       std::printf("  alpha %s: %d of %d legs converged, no totals\n", AlphaLabel(t.alpha).c_str(),
@@ -50,7 +55,8 @@ CLI::App* AddPlanCommand(CLI::App* app, PlanArguments* args) {
   CLI::App* command = app->add_subcommand(
       "plan", "Plan a whole bay: solve and verify every leg (laden, and the empty spreader back) "
               "at each alpha, and write DIR/plan.csv, plan.json and summary.md.");
-  command->add_option("bay", args->bay, "Bay JSON file (README, \"Bay plans\")")->required();
+  // Not ->required(): `stsopt plan merge DIR...` has none.
+  command->add_option("bay", args->bay, "Bay JSON file (README, \"Bay plans\")");
   command->add_option("--alphas", args->alphas,
                       "start:step:stop or a comma list, each in (0, 1] (default: the bay "
                       "file's alpha, 0.5 when it has none)");
@@ -58,12 +64,18 @@ CLI::App* AddPlanCommand(CLI::App* app, PlanArguments* args) {
                       "Pick the cheapest alpha (least bay energy) whose moves per hour reach "
                       "R, bisecting between the alphas that bracket it (at most 3 more); exit 3 "
                       "when none does");
+  command->add_option("--shard", args->shard,
+                      "I/N: solve only part I (from 0) of N of the legs, move m at the k-th alpha "
+                      "going to part (k * moves + m) mod N; `stsopt plan merge` joins the parts "
+                      "(README, \"Shards\")");
   command->add_option("--jobs", args->jobs,
                       "Worker processes solving legs side by side (default: the number of "
                       "cores)");
   command->add_option("--out", args->out,
-                      "Output folder (default results/<bay name>-plan), replaced as a whole: it "
-                      "may hold only what stsopt writes");
+                      "Output folder (default results/<bay name>-plan, a shard's "
+                      "results/<bay name>-plan-shard-I-of-N), replaced as a whole: it may hold "
+                      "only what stsopt writes. Its journal of finished legs lets a rerun of the "
+                      "same command skip them");
   AddBackendOption(command, &args->backend);
   AddTimeLimitOption(command, "each leg's solve", &args->time_limit);
   command->add_flag("--no-verify", args->no_verify,
@@ -74,12 +86,15 @@ CLI::App* AddPlanCommand(CLI::App* app, PlanArguments* args) {
 }
 
 int RunPlan(const PlanArguments& args) {
+  if (args.bay.empty()) return Fail(kExitBadInput, "plan: a bay file is required (or plan merge)");
   Bay bay;
-  std::string error;
-  if (!LoadBay(args.bay, &bay, &error)) return Fail(kExitBadInput, error);
+  std::string bay_source, error;
+  if (!LoadBay(args.bay, &bay, &error, &bay_source)) return Fail(kExitBadInput, error);
   PlanOptions options;
   if (args.alphas && !ParseAlphaList("--alphas", *args.alphas, &options.alphas, &error))
     return Fail(kExitBadInput, error);
+  if (args.shard && !ParsePlanShard(*args.shard, &options.shard, &error))
+    return Fail(kExitBadInput, "--" + error);
   options.target_moves_per_hour = args.target_moves_per_hour;
   options.jobs = args.jobs ? *args.jobs : CoreCount();
   options.verify = !args.no_verify;
@@ -88,12 +103,26 @@ int RunPlan(const PlanArguments& args) {
   if (!options.IsValid(&error)) return Fail(kExitBadInput, "--" + error);
   FigureOptions figures;
   if (!args.figures.ApplyTo(&figures, &error)) return Fail(kExitBadInput, error);
+  std::vector<BayLeg> legs;  // checked before the journal is made: bad input writes nothing
+  if (!PlanLegs(bay, &legs, &error)) return Fail(kExitBadInput, args.bay + ": " + error);
 
-  const std::string out = args.out.empty() ? "results/" + bay.name + "-plan" : args.out;
+  const std::string shard_name =
+      options.shard.whole() ? "" : "-shard-" + std::to_string(options.shard.index) + "-of-" +
+                                       std::to_string(options.shard.count);
+  const std::string out = args.out.empty() ? "results/" + bay.name + "-plan" + shard_name
+                                           : args.out;
   // Before the solves, not after them: an unwritable folder should not cost the whole plan.
   if (!CheckReplaceableOutputDirectory(out, &error)) return Fail(kExitOutputFailed, error);
   OutputDirectoryLock lock(out);
   if (!lock.Acquire("stsopt plan", &error)) return Fail(kExitOutputFailed, error);
+  // The journal lives in the folder itself, written in place as legs finish (the results are
+  // staged and replace the folder at the end, journal included): a killed run leaves it where
+  // the rerun looks, beside the previous run's complete results or none.
+  LegJournal journal;
+  if (!CreateOutputDirectory(out, &error) ||
+      !journal.Open((std::filesystem::path(out) / kLegJournalName).string(), &error))
+    return Fail(kExitOutputFailed, error);
+  options.journal = &journal;
 
   ProgressBar progress("stsopt plan", args.quiet);
   options.progress = [&](const LegResult& leg, int done, int total) {
@@ -101,22 +130,47 @@ int RunPlan(const PlanArguments& args) {
   };
   const BayPlan plan = PlanBay(bay, options, &error);
   progress.Finish();
+  if (!plan.journal_error.empty()) return Fail(kExitOutputFailed, plan.journal_error);
   if (plan.legs.empty()) return Fail(kExitBadInput, error);
+  if (!args.quiet) {
+    std::printf("stsopt plan: %d legs solved, %d taken from %s", plan.solved, plan.from_journal,
+                journal.path().c_str());
+    if (journal.damaged_lines() > 0)
+      std::printf(" (%d damaged lines ignored)", journal.damaged_lines());
+    std::printf("\n");
+  }
+  return WritePlanFolder(out, bay, plan, bay_source, &journal, args.figures, args.quiet);
+}
 
+int WritePlanFolder(const std::string& out, const Bay& bay, const BayPlan& plan,
+                    const std::string& bay_source, const LegJournal* journal,
+                    const FigureArguments& figure_args, bool quiet) {
+  std::string error;
+  FigureOptions figures;
+  if (!figure_args.ApplyTo(&figures, &error)) return Fail(kExitBadInput, error);
   StagedOutputDirectory staged(out);
-  if (!staged.Begin(&error) || !WritePlanResults(staged.staging(), plan, &error))
-    return Fail(kExitOutputFailed, error);
+  if (!staged.Begin(&error)) return Fail(kExitOutputFailed, error);
   const std::string staging = staged.staging();
+  const bool written = plan.shard.whole() ? WritePlanResults(staging, plan, &error)
+                                          : WriteShardResults(staging, plan, bay_source, &error);
+  if (!written || (journal != nullptr && !journal->KeepIn(staging, &error)))
+    return Fail(kExitOutputFailed, error);
   std::vector<std::string> files;
   std::string figure_error;
-  const bool drawn_all = args.figures.no_figures || plan.converged_count() == 0 ||
+  const bool drawn_all = !plan.shard.whole() || figure_args.no_figures ||
+                         plan.converged_count() == 0 ||
                          DrawPlanFigures(staging, bay, plan, figures, &files, &figure_error);
   if (!staged.Commit(&error)) return Fail(kExitOutputFailed, error);
   if (!drawn_all) return Fail(kExitOutputFailed, figure_error);
   files = InFolder(files, staging, out);
-  if (!args.quiet) {
+  if (!quiet) {
     PrintTotals(plan);
-    std::printf("\nwrote %s/plan.csv, plan.json, summary.md\n", out.c_str());
+    if (plan.shard.whole()) {
+      std::printf("\nwrote %s/plan.csv, plan.json, summary.md\n", out.c_str());
+    } else {
+      std::printf("\nwrote %s/plan.csv, shard.json; join the %d shards with stsopt plan merge\n",
+                  out.c_str(), plan.shard.count);
+    }
     PrintFigureFiles(files);
   }
   const int total = static_cast<int>(plan.legs.size());
@@ -134,7 +188,7 @@ int RunPlan(const PlanArguments& args) {
                     " moves per hour with every leg converged (see " + out +
                     "/summary.md for the rates); the plan is written all the same");
   }
-  const int unverified = options.verify ? total - plan.verified_count() : 0;
+  const int unverified = plan.verify ? total - plan.verified_count() : 0;
   if (unverified > 0) {
     std::fprintf(stderr, "stsopt: %d of %d legs are NOT verified (see %s/plan.json, "
                  "\"not_verified\"); the plan is written all the same\n", unverified, total,

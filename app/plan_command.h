@@ -8,6 +8,9 @@
 #include <string>
 
 #include "figure_arguments.h"
+#include "stsopt/bay.h"
+#include "stsopt/leg_journal.h"
+#include "stsopt/plan.h"
 
 namespace stsopt::cli {
 
@@ -16,6 +19,7 @@ struct PlanArguments {
   std::optional<std::string> alphas;  // default: the bay file's alpha
   std::optional<int> jobs;            // default: the number of cores
   std::optional<double> target_moves_per_hour;
+  std::optional<std::string> shard;  // "I/N"
   std::string out;
   std::string backend;
   double time_limit = 0.0;  // [s] per leg, 0: none
@@ -27,5 +31,12 @@ struct PlanArguments {
 CLI::App* AddPlanCommand(CLI::App* app, PlanArguments* args);
 
 int RunPlan(const PlanArguments& args);
+
+// The plan's folder, staged and committed as a whole: plan.csv, plan.json, summary.md and the
+// figures (a shard: plan.csv and shard.json), `journal` kept in it when given; then the totals
+// on standard output and the exit code the plan's legs earn. Called with `out`'s lock held.
+int WritePlanFolder(const std::string& out, const Bay& bay, const BayPlan& plan,
+                    const std::string& bay_source, const LegJournal* journal,
+                    const FigureArguments& figures, bool quiet);
 
 }  // namespace stsopt::cli

@@ -128,7 +128,8 @@ struct Bay {
 // it with BayIsValid. On failure returns false and names the field in *error.
 bool ParseBay(const std::string& json_text, Bay* bay, std::string* error);
 // ParseBay of a file; errors start with its path.
-bool LoadBay(const std::string& path, Bay* bay, std::string* error);
+// *source, when given, receives the file's text.
+bool LoadBay(const std::string& path, Bay* bay, std::string* error, std::string* source = nullptr);
 
 // Checks the bay's own fields (spreader, rows, boxes, lanes, obstacles, hold, sequence), then
 // that every leg is a scenario Solve() accepts (PlanLegs); names the field on failure.

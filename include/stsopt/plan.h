@@ -49,6 +49,18 @@ struct PlanTotals {
   bool complete() const { return converged == legs; }
 };
 
+class LegJournal;  // stsopt/leg_journal.h
+
+// `--shard I/N`: solve only part I of N of the plan's legs (README, "Shards"; the rule is
+// src/bay/shard.h's: move m at alpha a goes to shard (a * moves + m) mod N). 0/1 is the whole.
+struct PlanShard {
+  int index = 0, count = 1;
+  bool whole() const { return count == 1; }
+  bool IsValid(std::string* error) const;
+};
+// Reads "I/N"; an error names --shard and the reason.
+bool ParsePlanShard(const std::string& text, PlanShard* shard, std::string* error);
+
 struct PlanOptions {
   std::vector<double> alphas;  // each in (0, 1]; empty: the bay's own alpha
   int jobs = 1;                // worker processes; 1 solves in this process
@@ -61,6 +73,12 @@ struct PlanOptions {
   // adjacent ones that bracket the target.
   std::optional<double> target_moves_per_hour;
   int target_bisections = 3;   // at most this many extra alphas, each every leg; 0..10
+  // Only this part of the legs; not with target_moves_per_hour, whose bisection needs every
+  // leg at each alpha it tries.
+  PlanShard shard;
+  // When set (not owned): every leg whose LegKey it holds is taken from it, not solved, and every
+  // other finished leg is appended to it at once (stsopt/leg_journal.h).
+  LegJournal* journal = nullptr;
   // After every finished leg, in this process: the result, how many are done of how many.
   std::function<void(const LegResult& leg, int done, int total)> progress;
   bool IsValid(std::string* error) const;
@@ -80,10 +98,21 @@ struct TargetChoice {
 struct BayPlan {
   std::string bay;  // Bay::name
   int moves = 0;
+  int legs_per_alpha = 0;
   std::vector<double> alphas;     // ascending, as solved
   std::vector<LegResult> legs;    // for each alpha (in that order) every leg in order
-  std::vector<PlanTotals> totals; // one per alpha
-  int jobs = 1;
+  std::vector<PlanTotals> totals; // one per alpha; none for a shard
+  // A shard's part (PlanOptions::shard): legs holds only its legs, tasks[i] is legs[i]'s index in
+  // the whole plan's order (alpha index * legs_per_alpha + leg).
+  PlanShard shard;
+  std::vector<int> tasks;
+  // SHA-256 over every task's LegKey in the whole plan's order (all shards'): two runs with the
+  // same key solve the same problems with the same options.
+  std::string plan_key;
+  int solved = 0, from_journal = 0;  // of legs: solved in this run, taken from the journal
+  std::string journal_error;          // the journal could not be written: the run stopped
+  int jobs = 1;            // worker processes used: PlanOptions::jobs, at most one per leg
+  int jobs_asked = 1;      // PlanOptions::jobs
   bool verify = true;      // PlanOptions::verify: false, and no leg is verified
   double wall_time = 0.0;  // [s] the whole plan
   std::optional<TargetChoice> target;  // PlanOptions::target_moves_per_hour
@@ -107,5 +136,20 @@ std::string PlanToJson(const BayPlan& plan, int indent = 2);
 std::string PlanSummaryMarkdown(const BayPlan& plan);
 // Writes DIR/plan.csv, DIR/summary.md and DIR/plan.json (last), each atomically.
 bool WritePlanResults(const std::string& directory, const BayPlan& plan, std::string* error);
+// A shard's files: DIR/plan.csv (its legs only) and DIR/shard.json (last), each atomically.
+bool WriteShardResults(const std::string& directory, const BayPlan& plan,
+                       const std::string& bay_source, std::string* error);
+
+// A shard's shard.json: its part, the plan key, the bay file's text (`bay_source`, for merge to
+// rebuild the legs and draw the figures) and its legs' outcomes, exactly.
+std::string ShardToJson(const BayPlan& plan, const std::string& bay_source);
+inline constexpr const char* kShardFileName = "shard.json";
+
+// `stsopt plan merge`: the shards in `directories` (each holding a shard.json) as the plan one
+// unsharded run makes, and the bay they came from. Refuses (false, *error naming the folder and
+// the reason) shards of different bays or options, a missing or repeated shard, or a shard.json
+// that does not read.
+bool MergePlanShards(const std::vector<std::string>& directories, Bay* bay, BayPlan* plan,
+                     std::string* error);
 
 }  // namespace stsopt

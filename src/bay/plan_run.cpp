@@ -8,12 +8,17 @@
 #include <string>
 #include <vector>
 
+#include "bay/leg_key.h"
+#include "bay/leg_outcome_json.h"
+#include "bay/plan_totals.h"
+#include "bay/shard.h"
 #include "bay/target_rate.h"
-#include "pareto/point_json.h"
+#include "stsopt/leg_journal.h"
 #include "stsopt/plan.h"
 #include "stsopt/pareto.h"
 #include "stsopt/verify.h"
 #include "util/format.h"
+#include "util/sha256.h"
 #include "util/worker_processes.h"
 #include "validation_messages.h"
 
@@ -23,25 +28,16 @@ namespace {
 using Json = util::Json;
 using validation::Fail;
 
-// What a leg is before it is solved: the fields a failed worker still reports.
-LegResult Unsolved(const BayLeg& leg, double alpha) {
-  LegResult result;
-  result.move = leg.move;
-  result.kind = leg.kind;
-  result.box = leg.box;
-  result.payload_mass = leg.payload_mass;
-  result.from = PlaceName(leg.from);
-  result.to = PlaceName(leg.to);
-  result.alpha = alpha;
-  return result;
-}
+using bay::LegOutcomeFromJson;
+using bay::LegOutcomeToJson;
+using bay::UnsolvedLeg;
 
 // One cold solve, verified as `stsopt solve` verifies.
 LegResult SolveLeg(const BayLeg& leg, double alpha, const PlanOptions& options) {
   Scenario scenario = leg.scenario;
   scenario.alpha = alpha;
   const Solution solution = Solve(scenario, options.solve);
-  LegResult result = Unsolved(leg, alpha);
+  LegResult result = UnsolvedLeg(leg, alpha);
   result.status = solution.summary.status;
   result.solver_status = solution.summary.solver_status;
   result.message = solution.summary.message;
@@ -61,50 +57,11 @@ LegResult SolveLeg(const BayLeg& leg, double alpha, const PlanOptions& options) 
   return result;
 }
 
-// A worker's result as a message (doubles read back exactly).
-Json ResultToJson(const LegResult& r) {
-  return Json{{"status", ToString(r.status)}, {"solver_status", r.solver_status},
-              {"message", r.message},         {"verified", r.verified},
-              {"not_verified", r.not_verified}, {"time", r.time},
-              {"energy", r.energy},           {"peak_power", r.peak_power},
-              {"iterations", r.iterations},   {"wall_time", r.wall_time},
-              {"path", r.path}};
-}
-
-// The leg's own fields are this process's; only the solve's outcome crosses.
-LegResult ResultFromJson(LegResult result, const Json& json) {
-  result.status = pareto::StatusFromJson(json.at("status"));
-  result.solver_status = json.at("solver_status").get<std::string>();
-  result.message = json.at("message").get<std::string>();
-  result.verified = json.at("verified").get<bool>();
-  result.not_verified = json.at("not_verified").get<std::string>();
-  result.time = json.at("time").get<double>();
-  result.energy = json.at("energy").get<double>();
-  result.peak_power = json.at("peak_power").get<double>();
-  result.iterations = json.at("iterations").get<int>();
-  result.wall_time = json.at("wall_time").get<double>();
-  result.path = json.at("path").get<std::vector<std::array<double, 2>>>();
-  return result;
-}
-
-
-PlanTotals TotalsOf(const std::vector<LegResult>& legs, double alpha, int moves) {
-  PlanTotals totals;
-  totals.alpha = alpha;
-  for (const LegResult& leg : legs) {
-    if (leg.alpha != alpha) continue;
-    ++totals.legs;
-    if (!leg.converged()) continue;
-    ++totals.converged;
-    if (leg.verified) ++totals.verified;
-    totals.time += leg.time;
-    totals.energy += leg.energy;
-    totals.peak_power = std::max(totals.peak_power, leg.peak_power);
-  }
-  if (totals.time > 0.0) totals.moves_per_hour = moves * 3600.0 / totals.time;
-  totals.energy_per_move = totals.energy / moves;
-  return totals;
-}
+// The journal could not take a leg: the run stops (PlanBay reports it) rather than go on
+// solving what a rerun could not find.
+struct JournalFailure : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 }  // namespace
 
@@ -119,6 +76,12 @@ bool PlanOptions::IsValid(std::string* error) const {
   if (target_bisections < 0 || target_bisections > 10) {
     return Fail(error, util::Format("target-bisections: must be in 0..10 (got %d)",
                                     target_bisections));
+  }
+  if (!shard.IsValid(error)) return false;
+  if (!shard.whole() && target_moves_per_hour) {
+    return Fail(error, "shard: cannot be combined with --target-moves-per-hour: its bisection "
+                       "needs every leg at each alpha it tries; shard a plan over --alphas and "
+                       "pick the alpha from the merged summary.md");
   }
   std::string solve_error;
   if (!solve.IsValid(&solve_error)) return Fail(error, "solve." + solve_error);
@@ -137,57 +100,85 @@ int BayPlan::verified_count() const {
 
 namespace {
 
-// Every leg at each of `alphas`: the results, for each alpha (in that order) every leg in
-// order. *done counts the finished solves across calls, `total` is what the plan knows of.
-std::vector<LegResult> SolveAlphas(const std::vector<BayLeg>& legs,
-                                   const std::vector<double>& alphas, int jobs,
-                                   const PlanOptions& options, int* done_count, int total) {
+// One leg at one alpha, as the plan orders them.
+struct Task {
+  int leg = 0;       // index into PlanLegs' list
+  double alpha = 0.0;
+  int index = 0;     // in the whole plan: alpha index * legs + leg
+  std::string key;   // LegKey
+};
+
+std::vector<Task> TasksAt(const std::vector<BayLeg>& legs, double alpha, int alpha_index,
+                          const PlanOptions& options) {
+  std::vector<Task> tasks;
   const int leg_count = static_cast<int>(legs.size());
-  const int tasks = leg_count * static_cast<int>(alphas.size());
-  // Task t: leg t mod legs at alpha t / legs, so the results come in the files' order.
-  const auto leg_of = [&](int task) -> const BayLeg& { return legs[task % leg_count]; };
-  const auto alpha_of = [&](int task) { return alphas[task / leg_count]; };
-  std::vector<LegResult> results(tasks);
-  std::vector<bool> done(tasks, false);
-  const auto record = [&](int task, const LegResult& result) {
-    results[task] = result;
-    done[task] = true;
+  for (int leg = 0; leg < leg_count; ++leg) {
+    Scenario scenario = legs[leg].scenario;
+    scenario.alpha = alpha;
+    tasks.push_back({leg, alpha, alpha_index * leg_count + leg, bay::LegKey(scenario, options)});
+  }
+  return tasks;
+}
+
+// Solves `tasks` (those the journal does not hold) and returns their results in the tasks'
+// order. *done counts the finished legs across calls, `total` is what the plan knows of.
+std::vector<LegResult> SolveTasks(const std::vector<BayLeg>& legs, const std::vector<Task>& tasks,
+                                  int jobs, const PlanOptions& options, BayPlan* plan,
+                                  int* done_count, int total) {
+  const int count = static_cast<int>(tasks.size());
+  std::vector<LegResult> results(count);
+  std::vector<bool> done(count, false);
+  const auto report = [&](int i) {
+    done[i] = true;
     ++*done_count;
-    if (options.progress) options.progress(result, *done_count, total);
+    if (options.progress) options.progress(results[i], *done_count, total);
   };
-  if (std::min(jobs, tasks) <= 1) {
-    for (int task = 0; task < tasks; ++task)
-      record(task, SolveLeg(leg_of(task), alpha_of(task), options));
+  const auto record = [&](int i, const LegResult& result) {
+    results[i] = result;
+    ++plan->solved;
+    std::string journal_error;
+    if (options.journal != nullptr && Journalled(result) &&
+        !options.journal->Append(tasks[i].key, result, &journal_error)) {
+      throw JournalFailure(journal_error);
+    }
+    report(i);
+  };
+  std::vector<int> pending;
+  for (int i = 0; i < count; ++i) {
+    results[i] = UnsolvedLeg(legs[tasks[i].leg], tasks[i].alpha);
+    if (options.journal != nullptr && options.journal->Find(tasks[i].key, &results[i])) {
+      ++plan->from_journal;
+      report(i);
+    } else {
+      pending.push_back(i);
+    }
+  }
+  const int pending_count = static_cast<int>(pending.size());
+  const auto leg_of = [&](int p) -> const BayLeg& { return legs[tasks[pending[p]].leg]; };
+  const auto alpha_of = [&](int p) { return tasks[pending[p]].alpha; };
+  if (std::min(jobs, pending_count) <= 1) {
+    for (int p = 0; p < pending_count; ++p)
+      record(pending[p], SolveLeg(leg_of(p), alpha_of(p), options));
   } else {
     util::WorkerCallbacks callbacks;
-    callbacks.run = [&](int task, const util::Emit& emit) {
-      emit(ResultToJson(SolveLeg(leg_of(task), alpha_of(task), options)));
+    callbacks.run = [&](int p, const util::Emit& emit) {
+      emit(LegOutcomeToJson(SolveLeg(leg_of(p), alpha_of(p), options)));
     };
-    callbacks.on_message = [&](int task, const Json& message) {
-      if (done[task]) throw std::runtime_error("a leg reported twice");
-      record(task, ResultFromJson(Unsolved(leg_of(task), alpha_of(task)), message));
+    callbacks.on_message = [&](int p, const Json& message) {
+      if (done[pending[p]]) throw std::runtime_error("a leg reported twice");
+      record(pending[p], LegOutcomeFromJson(UnsolvedLeg(leg_of(p), alpha_of(p)), message));
     };
-    callbacks.on_failure = [&](int task, const std::string& failure) {
-      if (done[task]) return;
-      LegResult result = Unsolved(leg_of(task), alpha_of(task));
+    callbacks.on_failure = [&](int p, const std::string& failure) {
+      if (done[pending[p]]) return;
+      LegResult result = UnsolvedLeg(leg_of(p), alpha_of(p));
       result.status = SolveStatus::kFailed;
       result.solver_status = "Worker_Failed";
       result.message = failure;
-      record(task, result);
+      record(pending[p], result);
     };
-    util::RunInWorkerProcesses(tasks, std::min(jobs, tasks), callbacks);
+    util::RunInWorkerProcesses(pending_count, std::min(jobs, pending_count), callbacks);
   }
   return results;
-}
-
-void UpdateTotals(BayPlan* plan) {
-  // Stable: each alpha's legs keep their order.
-  std::stable_sort(plan->legs.begin(), plan->legs.end(),
-                   [](const LegResult& a, const LegResult& b) { return a.alpha < b.alpha; });
-  std::sort(plan->alphas.begin(), plan->alphas.end());
-  plan->totals.clear();
-  for (double alpha : plan->alphas)
-    plan->totals.push_back(TotalsOf(plan->legs, alpha, plan->moves));
 }
 
 }  // namespace
@@ -197,34 +188,60 @@ BayPlan PlanBay(const Bay& bay, const PlanOptions& options, std::string* error) 
   BayPlan plan;
   plan.bay = bay.name;
   plan.verify = options.verify;
+  plan.shard = options.shard;
   std::vector<BayLeg> legs;
   if (!options.IsValid(error) || !PlanLegs(bay, &legs, error)) return plan;
   plan.moves = legs.back().move + 1;
+  plan.legs_per_alpha = static_cast<int>(legs.size());
   plan.alphas = options.alphas.empty() ? std::vector<double>{bay.alpha} : options.alphas;
   std::sort(plan.alphas.begin(), plan.alphas.end());
 
+  // Every task of the whole plan, then this shard's part of them.
+  std::vector<Task> tasks;
+  std::string keys;
+  for (size_t a = 0; a < plan.alphas.size(); ++a) {
+    for (Task& task : TasksAt(legs, plan.alphas[a], static_cast<int>(a), options)) {
+      keys += task.key + "\n";
+      if (bay::ShardOfLeg(static_cast<int>(a), legs[task.leg].move, plan.moves,
+                          options.shard.count) == options.shard.index)
+        tasks.push_back(std::move(task));
+    }
+  }
+  plan.plan_key = util::Sha256Hex(keys);
+  for (const Task& task : tasks) plan.tasks.push_back(task.index);
+
   const int leg_count = static_cast<int>(legs.size());
-  int total = leg_count * static_cast<int>(plan.alphas.size());
+  int total = static_cast<int>(tasks.size());
+  plan.jobs_asked = options.jobs;
   plan.jobs = std::max(1, std::min(options.jobs, total));
   int done_count = 0;
-  plan.legs = SolveAlphas(legs, plan.alphas, plan.jobs, options, &done_count, total);
-  UpdateTotals(&plan);
-  if (options.target_moves_per_hour) {
-    const double target = *options.target_moves_per_hour;
-    std::vector<double> bisected;
-    for (int step = 0; step < options.target_bisections; ++step) {
-      const std::optional<double> alpha = bay::NextTargetAlpha(plan.totals, target);
-      if (!alpha) break;
-      total += leg_count;
-      std::vector<LegResult> more =
-          SolveAlphas(legs, {*alpha}, plan.jobs, options, &done_count, total);
-      plan.legs.insert(plan.legs.end(), more.begin(), more.end());
-      plan.alphas.push_back(*alpha);
-      bisected.push_back(*alpha);
-      UpdateTotals(&plan);
+  try {
+    plan.legs = SolveTasks(legs, tasks, plan.jobs, options, &plan, &done_count, total);
+    if (plan.shard.whole()) bay::UpdatePlanTotals(&plan);
+    if (options.target_moves_per_hour) {
+      const double target = *options.target_moves_per_hour;
+      std::vector<double> bisected;
+      for (int step = 0; step < options.target_bisections; ++step) {
+        const std::optional<double> alpha = bay::NextTargetAlpha(plan.totals, target);
+        if (!alpha) break;
+        total += leg_count;
+        const std::vector<Task> more_tasks =
+            TasksAt(legs, *alpha, static_cast<int>(plan.alphas.size()), options);
+        std::vector<LegResult> more =
+            SolveTasks(legs, more_tasks, plan.jobs, options, &plan, &done_count, total);
+        plan.legs.insert(plan.legs.end(), more.begin(), more.end());
+        plan.alphas.push_back(*alpha);
+        bisected.push_back(*alpha);
+        bay::UpdatePlanTotals(&plan);
+      }
+      plan.target = bay::ChooseTarget(plan.totals, target);
+      plan.target->bisected = std::move(bisected);
     }
-    plan.target = bay::ChooseTarget(plan.totals, target);
-    plan.target->bisected = std::move(bisected);
+  } catch (const JournalFailure& failure) {
+    plan.journal_error = failure.what();
+    plan.legs.clear();
+    if (error != nullptr) *error = plan.journal_error;
+    return plan;
   }
   plan.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return plan;

@@ -204,11 +204,12 @@ bool ParseBay(const std::string& json_text, Bay* bay, std::string* error) {
   return true;
 }
 
-bool LoadBay(const std::string& path, Bay* bay, std::string* error) {
+bool LoadBay(const std::string& path, Bay* bay, std::string* error, std::string* source) {
   std::string text;
   if (!ReadTextFile(path, "bay file", &text, error)) return false;
   std::string parse_error;
   if (!ParseBay(text, bay, &parse_error)) return Fail(error, path + ": " + parse_error);
+  if (source != nullptr) *source = std::move(text);
   return true;
 }
 
