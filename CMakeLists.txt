@@ -202,6 +202,7 @@ add_executable(stsopt_cli
   app/option_suggestion.cpp
   app/sweep_eta.cpp
   app/plan_command.cpp
+  app/plan_merge_command.cpp
   app/animate_command.cpp
 )
 set_target_properties(stsopt_cli PROPERTIES OUTPUT_NAME stsopt)

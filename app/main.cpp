@@ -41,7 +41,9 @@ int main(int argc, char** argv) {
   AlphaArguments alpha;
   CLI::App* alpha_command = AddAlphaCommand(&app, &alpha);
   PlanArguments plan;
-  CLI::App* plan_command = AddPlanCommand(&app, &plan);
+  PlanMergeArguments plan_merge;
+  CLI::App* plan_merge_command = nullptr;
+  CLI::App* plan_command = AddPlanCommand(&app, &plan, &plan_merge, &plan_merge_command);
   AnimateArguments animate;
   CLI::App* animate_command = AddAnimateCommand(&app, &animate);
 
@@ -59,6 +61,7 @@ int main(int argc, char** argv) {
   if (convergence_command->parsed()) return RunConvergence(convergence);
   if (verify_command->parsed()) return RunVerify(verify);
   if (alpha_command->parsed()) return RunAlpha(alpha);
+  if (plan_merge_command->parsed()) return RunPlanMerge(plan_merge);
   if (plan_command->parsed()) return RunPlan(plan);
   if (animate_command->parsed()) return RunAnimate(animate);
   return Fail(kExitBadInput, "no command given; see stsopt --help");

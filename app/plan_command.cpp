@@ -11,6 +11,7 @@
 #include "stsopt/bay.h"
 #include "stsopt/figures.h"
 #include "stsopt/io.h"
+#include "stsopt/leg_journal.h"
 #include "stsopt/output_directory_lock.h"
 #include "stsopt/pareto.h"
 #include "stsopt/plan.h"
@@ -51,7 +52,8 @@ void PrintTotals(const BayPlan& plan) {
 
 }  // namespace
 
-CLI::App* AddPlanCommand(CLI::App* app, PlanArguments* args) {
+CLI::App* AddPlanCommand(CLI::App* app, PlanArguments* args, PlanMergeArguments* merge,
+                         CLI::App** merge_command) {
   CLI::App* command = app->add_subcommand(
       "plan", "Plan a whole bay: solve and verify every leg (laden, and the empty spreader back) "
               "at each alpha, and write DIR/plan.csv, plan.json and summary.md.");
@@ -82,6 +84,7 @@ CLI::App* AddPlanCommand(CLI::App* app, PlanArguments* args) {
                     "Do not replay the legs in the time domain (plan.csv says \"skipped\")");
   command->add_flag("--quiet", args->quiet, "No progress and no summary on success");
   args->figures.AddTo(command, "Write the plan's files only");
+  *merge_command = AddPlanMergeCommand(command, merge);
   return command;
 }
 
@@ -139,11 +142,14 @@ int RunPlan(const PlanArguments& args) {
       std::printf(" (%d damaged lines ignored)", journal.damaged_lines());
     std::printf("\n");
   }
-  return WritePlanFolder(out, bay, plan, bay_source, &journal, args.figures, args.quiet);
+  const auto keep_journal = [&](const std::string& staging, std::string* keep_error) {
+    return journal.KeepIn(staging, keep_error);
+  };
+  return WritePlanFolder(out, bay, plan, bay_source, keep_journal, args.figures, args.quiet);
 }
 
 int WritePlanFolder(const std::string& out, const Bay& bay, const BayPlan& plan,
-                    const std::string& bay_source, const LegJournal* journal,
+                    const std::string& bay_source, const KeepJournal& keep_journal,
                     const FigureArguments& figure_args, bool quiet) {
   std::string error;
   FigureOptions figures;
@@ -153,7 +159,7 @@ int WritePlanFolder(const std::string& out, const Bay& bay, const BayPlan& plan,
   const std::string staging = staged.staging();
   const bool written = plan.shard.whole() ? WritePlanResults(staging, plan, &error)
                                           : WriteShardResults(staging, plan, bay_source, &error);
-  if (!written || (journal != nullptr && !journal->KeepIn(staging, &error)))
+  if (!written || !keep_journal(staging, &error))
     return Fail(kExitOutputFailed, error);
   std::vector<std::string> files;
   std::string figure_error;

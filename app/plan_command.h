@@ -4,12 +4,13 @@
 
 #include <CLI/CLI.hpp>
 
+#include <functional>
 #include <optional>
 #include <string>
 
 #include "figure_arguments.h"
+#include "plan_merge_command.h"
 #include "stsopt/bay.h"
-#include "stsopt/leg_journal.h"
 #include "stsopt/plan.h"
 
 namespace stsopt::cli {
@@ -28,15 +29,19 @@ struct PlanArguments {
   FigureArguments figures;
 };
 
-CLI::App* AddPlanCommand(CLI::App* app, PlanArguments* args);
+// With its subcommand `plan merge` (plan_merge_command.h), into *merge_command.
+CLI::App* AddPlanCommand(CLI::App* app, PlanArguments* args, PlanMergeArguments* merge,
+                         CLI::App** merge_command);
 
 int RunPlan(const PlanArguments& args);
 
 // The plan's folder, staged and committed as a whole: plan.csv, plan.json, summary.md and the
-// figures (a shard: plan.csv and shard.json), `journal` kept in it when given; then the totals
-// on standard output and the exit code the plan's legs earn. Called with `out`'s lock held.
+// figures (a shard: plan.csv and shard.json), and the journal that `keep_journal` puts into the
+// staged folder; then the totals on standard output and the exit code the plan's legs earn.
+// Called with `out`'s lock held.
+using KeepJournal = std::function<bool(const std::string& staging, std::string* error)>;
 int WritePlanFolder(const std::string& out, const Bay& bay, const BayPlan& plan,
-                    const std::string& bay_source, const LegJournal* journal,
+                    const std::string& bay_source, const KeepJournal& keep_journal,
                     const FigureArguments& figures, bool quiet);
 
 }  // namespace stsopt::cli

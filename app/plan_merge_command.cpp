@@ -1,0 +1,60 @@
+#include "plan_merge_command.h"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "cli_common.h"
+#include "plan_command.h"
+#include "stsopt/io.h"
+#include "stsopt/leg_journal.h"
+#include "stsopt/output_directory_lock.h"
+#include "stsopt/plan.h"
+
+namespace stsopt::cli {
+
+CLI::App* AddPlanMergeCommand(CLI::App* plan, PlanMergeArguments* args) {
+  CLI::App* command = plan->add_subcommand(
+      "merge", "Join the shard folders of `stsopt plan --shard I/N` (every I of one N, once "
+               "each) into the plan.csv, plan.json, summary.md and figures one run writes.");
+  command->add_option("shards", args->shards, "The shards' output folders")->required();
+  command->add_option("--out", args->out,
+                      "Output folder (default results/<bay name>-plan), replaced as a whole; it "
+                      "gets the shards' journals too");
+  command->add_flag("--quiet", args->quiet, "No summary on success");
+  args->figures.AddTo(command, "Write the plan's files only");
+  return command;
+}
+
+int RunPlanMerge(const PlanMergeArguments& args) {
+  Bay bay;
+  BayPlan plan;
+  std::string error;
+  if (!MergePlanShards(args.shards, &bay, &plan, &error)) return Fail(kExitBadInput, error);
+  FigureOptions figures;
+  if (!args.figures.ApplyTo(&figures, &error)) return Fail(kExitBadInput, error);
+  const std::string out = args.out.empty() ? "results/" + bay.name + "-plan" : args.out;
+  if (!CheckReplaceableOutputDirectory(out, &error)) return Fail(kExitOutputFailed, error);
+  OutputDirectoryLock lock(out);
+  if (!lock.Acquire("stsopt plan merge", &error)) return Fail(kExitOutputFailed, error);
+  // The shards' journals, one after the other, as the merged folder's: a later unsharded rerun
+  // into it finds every leg. Lines are whole and self-checking, so the concatenation is one.
+  std::string journal_text;
+  for (const std::string& shard : args.shards) {
+    const std::filesystem::path path = std::filesystem::path(shard) / kLegJournalName;
+    if (!std::filesystem::exists(path)) continue;
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (!in.is_open() || in.bad()) return Fail(kExitOutputFailed, "cannot read " + path.string());
+    journal_text += text.str();
+    if (!journal_text.empty() && journal_text.back() != '\n') journal_text += '\n';  // torn
+  }
+  const auto keep_journal = [&](const std::string& staging, std::string* write_error) {
+    return WriteFileAtomically((std::filesystem::path(staging) / kLegJournalName).string(),
+                               journal_text, write_error);
+  };
+  return WritePlanFolder(out, bay, plan, "", keep_journal, args.figures, args.quiet);
+}
+
+}  // namespace stsopt::cli
