@@ -1,6 +1,6 @@
 find_package(benchmark REQUIRED)
 add_executable(stsopt_bench solve_benchmark.cpp pareto_benchmark.cpp real_scale_benchmark.cpp
-  kkt_benchmark.cpp stage_ldlt_benchmark.cpp)
+  kkt_benchmark.cpp stage_ldlt_benchmark.cpp plan_benchmark.cpp)
 # IPOPT: the stage LDL^T benchmark records IPOPT's MA27 calls (HSLLoader.h)
 target_link_libraries(stsopt_bench PRIVATE stsopt benchmark::benchmark PkgConfig::IPOPT)
 target_compile_definitions(stsopt_bench PRIVATE STSOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
