@@ -188,7 +188,7 @@ int WritePlanFolder(const std::string& out, const Bay& bay, const BayPlan& plan,
   }
   if (plan.target && !plan.target->met) {
     char target[32];
-    std::snprintf(target, sizeof target, "%.2f", plan.target->target);
+    std::snprintf(target, sizeof target, "%.1f", plan.target->target);
     return Fail(kExitNotConverged,
                 std::string("no alpha tried reaches the target of ") + target +
                     " moves per hour with every leg converged (see " + out +
