@@ -98,6 +98,7 @@ add_library(stsopt
   src/transcription/boundary_conditions.cpp
   src/transcription/collocation_problem.cpp
   src/transcription/interval_duration_rows.cpp
+  src/transcription/resolution_bound.cpp
   src/transcription/trajectory_points.cpp
   src/transcription/initial_guess.cpp
   src/transcription/characteristic_scales.cpp

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "stsopt/objective_advice.h"
+#include "transcription/resolution_bound.h"
 #include "util/format.h"
 
 namespace stsopt {
@@ -36,7 +37,7 @@ std::string FailureAdvice(const Scenario& scenario, SolveStatus status, bool war
     advice.push_back("likely cause: no `objective` block at crane scale, so a second weighs as "
                      "much as a joule and the optimum is a very slow move; add " +
                      ObjectiveBlockFor(scenario) +
-                     (scenario.discretization.max_interval_periods
+                     (transcription::ResolutionBoundOf(scenario)
                           ? std::string()
                           : std::string(", or keep the weights and bound the intervals to half "
                                         "a sway period (--max-interval-periods 0.5)")));

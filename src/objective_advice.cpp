@@ -1,11 +1,7 @@
 #include "stsopt/objective_advice.h"
 
-#include <algorithm>
-#include <cmath>
 
-#include "transcription/characteristic_scales.h"
-#include "transcription/initial_guess.h"
-#include "transcription/solver_frame.h"
+#include "transcription/resolution_bound.h"
 #include "util/format.h"
 
 namespace stsopt {
@@ -13,27 +9,7 @@ namespace stsopt {
 using util::Format;
 
 CharacteristicObjective CharacteristicObjectiveOf(const Scenario& scenario) {
-  CharacteristicObjective c;
-  const transcription::SolverFrame frame(scenario);  // the guess is built for a move in +x
-  c.time = transcription::EstimatedTransferTime(frame.scenario());
-  // The highest stack under the container's footprint on the way, and the depth over it.
-  const double from = std::min(scenario.start.x, scenario.end.x);
-  const double to = std::max(scenario.start.x, scenario.end.x);
-  double highest = 0.0;
-  for (const Stack& stack : scenario.FootprintStacks())
-    if (stack.to > from && stack.from < to) highest = std::max(highest, stack.height);
-  const double over = scenario.SafeDepthOver(highest);
-  c.vertical_travel = std::max(0.0, scenario.start.depth - over) +
-                      std::max(0.0, scenario.end.depth - over);
-  if (c.vertical_travel == 0.0)
-    c.vertical_travel = std::fabs(scenario.end.depth - scenario.start.depth);
-  const CraneParameters& crane = scenario.crane;
-  if (c.vertical_travel > 0.0) {
-    c.energy = crane.payload_mass * crane.gravity * c.vertical_travel;
-  } else {
-    c.energy = transcription::CharacteristicScalesOf(frame.scenario(), c.time).energy;
-  }
-  return c;
+  return transcription::MoveTimeAndEnergyOf(scenario);
 }
 
 namespace {

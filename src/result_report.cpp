@@ -28,14 +28,25 @@ std::string ResultReport(const Solution& s) {
                 s.summary.objective, alpha, s.final_time, scales.time_scale, 1.0 - alpha,
                 energy_term.c_str(), util::FormatEnergy(scales.energy_scale, scale_unit).c_str());
   out += Format("  final time   %.4f s\n", s.final_time);
+  if (s.resolution_bound_automatic) {
+    out += Format("  resolution   every interval within %.3g sway periods, set automatically: "
+                  "without an\n"
+                  "               `objective` block a second weighs as much as a joule, and "
+                  "the optimum\n"
+                  "               is a slow move the grid must resolve "
+                  "(discretization.max_interval_periods)\n",
+                  s.resolution_bound);
+  }
   if (s.intervals_at_resolution_bound > 0) {
-    out += Format("  resolution   %d interval%s at discretization.max_interval_periods (%.3g sway "
-                  "periods):\n"
+    out += Format("  %s %d interval%s at %s (%.3g sway periods):\n"
                   "               the grid, not the crane, limits how slow this move is; more "
                   "intervals\n"
                   "               may find a slower, cheaper one\n",
+                  s.resolution_bound_automatic ? "            " : "resolution  ",
                   s.intervals_at_resolution_bound, s.intervals_at_resolution_bound == 1 ? "" : "s",
-                  *s.scenario.discretization.max_interval_periods);
+                  s.resolution_bound_automatic ? "that bound"
+                                               : "discretization.max_interval_periods",
+                  s.resolution_bound);
   }
   std::string auxiliary =
       s.energy_auxiliary != 0.0

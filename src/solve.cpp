@@ -10,6 +10,7 @@
 #include "transcription/collocation_problem.h"
 #include "transcription/energy_breakdown.h"
 #include "transcription/interval_duration_rows.h"
+#include "transcription/resolution_bound.h"
 #include "transcription/storage_outcome.h"
 #include "transcription/solver_frame.h"
 
@@ -31,6 +32,9 @@ void FillFromIterate(const transcription::SolverFrame& frame,
   solution->storage = transcription::StorageOf(problem, x);
   solution->trajectory = frame.Trajectory(problem, x);
   solution->intervals_at_resolution_bound = transcription::IntervalsAtDurationBound(problem, x);
+  solution->resolution_bound = problem.scenario().discretization.max_interval_periods.value_or(0.0);
+  solution->resolution_bound_automatic =
+      transcription::HasAutomaticResolutionBound(frame.scenario());
   solution->iterate = std::move(iterate);
 }
 

@@ -175,10 +175,15 @@ struct Solution {
   PowerPeaks power_peaks;  // see PeakPowersOf
   std::vector<TrajectoryPoint> trajectory;
   NlpIterate iterate;
-  // The move intervals at discretization.max_interval_periods (within 1 %): where there are
+  // The move intervals at the resolution bound (within 1 %): where there are
   // any, the grid, not the crane, limits how slow the move is, and more intervals may find a
   // slower, cheaper one. 0 without the bound.
   int intervals_at_resolution_bound = 0;
+  // [sway periods] The resolution bound the NLP had (0 for none): the scenario's
+  // discretization.max_interval_periods, or, without it and without an `objective` block at
+  // crane scale (energy outweighs time: ObjectiveScaleWarning), an automatic 0.25.
+  double resolution_bound = 0.0;
+  bool resolution_bound_automatic = false;
 };
 
 

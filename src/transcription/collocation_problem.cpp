@@ -10,6 +10,7 @@
 #include "transcription/epigraph_rows.h"
 #include "transcription/initial_guess.h"
 #include "transcription/interval_duration_rows.h"
+#include "transcription/resolution_bound.h"
 #include "transcription/state_bounds.h"
 #include "transcription/time_phase_guess.h"
 #include "transcription/time_phase_rows.h"
@@ -81,10 +82,40 @@ std::vector<std::unique_ptr<RowFamily>> PointFamilies(
   return made;
 }
 
+// The guess's timing for a problem with a resolution bound of `periods`: stretched toward the
+// objective's own duration (ObjectiveTransferTime), as far as the bound lets every interval
+// of the guess go, measured like the bound's rows against the sway period at the interval's
+// rope (here the shorter end's). Every interval's duration grows with the transfer time in
+// proportion, so one look at the fast guess gives the longest the bound allows.
+GuessTiming ResolvedStretch(const Scenario& horizontal, const GuessTiming& fast, double periods,
+                            const SpatialStages& spatial,
+                            std::initializer_list<const TimeStages*> time_phases) {
+  const InitialGuess probe(horizontal, fast);
+  const double g = horizontal.crane.gravity;
+  double worst = 0.0;  // the fast guess's longest interval, in sway periods
+  auto interval = [&](double from, double to, int intervals) {
+    const GuessPoint a = probe.At(from), b = probe.At(to);
+    const double rope = std::min(a.state[model::kSpatialRope], b.state[model::kSpatialRope]);
+    const double duration = (b.state[model::kTime] - a.state[model::kTime]) / intervals;
+    worst = std::max(worst, duration / (2.0 * M_PI * std::sqrt(rope / g)));
+  };
+  const std::vector<double>& grid = spatial.grid();
+  for (size_t k = 0; k + 1 < grid.size(); ++k) interval(grid[k], grid[k + 1], 1);
+  for (const TimeStages* phase : time_phases)
+    if (phase != nullptr)
+      interval(phase->window().from, phase->window().to, phase->layout().intervals());
+  GuessTiming stretched = fast;
+  const double longest = worst > 0.0 ? fast.transfer_time * periods / worst : fast.transfer_time;
+  stretched.transfer_time = std::clamp(ObjectiveTransferTime(horizontal, fast),
+                                       fast.transfer_time,
+                                       std::max(fast.transfer_time, longest));
+  return stretched;
+}
+
 }  // namespace
 
 CollocationProblem::CollocationProblem(const Scenario& scenario)
-    : scenario_(scenario),
+    : scenario_(WithResolutionBound(scenario)),
       plan_(PlanPhases(scenario_)),
       stages_(SpatialPhaseOf(scenario_, plan_)),
       obstacles_(ObstaclesOn(scenario_, stages_.grid())) {
@@ -118,11 +149,19 @@ CollocationProblem::CollocationProblem(const Scenario& scenario)
                                                 num_move_intervals()));
   if (scenario_.objective.peak_weight > 0.0)
     peak_ = add(std::make_unique<PeakPowerPiece>(num_variables_, scenario_.objective.peak_weight));
-  // One guess per problem: its transfer time is the NLP's time scale, and it is the start. It
-  // is the horizontal move's, between the top of the lift and the start of the lowering.
+  // One guess per problem, the horizontal move's, between the top of the lift and the start
+  // of the lowering. The fast move's transfer time is the NLP's time scale. With a resolution
+  // bound the guess starts slower, toward the objective's own duration (ResolvedStretch):
+  // cold, from the fast move, the 40 t case without an `objective` block took 550-724
+  // iterations at alpha 0.1-0.9, from the stretched guess 110-235.
   const Scenario horizontal = HorizontalMove(scenario_);  // the guess keeps a reference
-  const InitialGuess guess(horizontal);
-  units_ = CharacteristicScalesOf(scenario_, guess.transfer_time());
+  const GuessTiming fast = GuessTimingOf(horizontal);
+  units_ = CharacteristicScalesOf(scenario_, fast.transfer_time);
+  const InitialGuess guess(
+      horizontal, scenario_.discretization.max_interval_periods
+                      ? ResolvedStretch(horizontal, fast, *scenario_.discretization.max_interval_periods,
+                                        stages_, {lift_off_.get(), set_down_.get()})
+                      : fast);
   if (timed_ends()) min_junction_speed_ = kJunctionSpeedShare * units_.speed();
   initial_point_.assign(num_variables_, 0.0);
   SetSpatialGuess(stages_, guess, &initial_point_);

@@ -96,7 +96,58 @@ double SpeedLimitExcess(const Scenario& s, const GuessTiming& timing) {
   return excess;
 }
 
+// What the scenario's objective charges for the guess's motion stretched to take T:
+// alpha T / time_scale + (1 - alpha) E(T) / energy_scale, E the drives' grid energy along it
+// (max(P, gamma P) with the drive losses, as the epigraph bounds it) and the auxiliaries' T.
+double GuessObjective(const Scenario& s, double T, double lift_slope) {
+  constexpr int kSamples = 400;  // in time: the half-cosine dwells at both rest points
+  const double length = s.end.x - s.start.x;
+  double energy = 0.0, previous = 0.0;
+  for (int i = 0; i <= kSamples; ++i) {
+    const double u = 0.5 * (1.0 - std::cos(kPi * i / kSamples));
+    const GuessPoint g = GuessPointAt(s, T, lift_slope, s.start.x + length * u);
+    const double power = g.aux[model::kTrolleyDrive] + g.aux[model::kHoistDrive];
+    if (i > 0) energy += 0.5 * (T / kSamples) * (power + previous);
+    previous = power;
+  }
+  energy += s.drives.auxiliary_power * T;
+  return s.alpha * T / s.objective.time_scale +
+         (1.0 - s.alpha) * energy / s.objective.energy_scale;
+}
+
 }  // namespace
+
+double ObjectiveTransferTime(const Scenario& scenario, const GuessTiming& timing) {
+  // A log scan from the fast move to kLongestStretch times it, refined by golden section
+  // around its least point. Along the guess E(T) is the lift's potential energy, which does
+  // not depend on T, and kinetic losses that fall like 1 / T^2, so the minimum is unique.
+  constexpr double kLongestStretch = 100.0;
+  constexpr int kScan = 41;
+  const double fast = timing.transfer_time;
+  auto cost = [&](double log_stretch) {
+    return GuessObjective(scenario, fast * std::exp(log_stretch), timing.lift_slope);
+  };
+  const double longest = std::log(kLongestStretch);
+  int best = 0;
+  double best_cost = cost(0.0);
+  for (int i = 1; i < kScan; ++i) {
+    const double c = cost(longest * i / (kScan - 1));
+    if (c < best_cost) best = i, best_cost = c;
+  }
+  double lo = longest * std::max(best - 1, 0) / (kScan - 1);
+  double hi = longest * std::min(best + 1, kScan - 1) / (kScan - 1);
+  const double ratio = 0.5 * (std::sqrt(5.0) - 1.0);
+  double a = hi - ratio * (hi - lo), b = lo + ratio * (hi - lo);
+  double cost_a = cost(a), cost_b = cost(b);
+  while (hi - lo > 1e-6) {
+    if (cost_a < cost_b) {
+      hi = b, b = a, cost_b = cost_a, a = hi - ratio * (hi - lo), cost_a = cost(a);
+    } else {
+      lo = a, a = b, cost_a = cost_b, b = lo + ratio * (hi - lo), cost_b = cost(b);
+    }
+  }
+  return fast * std::exp(0.5 * (lo + hi));
+}
 
 GuessTiming GuessTimingOf(const Scenario& scenario) {
   const double length = std::fabs(scenario.end.x - scenario.start.x);
@@ -134,7 +185,10 @@ double EstimatedTransferTime(const Scenario& scenario) {
 }
 
 InitialGuess::InitialGuess(const Scenario& scenario)
-    : scenario_(scenario), timing_(GuessTimingOf(scenario)) {
+    : InitialGuess(scenario, GuessTimingOf(scenario)) {}
+
+InitialGuess::InitialGuess(const Scenario& scenario, const GuessTiming& timing)
+    : scenario_(scenario), timing_(timing) {
   const double length = scenario.end.x - scenario.start.x;
 
   // Energies: integrate max(P, gamma P) in time along the guess.

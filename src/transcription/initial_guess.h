@@ -31,9 +31,17 @@ GuessTiming GuessTimingOf(const Scenario& scenario);
 // [s] GuessTimingOf(scenario).transfer_time, also the NLP's time scale.
 double EstimatedTransferTime(const Scenario& scenario);
 
+// [s] The duration, from timing's (the fast move) to 100 times that, at which the guess's
+// motion, stretched in time, costs the least by the scenario's own objective. It is the fast
+// move's own, or close to it, where the `objective` block makes alpha meaningful (measured:
+// the presets' at alpha 0.5-0.99, 1.24 times it at 0.1); without the block at crane scale it
+// is minutes (tests/data/real40t-unit.json: 442 s at alpha 0.5, 19 s fast).
+double ObjectiveTransferTime(const Scenario& scenario, const GuessTiming& timing);
+
 class InitialGuess {
  public:
-  explicit InitialGuess(const Scenario& scenario);
+  explicit InitialGuess(const Scenario& scenario);  // at GuessTimingOf(scenario)
+  InitialGuess(const Scenario& scenario, const GuessTiming& timing);
   GuessPoint At(double x) const;
   double transfer_time() const { return timing_.transfer_time; }
 
