@@ -2,7 +2,9 @@
 // target: at most 300 IPOPT iterations each, from the built-in guess): iterations and the time
 // split per alpha. The case (tests/data/real40t.json: 30 t trolley, 40 t payload, 45 m
 // rail, 50 m travel) runs with its objective scales (60 s, 1 kWh) and, as a new user would
-// first write it, without them (time in s against energy in J). Run:
+// first write it, without them (time in s against energy in J: tests/data/real40t-unit.json,
+// solved with the automatic resolution bound of transcription/resolution_bound.h). Each entry
+// also reports the move's time and whether the drive replay verifies it. Run:
 //   make bench BENCH_FILTER=RealScale
 #include <benchmark/benchmark.h>
 
@@ -11,6 +13,7 @@
 #include "stsopt/io.h"
 #include "stsopt/scenario.h"
 #include "stsopt/solve.h"
+#include "stsopt/verify.h"
 
 namespace {
 
@@ -27,9 +30,15 @@ void RealScaleSolve(benchmark::State& state, const std::string& name, double alp
   scenario.alpha = alpha;
   if (unit_objective_scales) scenario.objective = stsopt::ObjectiveScales{};
   stsopt::SolveSummary last;
+  double final_time = 0.0;
+  bool verified = false;
   for (auto _ : state) {
     const stsopt::Solution solution = stsopt::Solve(scenario, stsopt::SolveOptions{});
     last = solution.summary;
+    final_time = solution.final_time;
+    state.PauseTiming();
+    verified = last.converged() && stsopt::Verify(solution).verified();
+    state.ResumeTiming();
     if (!last.converged()) {
       state.SkipWithError(("did not converge: " + last.solver_status).c_str());
       break;
@@ -39,6 +48,8 @@ void RealScaleSolve(benchmark::State& state, const std::string& name, double alp
   state.counters["evaluation_s"] = last.evaluation_time;
   state.counters["solver_s"] = last.solver_time;
   state.counters["objective"] = last.objective;
+  state.counters["final_time_s"] = final_time;
+  state.counters["verified"] = verified ? 1 : 0;
 }
 
 void RegisterRealScale() {

@@ -37,6 +37,17 @@ std::vector<std::string> ObjectiveScaleWarning(const Scenario& scenario,
       (ratio <= kObjectiveScaleMismatch && ratio >= 1.0 / kObjectiveScaleMismatch))
     return {};
   const bool energy_rules = ratio > 1.0;
+  // transcription/resolution_bound.h: such a move gets a resolution bound of its own.
+  const std::string slow_move =
+      transcription::HasAutomaticResolutionBound(scenario)
+          ? Format("a slow move that saves joules, which the solve keeps resolved by bounding "
+                   "every interval to %g sway periods (the grid then limits how slow it is)",
+                   transcription::kAutomaticIntervalPeriods)
+          : std::string(scenario.discretization.max_interval_periods
+                            ? "a slow move that saves joules, as slow as "
+                              "discretization.max_interval_periods lets the grid go"
+                            : "a slow move that saves joules, with intervals too long to "
+                              "resolve the sway");
   const std::string what =
       c.vertical_travel > 0.0
           ? "the payload's weight over the " + Rounded(c.vertical_travel) + " m the hoist travels"
@@ -50,8 +61,7 @@ std::vector<std::string> ObjectiveScaleWarning(const Scenario& scenario,
              Rounded(c.energy / 3.6e6).c_str(), what.c_str(),
              energy_rules ? "energy" : "time", energy_rules ? "time" : "energy",
              Rounded(energy_rules ? ratio : 1.0 / ratio).c_str(),
-             energy_rules ? "a slow move that saves joules, with intervals too long to "
-                            "resolve the sway"
+             energy_rules ? slow_move.c_str()
                           : "the fastest move, whatever its energy"),
       "  " + ObjectiveBlockFor(scenario),
       "and then choose alpha from what a crane hour and a kWh cost:",

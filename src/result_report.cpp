@@ -38,15 +38,17 @@ std::string ResultReport(const Solution& s) {
                   s.resolution_bound);
   }
   if (s.intervals_at_resolution_bound > 0) {
-    out += Format("  %s %d interval%s at %s (%.3g sway periods):\n"
+    const char* at = s.resolution_bound_automatic ? "               " : "  resolution   ";
+    out += Format("%s%d interval%s at %s:\n"
                   "               the grid, not the crane, limits how slow this move is; more "
                   "intervals\n"
                   "               may find a slower, cheaper one\n",
-                  s.resolution_bound_automatic ? "            " : "resolution  ",
-                  s.intervals_at_resolution_bound, s.intervals_at_resolution_bound == 1 ? "" : "s",
-                  s.resolution_bound_automatic ? "that bound"
-                                               : "discretization.max_interval_periods",
-                  s.resolution_bound);
+                  at, s.intervals_at_resolution_bound,
+                  s.intervals_at_resolution_bound == 1 ? "" : "s",
+                  s.resolution_bound_automatic
+                      ? "that bound"
+                      : Format("discretization.max_interval_periods (%.3g sway periods)",
+                               s.resolution_bound).c_str());
   }
   std::string auxiliary =
       s.energy_auxiliary != 0.0

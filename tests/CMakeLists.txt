@@ -8,7 +8,7 @@ include(GoogleTest)
 set(STSOPT_SOLVE_HEAVY_TESTS test_paper_solve test_time_phases test_pareto test_pareto_cli
     test_replay test_ipopt_retry test_warm_start test_mirrored_move test_drive_limits
     test_cli_next_steps test_convergence test_figures_cli test_drive_solve
-    test_random_scenario_solves test_storage_solve test_plan_run)
+    test_random_scenario_solves test_storage_solve test_plan_run test_slow_moves)
 # Off where they would not run (`make test-sanitize` without them): their compile is saved too.
 option(STSOPT_BUILD_SOLVE_HEAVY_TESTS "Build the tests labelled solve-heavy" ON)
 

@@ -1,7 +1,8 @@
 // The resolution bound a problem is built with (interval_duration_rows.h): the scenario's
-// discretization.max_interval_periods, or, when that is absent and the objective prices a
-// second far below the joules of a move (no `objective` block at crane scale:
-// objective_advice.h's warning), an automatic one. Such an objective's optimum is a move of
+// discretization.max_interval_periods, or, when that is absent, the move has time phases at
+// its rest points (the default "timed_ends") and the objective prices a second far below the
+// joules of a move (no `objective` block at crane scale: objective_advice.h's warning), an
+// automatic one. Such an objective's optimum is a move of
 // minutes; unbounded, its intervals stretch over whole sway periods and the NLP finds moves
 // the crane cannot make (README, "The resolution bound").
 #pragma once

@@ -1,0 +1,112 @@
+// Slow, energy-heavy moves: a crane-scale scenario without an `objective` block (1 s weighs as
+// much as 1 J), whose optimum is a move of minutes (issue 8, item 1's "cases like the one
+// above"). The guess's duration from the objective is checked against its closed form; the
+// automatic resolution bound applies to that case and to no other built-in or test scenario;
+// and the issue's own case converges cold within the 300-iteration target, with every
+// collocation defect below 1e-6 in the NLP's units, to a plan the drive replay verifies.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "stsopt/io.h"
+#include "stsopt/scenario.h"
+#include "stsopt/solve.h"
+#include "stsopt/verify.h"
+#include "transcription/characteristic_scales.h"
+#include "transcription/initial_guess.h"
+#include "transcription/resolution_bound.h"
+
+namespace stsopt {
+namespace {
+
+constexpr const char* kUnitCase = STSOPT_SOURCE_DIR "/tests/data/real40t-unit.json";
+
+Scenario Load(const std::string& name) {
+  Scenario scenario;
+  std::string error;
+  EXPECT_TRUE(LoadScenario(name, &scenario, &error)) << error;
+  return scenario;
+}
+
+// Along the half-cosine guess x_p = L (1 - cos(pi t / T)) / 2 of a level move (no stack, the
+// same depth at both ends: the hoist does no work) the trolley draws M a v while it speeds up
+// and gives back gamma of it while it brakes: E(T) = (1 - gamma) M v_max^2 / 2 with
+// v_max = pi L / (2 T), to within the sway's share (l a^2 / (g v^2) ~ 1e-4 here). So
+// alpha T + (1 - alpha) E(T) is least at T^3 = (1 - alpha) (1 - gamma) M pi^2 L^2 / (4 alpha).
+TEST(SlowMoves, TheGuessDurationMinimisesTheObjectiveInClosedForm) {
+  Scenario level = Load(kUnitCase);
+  level.stacks.clear();
+  level.start.depth = level.end.depth = 30.0;
+  const double mass = level.crane.trolley_mass + level.crane.payload_mass;
+  const double travel = level.end.x - level.start.x;
+  const double gamma = level.regeneration.trolley;
+  const transcription::GuessTiming fast = transcription::GuessTimingOf(level);
+  for (double alpha : {0.1, 0.5, 0.9}) {
+    level.alpha = alpha;
+    const double expected = std::cbrt((1.0 - alpha) * (1.0 - gamma) * mass * M_PI * M_PI *
+                                      travel * travel / (4.0 * alpha));
+    ASSERT_GT(expected, 2.0 * fast.transfer_time) << alpha;  // minutes, against 19 s fast
+    EXPECT_NEAR(transcription::ObjectiveTransferTime(level, fast), expected, 2e-3 * expected)
+        << alpha;
+  }
+  // Where a second costs more than the fast move's kinetic losses save, the fast move stays.
+  const Scenario paper = PaperScenario();
+  const transcription::GuessTiming paper_fast = transcription::GuessTimingOf(paper);
+  EXPECT_NEAR(transcription::ObjectiveTransferTime(paper, paper_fast), paper_fast.transfer_time,
+              1e-5 * paper_fast.transfer_time);
+}
+
+TEST(SlowMoves, OnlyAnEnergyHeavyObjectiveGetsTheAutomaticBound) {
+  const Scenario unit = Load(kUnitCase);
+  EXPECT_TRUE(transcription::HasAutomaticResolutionBound(unit));
+  EXPECT_EQ(transcription::ResolutionBoundOf(unit), transcription::kAutomaticIntervalPeriods);
+  for (const std::string& name : {std::string("paper"), std::string("post-panamax-discharge"),
+                                  std::string("megamax-load"),
+                                  std::string(STSOPT_SOURCE_DIR "/tests/data/real40t.json")}) {
+    const Scenario scenario = Load(name);
+    EXPECT_FALSE(transcription::HasAutomaticResolutionBound(scenario)) << name;
+    EXPECT_FALSE(transcription::ResolutionBoundOf(scenario).has_value()) << name;
+  }
+  // Not for the single spatial phase, whose end intervals start from rest (a bound there is
+  // infeasible on a coarse grid).
+  Scenario spatial = unit;
+  spatial.discretization.phases = kSpatialPhases;
+  EXPECT_FALSE(transcription::ResolutionBoundOf(spatial).has_value());
+  // The scenario's own bound wins, and is not called automatic.
+  Scenario own = unit;
+  own.discretization.max_interval_periods = 0.5;
+  EXPECT_FALSE(transcription::HasAutomaticResolutionBound(own));
+  EXPECT_EQ(transcription::ResolutionBoundOf(own), 0.5);
+}
+
+// The issue's own case at its default discretization (timed ends, N 30, d 2), alpha 0.9, as a
+// user runs it: one cold solve, no options (measured: 233 iterations, 16 s; a 90.1 s move).
+TEST(SlowMoves, TheIssuesCaseWithoutObjectiveScalesConvergesColdAndVerifies) {
+  Scenario scenario = Load(kUnitCase);
+  scenario.alpha = 0.9;
+  const Solution solution = Solve(scenario, SolveOptions{});
+  ASSERT_TRUE(solution.summary.converged()) << solution.summary.FullReport();
+  EXPECT_LE(solution.summary.iterations, 300);
+  EXPECT_TRUE(solution.resolution_bound_automatic);
+  EXPECT_EQ(solution.resolution_bound, transcription::kAutomaticIntervalPeriods);
+  EXPECT_NE(ResultReport(solution).find("set automatically"), std::string::npos);
+  // A slow move, several times the fast one, that the bound keeps resolved.
+  EXPECT_GT(solution.final_time, 3.0 * transcription::EstimatedTransferTime(scenario));
+
+  const Verification verification = Verify(solution);
+  const transcription::CharacteristicScales units = transcription::CharacteristicScalesOf(
+      scenario, transcription::EstimatedTransferTime(scenario));
+  for (int i = 0; i < model::kNumSpatialStates; ++i)
+    EXPECT_LT(verification.collocation_defect[i] * units.time / units.State(i), 1e-6)
+        << "state " << i;
+  EXPECT_TRUE(verification.verified()) << VerificationReport(verification);
+  EXPECT_LE(verification.resolution.periods(), 1.05 * transcription::kAutomaticIntervalPeriods);
+  const ReplayMeasures& drive = verification.drive.measures;
+  EXPECT_LT(std::fabs(drive.end_position_error), 0.01);
+  EXPECT_LT(std::fabs(drive.end_depth_error), 0.01);
+  EXPECT_LT(std::fabs(drive.end_speed_error), 0.01);
+}
+
+}  // namespace
+}  // namespace stsopt
