@@ -12,7 +12,7 @@ namespace stsopt::transcription {
 
 struct CharacteristicScales {
   double length = 1.0;  // [m] the larger of the travel and the rail height
-  double time = 1.0;    // [s] the initial guess's transfer time
+  double time = 1.0;    // [s] the fast guess's transfer time (GuessTimingOf)
   // [N] trolley: the larger magnitude of its force limits; hoist: the payload's weight, which
   // it carries the whole move.
   double force[model::kNumInputs] = {1.0, 1.0};
@@ -30,7 +30,8 @@ struct CharacteristicScales {
   double sway = 0.1;  // [rad] limits.sway_angle
 };
 
-// `transfer_time` [s]: the initial guess's (InitialGuess::transfer_time, EstimatedTransferTime).
+// `transfer_time` [s]: the fast guess's (GuessTimingOf, EstimatedTransferTime), also where a
+// resolution bound starts the guess slower.
 CharacteristicScales CharacteristicScalesOf(const Scenario& scenario, double transfer_time);
 
 }  // namespace stsopt::transcription

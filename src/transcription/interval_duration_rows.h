@@ -18,7 +18,7 @@ namespace stsopt::transcription {
 class CollocationProblem;
 
 // t(end) - t(start) - share 2 pi sqrt(l(middle) / g) <= 0, one row per interval (added at its
-// start). Only built when the scenario sets the share.
+// start). Only built with a bound (resolution_bound.h: the scenario's or the automatic one).
 class IntervalDurationRows final : public PhaseRowFamily {
  public:
   IntervalDurationRows(const Scenario& scenario, const PhaseStages& stages,
