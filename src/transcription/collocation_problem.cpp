@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <limits>
+#include <optional>
 
 #include "transcription/boundary_conditions.h"
 #include "transcription/collocation_defects.h"
@@ -152,16 +154,16 @@ CollocationProblem::CollocationProblem(const Scenario& scenario)
   // One guess per problem, the horizontal move's, between the top of the lift and the start
   // of the lowering. The fast move's transfer time is the NLP's time scale. With a resolution
   // bound the guess starts slower, toward the objective's own duration (ResolvedStretch):
-  // cold, from the fast move, the 40 t case without an `objective` block took 550-724
-  // iterations at alpha 0.1-0.9, from the stretched guess 110-235.
+  // the 40 t case without an `objective` block, at a bound of 0.5 and alpha 0.1-0.9, took
+  // 550-724 cold iterations from the fast guess and 102-114 from the stretched one. Scaled by
+  // the stretched time instead, it took 791 at alpha 0.5 where the fast scales take 204.
   const Scenario horizontal = HorizontalMove(scenario_);  // the guess keeps a reference
   const GuessTiming fast = GuessTimingOf(horizontal);
   units_ = CharacteristicScalesOf(scenario_, fast.transfer_time);
-  const InitialGuess guess(
-      horizontal, scenario_.discretization.max_interval_periods
-                      ? ResolvedStretch(horizontal, fast, *scenario_.discretization.max_interval_periods,
-                                        stages_, {lift_off_.get(), set_down_.get()})
-                      : fast);
+  const std::optional<double>& bound = scenario_.discretization.max_interval_periods;
+  const InitialGuess guess(horizontal, bound ? ResolvedStretch(horizontal, fast, *bound, stages_,
+                                                               {lift_off_.get(), set_down_.get()})
+                                             : fast);
   if (timed_ends()) min_junction_speed_ = kJunctionSpeedShare * units_.speed();
   initial_point_.assign(num_variables_, 0.0);
   SetSpatialGuess(stages_, guess, &initial_point_);
