@@ -1,11 +1,7 @@
 #include "stsopt/objective_advice.h"
 
-#include <algorithm>
-#include <cmath>
 
-#include "transcription/characteristic_scales.h"
-#include "transcription/initial_guess.h"
-#include "transcription/solver_frame.h"
+#include "transcription/resolution_bound.h"
 #include "util/format.h"
 
 namespace stsopt {
@@ -13,27 +9,7 @@ namespace stsopt {
 using util::Format;
 
 CharacteristicObjective CharacteristicObjectiveOf(const Scenario& scenario) {
-  CharacteristicObjective c;
-  const transcription::SolverFrame frame(scenario);  // the guess is built for a move in +x
-  c.time = transcription::EstimatedTransferTime(frame.scenario());
-  // The highest stack under the container's footprint on the way, and the depth over it.
-  const double from = std::min(scenario.start.x, scenario.end.x);
-  const double to = std::max(scenario.start.x, scenario.end.x);
-  double highest = 0.0;
-  for (const Stack& stack : scenario.FootprintStacks())
-    if (stack.to > from && stack.from < to) highest = std::max(highest, stack.height);
-  const double over = scenario.SafeDepthOver(highest);
-  c.vertical_travel = std::max(0.0, scenario.start.depth - over) +
-                      std::max(0.0, scenario.end.depth - over);
-  if (c.vertical_travel == 0.0)
-    c.vertical_travel = std::fabs(scenario.end.depth - scenario.start.depth);
-  const CraneParameters& crane = scenario.crane;
-  if (c.vertical_travel > 0.0) {
-    c.energy = crane.payload_mass * crane.gravity * c.vertical_travel;
-  } else {
-    c.energy = transcription::CharacteristicScalesOf(frame.scenario(), c.time).energy;
-  }
-  return c;
+  return transcription::MoveTimeAndEnergyOf(scenario);
 }
 
 namespace {
@@ -61,6 +37,17 @@ std::vector<std::string> ObjectiveScaleWarning(const Scenario& scenario,
       (ratio <= kObjectiveScaleMismatch && ratio >= 1.0 / kObjectiveScaleMismatch))
     return {};
   const bool energy_rules = ratio > 1.0;
+  // transcription/resolution_bound.h: such a move gets a resolution bound of its own.
+  const std::string slow_move =
+      transcription::HasAutomaticResolutionBound(scenario)
+          ? Format("a slow move that saves joules, which the solve keeps resolved by bounding "
+                   "every interval to %g sway periods (the grid then limits how slow it is)",
+                   transcription::kAutomaticIntervalPeriods)
+          : std::string(scenario.discretization.max_interval_periods
+                            ? "a slow move that saves joules, as slow as "
+                              "discretization.max_interval_periods lets the grid go"
+                            : "a slow move that saves joules, with intervals too long to "
+                              "resolve the sway");
   const std::string what =
       c.vertical_travel > 0.0
           ? "the payload's weight over the " + Rounded(c.vertical_travel) + " m the hoist travels"
@@ -74,8 +61,7 @@ std::vector<std::string> ObjectiveScaleWarning(const Scenario& scenario,
              Rounded(c.energy / 3.6e6).c_str(), what.c_str(),
              energy_rules ? "energy" : "time", energy_rules ? "time" : "energy",
              Rounded(energy_rules ? ratio : 1.0 / ratio).c_str(),
-             energy_rules ? "a slow move that saves joules, with intervals too long to "
-                            "resolve the sway"
+             energy_rules ? slow_move.c_str()
                           : "the fastest move, whatever its energy"),
       "  " + ObjectiveBlockFor(scenario),
       "and then choose alpha from what a crane hour and a kWh cost:",
