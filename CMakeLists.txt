@@ -113,6 +113,7 @@ add_library(stsopt
   src/linear_solver/sparse_ldlt.cpp
   src/linear_solver/block_ldlt.cpp
   src/linear_solver/pivoting_ldlt.cpp
+  src/linear_solver/stage_interior.cpp
   src/linear_solver/stage_ldlt.cpp
   src/linear_solver/ma27_api.cpp
   src/io/scenario_json.cpp

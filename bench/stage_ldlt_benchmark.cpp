@@ -10,12 +10,15 @@
 // recorded once): StageLdlt in IPOPT's stage order (solver/kkt_stage_order.h) against our MA27
 // functions (what ipopt-ldl runs: BlockLdlt, falling back to PivotingLdlt) over the same
 // sequence of matrices, each factored and solved once.
+// The StageLdlt runs are with and without the interiors condensed first (stage_interior.h), at
+// N 100 and N 400 (each recorded once, on first use).
 // Run: make bench BENCH_FILTER=StageLdlt (ratios from the medians of one run:
 // --benchmark_repetitions=3 --benchmark_report_aggregates_only=true)
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <random>
 #include <string>
 #include <vector>
@@ -93,14 +96,18 @@ void BM_StageLdlt(benchmark::State& state) {
   StageFactorResult result;
   SolveReport solve;
   std::vector<double> x;
+  StageFactorOptions options;
+  options.condense_interior = state.range(1) != 0;
   for (auto _ : state) {
-    result = ldlt.Factor(m.matrix, {});
+    result = ldlt.Factor(m.matrix, options);
     x = m.rhs;
     solve = ldlt.Solve(m.matrix, x.data());
   }
   Report(state, m, result.factor, solve, ldlt.factor_entries());
   state.counters["delayed_rows"] = result.delayed_rows;
   state.counters["growth_accepted"] = result.growth_accepted;
+  state.counters["interior_pivots"] = result.interior_pivots;
+  state.counters["dense_rows"] = result.dense_rows;
 }
 
 void BM_StageLdltBlockLdlt(benchmark::State& state) {
@@ -156,11 +163,14 @@ struct IpoptMatrices {
   std::vector<double> rhs;
   bool valid = false;
 };
-const IpoptMatrices& PaperIpoptMatrices() {
-  static const IpoptMatrices matrices = [] {
+const IpoptMatrices& PaperIpoptMatrices(int intervals) {
+  static std::map<int, IpoptMatrices> recorded;
+  const auto found = recorded.find(intervals);
+  if (found != recorded.end()) return found->second;
+  return recorded[intervals] = [intervals] {
     IpoptMatrices m;
     Scenario scenario = PaperScenario(kSpatialPhases);
-    scenario.discretization.intervals = 100;
+    scenario.discretization.intervals = intervals;
     scenario.discretization.degree = 1;
     scenario.alpha = 0.5;
     const transcription::SolverFrame frame(scenario);
@@ -188,11 +198,13 @@ const IpoptMatrices& PaperIpoptMatrices() {
     m.valid = !m.factorizations.empty();
     return m;
   }();
-  return matrices;
 }
 
+// range(0): the intervals N; range(1): 1 to condense the stages' interiors first, 0 not.
 void BM_StageLdltIpoptMatrices(benchmark::State& state) {
-  const IpoptMatrices& m = PaperIpoptMatrices();
+  const IpoptMatrices& m = PaperIpoptMatrices(static_cast<int>(state.range(0)));
+  StageFactorOptions options;
+  options.condense_interior = state.range(1) != 0;
   if (!m.valid) {
     state.SkipWithError("no recorded IPOPT matrices");
     return;
@@ -208,17 +220,22 @@ void BM_StageLdltIpoptMatrices(benchmark::State& state) {
     return;
   }
   int singular = 0, inertia_differs = 0, delayed = 0, growth_accepted = 0, leaves = 0;
+  long long interior = 0, interior_left = 0, dense_rows = 0;
   double worst_residual = 0;
   std::vector<double> x;
   for (auto _ : state) {
     singular = inertia_differs = delayed = growth_accepted = leaves = 0;
+    interior = interior_left = dense_rows = 0;
     worst_residual = 0;
     for (const RecordedFactorization& f : m.factorizations) {
       matrix.SetValues(f.values.data());
-      const StageFactorResult result = ldlt.Factor(matrix, {});
+      const StageFactorResult result = ldlt.Factor(matrix, options);
       delayed += result.delayed_rows;
       leaves += result.leaf_pivots;
       growth_accepted += result.growth_accepted;
+      interior += result.interior_pivots;
+      interior_left += result.interior_left;
+      dense_rows += result.dense_rows;
       if (result.factor.singular) {
         ++singular;
         continue;
@@ -241,13 +258,16 @@ void BM_StageLdltIpoptMatrices(benchmark::State& state) {
   state.counters["factor_entries"] = static_cast<double>(ldlt.factor_entries());  // the last
   state.counters["growth_accepted_per_matrix"] = growth_accepted / count;
   state.counters["worst_residual"] = worst_residual;
+  state.counters["interior_pivots_per_matrix"] = interior / count;
+  state.counters["interior_left_per_matrix"] = interior_left / count;
+  state.counters["dense_rows_per_matrix"] = dense_rows / count;
   state.counters["matrices_per_second"] =
       benchmark::Counter(count, benchmark::Counter::kIsIterationInvariantRate);
 }
 
 // Our MA27 functions as IPOPT calls them: one analysis, then each matrix factored and solved.
 void BM_StageLdltIpoptMatricesMa27(benchmark::State& state) {
-  const IpoptMatrices& m = PaperIpoptMatrices();
+  const IpoptMatrices& m = PaperIpoptMatrices(static_cast<int>(state.range(0)));
   if (!m.valid) {
     state.SkipWithError("no recorded IPOPT matrices");
     return;
@@ -288,11 +308,22 @@ void BM_StageLdltIpoptMatricesMa27(benchmark::State& state) {
 }
 
 // delta = 0 (IPOPT's first try, delta_c = 0) and 1e-8.
-BENCHMARK(BM_StageLdlt)->Arg(0)->Arg(8)->Unit(benchmark::kMillisecond);
+// range(1): 1 to condense the stages' interiors first.
+BENCHMARK(BM_StageLdlt)
+    ->Args({0, 1})
+    ->Args({8, 1})
+    ->Args({0, 0})
+    ->Args({8, 0})
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StageLdltBlockLdlt)->Arg(0)->Arg(8)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StageLdltPivotingLdlt)->Arg(0)->Arg(8)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StageLdltSparseLdlt)->Arg(8)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_StageLdltIpoptMatrices)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_StageLdltIpoptMatricesMa27)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StageLdltIpoptMatrices)
+    ->Args({100, 1})
+    ->Args({100, 0})
+    ->Args({400, 1})
+    ->Args({400, 0})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StageLdltIpoptMatricesMa27)->Arg(100)->Arg(400)->Unit(benchmark::kMillisecond);
 
 }  // namespace

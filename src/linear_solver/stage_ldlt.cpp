@@ -8,6 +8,7 @@
 #include <numeric>
 #include <string>
 #include <type_traits>
+#include <unordered_map>
 #include <utility>
 
 namespace stsopt::linear_solver {
@@ -25,14 +26,6 @@ struct BlockInertia {
   int positive = 0, negative = 0, zero = 0;
   std::vector<int> zero_rows, weak_rows;  // local rows of the zero and the weak D blocks
 };
-
-// The two eigenvalues of [a b; b c], the small one without cancellation.
-std::pair<double, double> TwoByTwoEigenvalues(double a, double b, double c) {
-  const double mean = 0.5 * (a + c), radius = std::hypot(0.5 * (a - c), b);
-  const double big = mean + std::copysign(radius, mean);
-  if (big == 0.0) return {0.0, 0.0};
-  return {big, (a * c - b * b) / big};
-}
 
 // A D block is zero with an eigenvalue at most `tolerance` times its rows' scale, weak with
 // one at most `weak` times it.
@@ -169,13 +162,71 @@ bool StageLdlt::Analyse(const SymmetricMatrix& matrix, StagePartition partition,
     if (partner >= 0 && leaf_partner_[partner] == p) leaf_partner_[p] = leaf_partner_[partner] = -2;
   }
   for (int& partner : leaf_partner_) partner = std::max(partner, -1);
+  OrderInteriors(matrix);
   return true;
+}
+
+void StageLdlt::OrderInteriors(const SymmetricMatrix& matrix) {
+  const std::vector<int>& start = matrix.column_start();
+  const std::vector<int>& row_index = matrix.row_index();
+  const int stages = partition_.num_stages();
+  interior_order_.assign(stages, {});
+  std::vector<char> adjacent;
+  for (int s = 0; s < stages; ++s) {
+    // The graph of the stage's block: its rows, then the next stage's rows coupled to it (the
+    // border, never eliminated here).
+    const int first = partition_.stage_begin[s], own = partition_.stage_begin[s + 1] - first;
+    std::vector<int> nodes(own);
+    std::iota(nodes.begin(), nodes.end(), first);
+    if (s + 1 < stages)
+      nodes.insert(nodes.end(), coupled_rows_[s + 1].begin(), coupled_rows_[s + 1].end());
+    const int size = nodes.size();
+    std::unordered_map<int, int> local_of;
+    for (int i = 0; i < size; ++i) local_of[nodes[i]] = i;
+    adjacent.assign(static_cast<size_t>(size) * size, 0);
+    auto edge = [&](int i, int j) -> char& { return adjacent[i + static_cast<size_t>(j) * size]; };
+    for (int i = 0; i < own; ++i) {
+      const int column = partition_.row_at[nodes[i]];
+      for (int k = start[column]; k < start[column + 1]; ++k) {
+        const auto j = local_of.find(position_of_[row_index[k]]);
+        if (j != local_of.end() && j->second != i) edge(i, j->second) = edge(j->second, i) = 1;
+      }
+    }
+    // The rows coupled to the stage before take a dense update from it.
+    for (int a : coupled_rows_[s])
+      for (int b : coupled_rows_[s])
+        if (a != b) edge(local_of[a], local_of[b]) = 1;
+    std::vector<int>& order = interior_order_[s];
+    std::vector<char> gone(size, 0);
+    // Leaves first (where one fails its own test it is tried here, paired with its partner);
+    // they leave the graph (eliminating one fills nothing).
+    for (int i = 0; i < own; ++i)
+      if (leaf_partner_[first + i] >= 0) order.push_back(first + i), gone[i] = 1;
+    // Then minimum degree.
+    for (;;) {
+      int best = -1, best_degree = 0;
+      for (int i = 0; i < own; ++i) {
+        if (gone[i]) continue;
+        int d = 0;
+        for (int j = 0; j < size; ++j) d += edge(i, j) && !gone[j];
+        if (best < 0 || d < best_degree) best = i, best_degree = d;
+      }
+      if (best < 0) break;
+      order.push_back(first + best);
+      gone[best] = 1;
+      for (int i = 0; i < size; ++i) {
+        if (gone[i] || !edge(best, i)) continue;
+        for (int j = 0; j < size; ++j)
+          if (j != i && !gone[j] && edge(best, j)) edge(i, j) = 1;
+      }
+    }
+  }
 }
 
 StageFactorResult StageLdlt::Factor(const SymmetricMatrix& matrix,
                                     const StageFactorOptions& options) {
   StageFactorResult result;
-  groups_.clear();
+  groups_.resize(partition_.num_stages());  // reused: their vectors keep their memory
   singular_ = false;
   const int n = dimension(), stages = partition_.num_stages();
   const std::vector<int>& stage_begin = partition_.stage_begin;
@@ -183,14 +234,17 @@ StageFactorResult StageLdlt::Factor(const SymmetricMatrix& matrix,
   const std::vector<int>& row_index = matrix.row_index();
   const std::vector<double>& value = matrix.value();
   const std::vector<double>& row_max = matrix.row_max();
-  // What the stages before leave to the next: the rows delayed (positions), their Schur
-  // complement so far (dense, delayed x delayed) and how many stages each has been delayed
-  // through; the update C W to subtract from the rows it couples with (positions, dense).
-  std::vector<int> delayed, delays, updated;
-  std::vector<double> delayed_base, update;
+  // What a stage leaves to the next: the Schur complement (dense) of its block on the rows it
+  // delays and the next stage's rows coupled to it (`base_rows`, positions, the delayed first),
+  // and how many stages each delayed row has been delayed through.
+  std::vector<int> delayed, delays, base_rows;
+  std::vector<double> base;
   std::vector<int> local_of(n, -1);
-  std::vector<int> block_rows, block_delays, eliminated, next_delayed, next_delays, carried_rows;
-  std::vector<double> block, scale, factor, coupling, carried, product, next_base;
+  std::vector<int> block_rows, block_delays, eliminated, next_delayed, next_delays, carried;
+  std::vector<double> block, scale, factor, coupling, solved, product, next_base;
+  std::vector<int> sparse_order;
+  std::vector<char> may_pair, condensed, delay_out;
+  std::vector<double> eliminated_scale;
   // Leaves whose diagonal passes the threshold test against their one entry are eliminated
   // first: a 1x1 pivot that only updates its partner's diagonal.
   leaves_.clear();
@@ -211,7 +265,9 @@ StageFactorResult StageLdlt::Factor(const SymmetricMatrix& matrix,
   size_t next_leaf = 0;
   for (int s = 0; s < stages; ++s) {
     const bool last = s + 1 == stages;
-    // The block: the delayed rows, then the stage's own; full symmetric, column-major.
+    // The block: the delayed rows, the stage's own, then the border (the next stage's rows
+    // coupled to this one, which only collect this block's Schur complement); full symmetric,
+    // column-major.
     block_rows = delayed;
     block_delays = delays;
     for (int p = stage_begin[s]; p < stage_begin[s + 1]; ++p) {
@@ -219,25 +275,26 @@ StageFactorResult StageLdlt::Factor(const SymmetricMatrix& matrix,
       block_rows.push_back(p);
       block_delays.push_back(0);
     }
-    const int size = static_cast<int>(block_rows.size()), carried_in = delayed.size();
+    const int carried_in = delayed.size(), own_end = block_rows.size();
+    if (!last) block_rows.insert(block_rows.end(), coupled_rows_[s + 1].begin(),
+                                 coupled_rows_[s + 1].end());
+    const int size = static_cast<int>(block_rows.size());
     for (int i = 0; i < size; ++i) local_of[block_rows[i]] = i;
     block.assign(static_cast<size_t>(size) * size, 0.0);
     auto at = [&](int i, int j) -> double& { return block[i + static_cast<size_t>(j) * size]; };
-    for (int j = 0; j < carried_in; ++j)
-      for (int i = 0; i < carried_in; ++i)
-        at(i, j) = delayed_base[i + static_cast<size_t>(j) * carried_in];
-    for (int q = carried_in; q < size; ++q) {
+    // The stage's own entries (with the border's); the delayed rows' come with the base.
+    for (int q = carried_in; q < own_end; ++q) {
       const int column = partition_.row_at[block_rows[q]];
       for (int k = start[column]; k < start[column + 1]; ++k) {
         const int p = local_of[position_of_[row_index[k]]];
-        if (p >= 0) at(p, q) = at(q, p) = value[k];
+        if (p >= carried_in) at(p, q) = at(q, p) = value[k];
       }
     }
-    const int update_size = updated.size();
-    for (int j = 0; j < update_size; ++j)
-      for (int i = 0; i < update_size; ++i)
-        at(local_of[updated[i]], local_of[updated[j]]) -=
-            update[i + static_cast<size_t>(j) * update_size];
+    const int base_size = base_rows.size();
+    for (int j = 0; j < base_size; ++j)
+      for (int i = 0; i < base_size; ++i)
+        at(local_of[base_rows[i]], local_of[base_rows[j]]) +=
+            base[i + static_cast<size_t>(j) * base_size];
     for (; next_leaf < leaves_.size() && leaves_[next_leaf].row < stage_begin[s + 1]; ++next_leaf) {
       const Leaf& leaf = leaves_[next_leaf];
       at(local_of[leaf.partner], local_of[leaf.partner]) -= leaf.entry * leaf.entry / leaf.pivot;
@@ -245,21 +302,40 @@ StageFactorResult StageLdlt::Factor(const SymmetricMatrix& matrix,
     // A pivot's scale: its row's largest original entry.
     scale.assign(size, 0.0);
     for (int q = 0; q < size; ++q) scale[q] = row_max[partition_.row_at[block_rows[q]]];
-    // Factor the block without the delayed-out rows until no zero pivot is left (and no weak
-    // one where the update grows too much).
-    std::vector<char> delay_out(size, 0);
-    Group group;
+    Group& group = groups_[s];
+    group.interior.Clear();
+    // Sparse first: the stage's rows in the fixed order, each pivot where it passes the
+    // threshold test; the rows whose pivots fail are factored densely below, with those
+    // delayed in.
+    condensed.assign(size, 0);
+    if (options.condense_interior) {
+      sparse_order.clear();
+      for (int p : interior_order_[s])
+        if (local_of[p] >= 0) sparse_order.push_back(local_of[p]);
+      may_pair.assign(size, 0);
+      std::fill(may_pair.begin(), may_pair.begin() + own_end, 1);
+      const InteriorResult sparse = CondenseInterior(
+          block.data(), size, block_rows.data(), sparse_order, may_pair, scale,
+          options.interior_threshold, options.pivot_tolerance, &condensed, &group.interior);
+      result.interior_pivots += sparse.one_by_one + sparse.two_by_two;
+      result.interior_left += sparse.left;
+      result.factor.positive_eigenvalues += sparse.positive;
+      result.factor.negative_eigenvalues += sparse.negative;
+      result.factor.rank += sparse.positive + sparse.negative;
+    }
+    // Factor the rest densely without the delayed-out rows until no zero pivot is left (and no
+    // weak one where the update grows too much).
+    delay_out.assign(size, 0);
     BlockInertia inertia;
-    int carried_out = 0;
     double growth = 0;
     for (bool first_try = true;; first_try = false) {
       if (!first_try) ++result.refactorizations;
       eliminated.clear();
-      for (int i = 0; i < size; ++i)
-        if (!delay_out[i]) eliminated.push_back(i);
+      for (int i = 0; i < own_end; ++i)
+        if (!delay_out[i] && !condensed[i]) eliminated.push_back(i);
       const int m = eliminated.size();
       factor.resize(static_cast<size_t>(std::max(m, 1)) * std::max(m, 1));
-      std::vector<double> eliminated_scale(m);
+      eliminated_scale.resize(m);
       for (int j = 0; j < m; ++j) {
         eliminated_scale[j] = scale[eliminated[j]];
         for (int i = 0; i < m; ++i)
@@ -289,49 +365,31 @@ StageFactorResult StageLdlt::Factor(const SymmetricMatrix& matrix,
         result.delayed_rows += inertia.zero_rows.size();
         continue;
       }
-      // The rows the next block takes from this one: those delayed out, then the next stage's
-      // rows coupled to this one. C^T (m x carried_out) and W = S^-1 C^T.
-      carried_rows.clear();
-      for (int i = 0; i < size; ++i)
-        if (delay_out[i]) carried_rows.push_back(block_rows[i]);
-      const int delayed_out = carried_rows.size();
-      if (!last)
-        carried_rows.insert(carried_rows.end(), coupled_rows_[s + 1].begin(),
-                            coupled_rows_[s + 1].end());
-      carried_out = carried_rows.size();
-      coupling.assign(static_cast<size_t>(m) * carried_out, 0.0);
-      for (int j = 0; j < delayed_out; ++j)
+      // What the next block takes (local rows): those delayed out, then the border. C^T
+      // (m x carried) from the block, W = S^-1 C^T, and C W.
+      carried.clear();
+      for (int i = 0; i < own_end; ++i)
+        if (delay_out[i]) carried.push_back(i);
+      for (int i = own_end; i < size; ++i) carried.push_back(i);
+      const int carried_out = carried.size();
+      coupling.resize(static_cast<size_t>(m) * carried_out);
+      for (int j = 0; j < carried_out; ++j)
         for (int i = 0; i < m; ++i)
-          coupling[i + static_cast<size_t>(j) * m] = at(eliminated[i], local_of[carried_rows[j]]);
-      std::vector<int> eliminated_of(size, -1);
-      for (int i = 0; i < m; ++i) eliminated_of[eliminated[i]] = i;
-      for (int j = delayed_out; j < carried_out; ++j) {
-        const int column = partition_.row_at[carried_rows[j]];
-        for (int k = start[column]; k < start[column + 1]; ++k) {
-          const int p = local_of[position_of_[row_index[k]]];
-          if (p >= 0 && eliminated_of[p] >= 0)
-            coupling[eliminated_of[p] + static_cast<size_t>(j) * m] = value[k];
-        }
-      }
-      carried = coupling;
+          coupling[i + static_cast<size_t>(j) * m] = at(eliminated[i], carried[j]);
+      solved = coupling;
       if (carried_out > 0 && m > 0)
         LAPACKE_dsytrs_work(LAPACK_COL_MAJOR, 'L', m, carried_out, factor.data(), m,
-                            group.pivots.data(), carried.data(), m);
+                            group.pivots.data(), solved.data(), m);
       product.resize(static_cast<size_t>(carried_out) * carried_out);
       MatrixMap(product.data(), carried_out, carried_out).noalias() =
           ConstMatrixMap(coupling.data(), m, carried_out).transpose() *
-          ConstMatrixMap(carried.data(), m, carried_out);
-      // Growth: the update's entries against the rows' largest entries (the delayed rows'
-      // Schur-complemented ones).
-      std::vector<double> carried_scale(carried_out);
-      for (int j = 0; j < carried_out; ++j)
-        carried_scale[j] = j < delayed_out ? scale[local_of[carried_rows[j]]]
-                                           : row_max[partition_.row_at[carried_rows[j]]];
+          ConstMatrixMap(solved.data(), m, carried_out);
+      // Growth: the update's entries against the rows' largest original entries.
       growth = 0;
       for (int j = 0; j < carried_out; ++j)
         for (int i = 0; i < carried_out; ++i) {
           const double entry = std::abs(product[i + static_cast<size_t>(j) * carried_out]);
-          const double reference = std::max(carried_scale[i], carried_scale[j]);
+          const double reference = std::max(scale[carried[i]], scale[carried[j]]);
           if (entry > 0) growth = std::max(growth, reference > 0 ? entry / reference : HUGE_VAL);
         }
       if (growth > options.growth_limit) {
@@ -348,36 +406,36 @@ StageFactorResult StageLdlt::Factor(const SymmetricMatrix& matrix,
       result.largest_growth = std::max(result.largest_growth, growth);
       break;
     }
-    // Accept: the group, and what the next block takes.
+    // Accept: the group, and the Schur complement the next block takes.
     const int m = eliminated.size();
+    result.dense_rows += m;
     group.eliminated.resize(m);
     for (int i = 0; i < m; ++i) group.eliminated[i] = block_rows[eliminated[i]];
     group.factor.assign(factor.begin(), factor.begin() + static_cast<size_t>(m) * m);
-    group.carried_rows = carried_rows;
-    group.carried = carried;
+    const int carried_out = carried.size();
+    group.carried_rows.resize(carried_out);
+    for (int j = 0; j < carried_out; ++j) group.carried_rows[j] = block_rows[carried[j]];
+    group.carried = solved;
     next_delayed.clear();
     next_delays.clear();
-    for (int i = 0; i < size; ++i)
+    for (int i = 0; i < own_end; ++i)
       if (delay_out[i]) {
         next_delayed.push_back(block_rows[i]);
         next_delays.push_back(block_delays[i] + 1);
       }
-    const int d = next_delayed.size();
-    next_base.resize(static_cast<size_t>(d) * d);
-    for (int j = 0; j < d; ++j)
-      for (int i = 0; i < d; ++i)
-        next_base[i + static_cast<size_t>(j) * d] =
-            at(local_of[next_delayed[i]], local_of[next_delayed[j]]);
+    next_base.resize(static_cast<size_t>(carried_out) * carried_out);
+    for (int j = 0; j < carried_out; ++j)
+      for (int i = 0; i < carried_out; ++i)
+        next_base[i + static_cast<size_t>(j) * carried_out] =
+            at(carried[i], carried[j]) - product[i + static_cast<size_t>(j) * carried_out];
     for (int i = 0; i < size; ++i) local_of[block_rows[i]] = -1;
     delayed.swap(next_delayed);
     delays.swap(next_delays);
-    delayed_base.swap(next_base);
-    updated = carried_rows;
-    update.swap(product);
+    base.swap(next_base);
+    base_rows = group.carried_rows;
     result.factor.rank += inertia.positive + inertia.negative;
     result.factor.positive_eigenvalues += inertia.positive;
     result.factor.negative_eigenvalues += inertia.negative;
-    groups_.push_back(std::move(group));
   }
   return result;
 }
@@ -391,6 +449,7 @@ void StageLdlt::SolveOnce(double* b) const {
   std::vector<double>& local = correction_local_;
   // Forward: z_carried -= W^T z_eliminated; then z_eliminated = S^-1 z_eliminated.
   for (const Group& g : groups_) {
+    g.interior.Forward(z.data());
     const int m = g.eliminated.size();
     local.resize(m);
     for (int i = 0; i < m; ++i) local[i] = z[g.eliminated[i]];
@@ -413,6 +472,7 @@ void StageLdlt::SolveOnce(double* b) const {
       const double x = z[g->carried_rows[j]];
       for (int i = 0; i < m; ++i) z[g->eliminated[i]] -= w[i] * x;
     }
+    g->interior.Backward(z.data());
   }
   for (const Leaf& leaf : leaves_)
     z[leaf.row] = (z[leaf.row] - leaf.entry * z[leaf.partner]) / leaf.pivot;
@@ -432,7 +492,7 @@ long long StageLdlt::factor_entries() const {
   long long entries = 0;
   for (const Group& g : groups_)
     entries += static_cast<long long>(g.eliminated.size()) * (g.eliminated.size() + 1) / 2 +
-               static_cast<long long>(g.carried.size());
+               static_cast<long long>(g.carried.size()) + g.interior.entries();
   return entries;
 }
 

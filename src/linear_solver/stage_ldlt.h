@@ -43,6 +43,7 @@
 
 #include "linear_solver/iterative_refinement.h"
 #include "linear_solver/sparse_ldlt.h"
+#include "linear_solver/stage_interior.h"
 #include "linear_solver/symmetric_matrix.h"
 
 namespace stsopt::linear_solver {
@@ -64,6 +65,11 @@ struct StageFactorOptions {
   double growth_limit = 1e8;  // IPOPT's default ma27_pivtol u = 1e-8 as a growth bound
   int max_delays = 20;
   double leaf_threshold = 0.1;  // u of the threshold test a leaf's pivot must pass
+  // Condense each stage to its border first: eliminate the stage's rows sparsely with 1x1 and
+  // 2x2 pivots in a fixed order, each where it passes the threshold test (stage_interior.h),
+  // and factor densely only the rows whose pivots failed and those delayed in.
+  bool condense_interior = true;
+  double interior_threshold = 0.1;  // u of the sparse pivots' threshold test
 };
 
 struct StageFactorResult {
@@ -74,6 +80,9 @@ struct StageFactorResult {
   int refactorizations = 0;  // stage blocks factored again without their delayed rows
   int growth_accepted = 0;   // couplings whose growth exceeded the limit, left as they were
   double largest_growth = 0; // of the couplings carried, relative to the rows' entries
+  int interior_pivots = 0;   // 1x1 and 2x2 pivots of the sparse elimination
+  int interior_left = 0;     // rows whose sparse pivot failed, left for the dense blocks
+  int dense_rows = 0;        // rows factored densely (Bunch-Kaufman), summed over the stages
 };
 
 class StageLdlt {
@@ -94,6 +103,7 @@ class StageLdlt {
   // into it, less those delayed out), their BK factors (lower, column-major) and pivots, and
   // W = S^-1 C^T for the rows of the next block it couples with (`carried_rows`).
   struct Group {
+    InteriorFactor interior;  // the sparse pivots, eliminated first
     std::vector<int> eliminated;
     std::vector<double> factor;
     std::vector<int> pivots;
@@ -101,6 +111,7 @@ class StageLdlt {
     std::vector<double> carried;  // eliminated.size() x carried_rows.size()
   };
   void SolveOnce(double* b) const;
+  void OrderInteriors(const SymmetricMatrix& matrix);
 
   StagePartition partition_;
   std::vector<int> position_of_, stage_of_position_;
@@ -110,6 +121,9 @@ class StageLdlt {
   // one entry is the -1 to their inequality's multiplier): by position, the partner (-1 if not
   // a leaf) and where the diagonal and the entry are in the matrix's values (-1: no diagonal).
   std::vector<int> leaf_partner_, leaf_diagonal_slot_, leaf_entry_slot_;
+  // Per stage: its rows in the order of the sparse elimination (leaves first, then minimum
+  // degree on the graph of the stage's block, the border never eliminated).
+  std::vector<std::vector<int>> interior_order_;
   struct Leaf {
     int row = 0, partner = 0;  // positions
     double pivot = 0, entry = 0;
