@@ -200,11 +200,15 @@ const IpoptMatrices& PaperIpoptMatrices(int intervals) {
   }();
 }
 
-// range(0): the intervals N; range(1): 1 to condense the stages' interiors first, 0 not.
+// range(0): the intervals N; range(1): the sparse pivots' threshold u in percent (0: no sparse
+// elimination, every stage factored densely); range(2): 1 to leave the rows coupled to the
+// stage before to the dense factorization (StageFactorOptions::dense_interface), 0 not.
 void BM_StageLdltIpoptMatrices(benchmark::State& state) {
   const IpoptMatrices& m = PaperIpoptMatrices(static_cast<int>(state.range(0)));
   StageFactorOptions options;
   options.condense_interior = state.range(1) != 0;
+  options.interior_threshold = state.range(1) / 100.0;
+  options.dense_interface = state.range(2) != 0;
   if (!m.valid) {
     state.SkipWithError("no recorded IPOPT matrices");
     return;
@@ -319,10 +323,12 @@ BENCHMARK(BM_StageLdltBlockLdlt)->Arg(0)->Arg(8)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StageLdltPivotingLdlt)->Arg(0)->Arg(8)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StageLdltSparseLdlt)->Arg(8)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StageLdltIpoptMatrices)
-    ->Args({100, 1})
-    ->Args({100, 0})
-    ->Args({400, 1})
-    ->Args({400, 0})
+    ->Args({100, 10, 1})
+    ->Args({100, 10, 0})
+    ->Args({100, 0, 1})
+    ->Args({400, 10, 1})
+    ->Args({400, 10, 0})
+    ->Args({400, 0, 1})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StageLdltIpoptMatricesMa27)->Arg(100)->Arg(400)->Unit(benchmark::kMillisecond);
 

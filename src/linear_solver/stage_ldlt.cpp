@@ -309,11 +309,13 @@ StageFactorResult StageLdlt::Factor(const SymmetricMatrix& matrix,
     // delayed in.
     condensed.assign(size, 0);
     if (options.condense_interior) {
+      may_pair.assign(size, 0);
+      std::fill(may_pair.begin() + carried_in, may_pair.begin() + own_end, 1);
+      if (options.dense_interface)
+        for (int p : coupled_rows_[s]) may_pair[local_of[p]] = 0;
       sparse_order.clear();
       for (int p : interior_order_[s])
-        if (local_of[p] >= 0) sparse_order.push_back(local_of[p]);
-      may_pair.assign(size, 0);
-      std::fill(may_pair.begin(), may_pair.begin() + own_end, 1);
+        if (local_of[p] >= 0 && may_pair[local_of[p]]) sparse_order.push_back(local_of[p]);
       const InteriorResult sparse = CondenseInterior(
           block.data(), size, block_rows.data(), sparse_order, may_pair, scale,
           options.interior_threshold, options.pivot_tolerance, &condensed, &group.interior);

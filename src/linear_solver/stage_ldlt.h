@@ -70,6 +70,10 @@ struct StageFactorOptions {
   // and factor densely only the rows whose pivots failed and those delayed in.
   bool condense_interior = true;
   double interior_threshold = 0.1;  // u of the sparse pivots' threshold test
+  // Leave the rows coupled to the stage before (which take its dense Schur complement) to the
+  // dense factorization: eliminated sparsely, 3 of IPOPT's 357 matrices of the paper at N 400
+  // got one negative eigenvalue too many (IPOPT's 172 at N 100 all passed).
+  bool dense_interface = true;
 };
 
 struct StageFactorResult {
