@@ -9,12 +9,14 @@ const char* ToString(Backend backend) {
   switch (backend) {
     case Backend::kIpoptMumps: return "ipopt-mumps";
     case Backend::kIpoptLdl: return "ipopt-ldl";
+    case Backend::kIpoptStage: return "ipopt-stage";
   }
   return "ipopt-mumps";
 }
 
 const std::vector<Backend>& AllBackends() {
-  static const std::vector<Backend> backends{Backend::kIpoptMumps, Backend::kIpoptLdl};
+  static const std::vector<Backend> backends{Backend::kIpoptMumps, Backend::kIpoptLdl,
+                                             Backend::kIpoptStage};
   return backends;
 }
 

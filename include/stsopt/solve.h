@@ -15,8 +15,12 @@ namespace stsopt {
 // kIpoptLdl: IPOPT with our sparse LDL^T (AMD order, exact inertia by Sylvester's law, zero
 // pivots reported as singular so IPOPT regularizes, iterative refinement), behind IPOPT's MA27
 // interface (src/linear_solver/).
-enum class Backend { kIpoptMumps, kIpoptLdl };
-const char* ToString(Backend backend);  // "ipopt-mumps", "ipopt-ldl"
+// kIpoptStage (experimental): the same, but IPOPT's main system is factored in the NLP's stage
+// order (linear_solver/stage_ldlt.h: each stage condensed to its border with sparse threshold
+// pivots, Bunch-Kaufman on the rest); the restoration phase's system, and a problem without
+// stages, go the kIpoptLdl way.
+enum class Backend { kIpoptMumps, kIpoptLdl, kIpoptStage };
+const char* ToString(Backend backend);  // "ipopt-mumps", "ipopt-ldl", "ipopt-stage"
 const std::vector<Backend>& AllBackends();
 bool BackendFromString(const std::string& name, Backend* backend);
 

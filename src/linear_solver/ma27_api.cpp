@@ -6,11 +6,14 @@
 #include <chrono>
 #include <memory>
 #include <mutex>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "linear_solver/amd_ordering.h"
 #include "linear_solver/block_ldlt.h"
 #include "linear_solver/pivoting_ldlt.h"
+#include "linear_solver/stage_ldlt.h"
 #include "linear_solver/symmetric_matrix.h"
 
 namespace stsopt::linear_solver {
@@ -47,6 +50,8 @@ struct Instance {
   BlockLdlt ldlt;
   PivotingLdlt pivoting;
   bool pivoted = false;  // the last factorization is the pivoting one
+  bool staged = false;   // factored by `stage` in the scope's stage order instead
+  StageLdlt stage;
 };
 
 void Analyse(Instance* instance) {
@@ -66,6 +71,7 @@ Registry& TheRegistry() {
 }
 
 thread_local std::vector<int>* scope_handles = nullptr;
+thread_local const StagePartition* stage_partition = nullptr;
 thread_local Ma27Statistics statistics;
 
 int CreateInstance() {
@@ -115,6 +121,13 @@ Ma27InstanceScope::~Ma27InstanceScope() {
   scope_handles = outer_;
 }
 
+Ma27StageOrderScope::Ma27StageOrderScope(StagePartition partition)
+    : partition_(std::move(partition)), outer_(stage_partition) {
+  stage_partition = &partition_;
+}
+
+Ma27StageOrderScope::~Ma27StageOrderScope() { stage_partition = outer_; }
+
 Ma27Statistics Ma27ThreadStatistics() { return statistics; }
 void ResetMa27ThreadStatistics() { statistics = Ma27Statistics(); }
 
@@ -123,6 +136,7 @@ void ResetMa27ThreadStatistics() { statistics = Ma27Statistics(); }
 using stsopt::linear_solver::FindInstance;
 using stsopt::linear_solver::Instance;
 using stsopt::linear_solver::kMagic;
+using stsopt::linear_solver::stage_partition;
 using stsopt::linear_solver::statistics;
 
 extern "C" {
@@ -154,6 +168,10 @@ void stsopt_ma27ad(int* N, int* NZ, const int* IRN, const int* ICN, int* /*IW*/,
     return;
   }
   instance->ordered = false;
+  std::string not_staged;
+  instance->staged = stage_partition != nullptr &&
+                     static_cast<int>(stage_partition->row_at.size()) == *N &&
+                     instance->stage.Analyse(instance->matrix, *stage_partition, &not_staged);
   ++statistics.analyses;
   *NSTEPS = 1;
   *OPS = 0.0;
@@ -173,6 +191,23 @@ void stsopt_ma27bd(int* /*N*/, int* /*NZ*/, const int* /*IRN*/, const int* /*ICN
   }
   const Clock::time_point start = Clock::now();
   instance->matrix.SetValues(A);
+  if (instance->staged) {
+    const StageFactorResult staged = instance->stage.Factor(instance->matrix, {});
+    statistics.factor_seconds += SecondsSince(start);
+    ++statistics.factorizations;
+    ++statistics.stage_factorizations;
+    IW[0] = kMagic;
+    IW[1] = IKEEP[1];
+    *MAXFRT = 1;
+    if (staged.factor.singular) {
+      ++statistics.singular_reports;
+      INFO[0] = 3;  // as below
+      INFO[1] = staged.factor.rank;
+      return;
+    }
+    INFO[14] = staged.factor.negative_eigenvalues;
+    return;
+  }
   if (!instance->ordered) Analyse(instance);
   const double threshold = std::clamp(CNTL[0], kMinThreshold, kMaxThreshold);
   FactorResult result =
@@ -210,8 +245,9 @@ void stsopt_ma27cd(int* /*N*/, double* /*A*/, int* /*LA*/, int* IW, int* /*LIW*/
   Instance* instance = FindInstance(IW);
   if (instance == nullptr) return;  // cannot happen after a successful ma27bd_
   const Clock::time_point start = Clock::now();
-  const SolveReport report = instance->pivoted ? instance->pivoting.Solve(instance->matrix, RHS)
-                                               : instance->ldlt.Solve(instance->matrix, RHS);
+  const SolveReport report = instance->staged    ? instance->stage.Solve(instance->matrix, RHS)
+                             : instance->pivoted ? instance->pivoting.Solve(instance->matrix, RHS)
+                                                 : instance->ldlt.Solve(instance->matrix, RHS);
   statistics.solve_seconds += SecondsSince(start);
   ++statistics.solves;
   statistics.refinement_steps += report.refinement_steps;

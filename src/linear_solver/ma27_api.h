@@ -8,6 +8,8 @@
 
 #include <vector>
 
+#include "linear_solver/stage_ldlt.h"
+
 namespace stsopt::linear_solver {
 
 // Registers the functions with IPOPT's loader; idempotent, thread-safe.
@@ -27,12 +29,29 @@ class Ma27InstanceScope {
   std::vector<int>* outer_;  // the enclosing scope's list, restored at the end
 };
 
+// While a scope lives, an analysis (ma27ad_) on this thread of a matrix of `partition`'s
+// dimension whose pattern fits it (StageLdlt::Analyse) makes an instance that factors in that
+// stage order (StageLdlt: the exact inertia, singular reports, refinement as below); any other
+// (IPOPT's restoration phase) makes the usual one.
+class Ma27StageOrderScope {
+ public:
+  explicit Ma27StageOrderScope(StagePartition partition);
+  ~Ma27StageOrderScope();
+  Ma27StageOrderScope(const Ma27StageOrderScope&) = delete;
+  Ma27StageOrderScope& operator=(const Ma27StageOrderScope&) = delete;
+
+ private:
+  StagePartition partition_;
+  const StagePartition* outer_;
+};
+
 // What the MA27-API solver did on this thread since the last reset (for benchmarks).
 struct Ma27Statistics {
   int analyses = 0;
   int factorizations = 0;
   // Of those, redone with threshold pivoting (a fixed pivot failed the test).
   int pivoting_factorizations = 0;
+  int stage_factorizations = 0;  // by StageLdlt (Ma27StageOrderScope)
   int singular_reports = 0;
   int solves = 0;
   int refinement_steps = 0;

@@ -416,7 +416,7 @@ IpoptResult RunIpopt(const nlp::Problem& problem, const IpoptSettings& settings,
       new TnlpAdapter(problem, warm_start, &result, settings.progress, settings.deadline,
                       settings.stall_iterations);
   const Clock::time_point start = Clock::now();
-  const KktSolverSession kkt_session(settings.backend);
+  const KktSolverSession kkt_session(settings.backend, problem);
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(GetRawPtr(adapter));
   result.total_time = std::chrono::duration<double>(Clock::now() - start).count();
   result.evaluation_time = adapter->evaluation_seconds();

@@ -2,7 +2,10 @@
 
 #include <IpOptionsList.hpp>
 
+#include <optional>
+
 #include "linear_solver/ma27_api.h"
+#include "solver/kkt_stage_order.h"
 
 namespace stsopt::solver {
 
@@ -12,6 +15,7 @@ void ConfigureKktSolver(Backend backend, Ipopt::OptionsList* options) {
       options->SetStringValue("linear_solver", "mumps");
       return;
     case Backend::kIpoptLdl:
+    case Backend::kIpoptStage:
       linear_solver::InstallMa27Api();
       options->SetStringValue("linear_solver", "ma27");
       // IPOPT's default scaling for MA27 is HSL's MC19, which is not here (and MUMPS runs
@@ -23,10 +27,15 @@ void ConfigureKktSolver(Backend backend, Ipopt::OptionsList* options) {
 
 struct KktSolverSession::State {
   linear_solver::Ma27InstanceScope instances;
+  std::optional<linear_solver::Ma27StageOrderScope> stages;
 };
 
-KktSolverSession::KktSolverSession(Backend backend) {
-  if (backend == Backend::kIpoptLdl) state_ = std::make_unique<State>();
+KktSolverSession::KktSolverSession(Backend backend, const nlp::Problem& problem) {
+  if (backend == Backend::kIpoptMumps) return;
+  state_ = std::make_unique<State>();
+  if (backend != Backend::kIpoptStage) return;
+  if (std::optional<KktStageOrder> order = IpoptKktStageOrder(problem))
+    state_->stages.emplace(std::move(order->partition));
 }
 
 KktSolverSession::~KktSolverSession() = default;

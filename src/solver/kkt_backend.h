@@ -4,6 +4,7 @@
 
 #include <memory>
 
+#include "nlp/problem.h"
 #include "stsopt/solve.h"
 
 namespace Ipopt {
@@ -15,10 +16,11 @@ namespace stsopt::solver {
 // Sets IPOPT's linear_solver (and what goes with it) for `backend`.
 void ConfigureKktSolver(Backend backend, Ipopt::OptionsList* options);
 
-// Held while IPOPT runs: for kIpoptLdl the instances of our MA27-API solver, freed at the end.
+// Held while IPOPT runs: for kIpoptLdl and kIpoptStage the instances of our MA27-API solver,
+// freed at the end; for kIpoptStage also `problem`'s stage order of IPOPT's main system.
 class KktSolverSession {
  public:
-  explicit KktSolverSession(Backend backend);
+  KktSolverSession(Backend backend, const nlp::Problem& problem);
   ~KktSolverSession();
 
  private:
