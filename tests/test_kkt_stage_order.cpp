@@ -90,8 +90,17 @@ TEST(KktStageOrder, IpoptsMatricesOfThePaperFactorStageByStageWithTheirInertia) 
     const RecordedFactorization& f = recording.factorizations[k];
     if (f.pattern != main_system || f.info1 != 0) continue;
     matrix.SetValues(f.values.data());
+    // Every stage factored densely first, then condensed to its border (the default, kept).
+    linear_solver::StageFactorOptions dense_stages;
+    dense_stages.condense_interior = false;
+    const linear_solver::StageFactorResult dense = ldlt.Factor(matrix, dense_stages);
     const linear_solver::StageFactorResult result = ldlt.Factor(matrix, {});
     ASSERT_FALSE(result.factor.singular) << "factorization " << k;
+    ASSERT_FALSE(dense.factor.singular) << "factorization " << k;
+    EXPECT_EQ(dense.factor.negative_eigenvalues, f.negative) << "factorization " << k;
+    // The sparse pivots did most of the work: fewer than half of the rows went dense.
+    EXPECT_GT(result.interior_pivots, 0) << "factorization " << k;
+    EXPECT_LT(2 * result.dense_rows, pattern.dimension) << "factorization " << k;
     EXPECT_EQ(result.factor.negative_eigenvalues, f.negative) << "factorization " << k;
     EXPECT_EQ(result.factor.positive_eigenvalues + result.factor.negative_eigenvalues,
               pattern.dimension);

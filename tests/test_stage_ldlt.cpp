@@ -242,6 +242,61 @@ TEST(StageLdlt, RandomStageKktHasTheDenseInertiaAndTheDenseSolution) {
   }
 }
 
+// The default condenses each stage to its border with sparse threshold pivots first; every
+// stage factored densely (condense_interior off) must give the same inertia and solution, with
+// fewer rows in the dense blocks. A stricter threshold (u 0.5) moves more rows to the dense
+// blocks, not the result.
+TEST(StageLdlt, CondensedStagesGiveTheDenseStagesInertiaAndSolution) {
+  for (const RandomCase& c : NonsingularCases()) {
+    for (unsigned seed = 1; seed <= 3; ++seed) {
+      SCOPED_TRACE(c.name + ", seed " + std::to_string(seed));
+      std::mt19937 random(seed);
+      const RandomStageKkt kkt = MakeStageKkt(c.shape, &random);
+      const Eigen::MatrixXd a = Dense(kkt.dimension, kkt.rows, kkt.cols, kkt.values);
+      const Inertia expected =
+          DenseInertia(Dense(kkt.dimension, kkt.rows, kkt.cols, kkt.unscaled));
+      StageFactorOptions dense_stages, strict;
+      dense_stages.condense_interior = false;
+      strict.interior_threshold = 0.5;
+      Factored dense, condensed, stricter;
+      FactorKkt(kkt, &dense, dense_stages);
+      FactorKkt(kkt, &condensed);
+      FactorKkt(kkt, &stricter, strict);
+      for (const Factored* f : {&dense, &condensed, &stricter}) {
+        ExpectInertia(*f, expected);
+        const SolveCheck check = CheckSolve(*f, a, &random);
+        EXPECT_LT(check.backward_error, 1e-14);
+        ExpectClaimedResidual(check);
+      }
+      EXPECT_EQ(dense.result.interior_pivots, 0);
+      EXPECT_EQ(dense.result.dense_rows + dense.result.leaf_pivots, kkt.dimension);
+      EXPECT_GT(condensed.result.interior_pivots, 0);
+      EXPECT_LT(condensed.result.dense_rows, dense.result.dense_rows);
+      EXPECT_LE(condensed.result.dense_rows, stricter.result.dense_rows);
+    }
+  }
+}
+
+// A stage block whose rows all fail the sparse test (u = 1 lets no pivot pass, as every
+// column has an entry at least as large as its diagonal or a 2x2 block that grows) falls back
+// to Bunch-Kaufman on the whole block, with the same inertia.
+TEST(StageLdlt, SparsePivotsThatFailTheTestAreLeftToTheDenseFactorization) {
+  StageKktShape shape;
+  shape.stages = 8;
+  shape.indefinite_hessian = true;
+  std::mt19937 random(11);
+  const RandomStageKkt kkt = MakeStageKkt(shape, &random);
+  StageFactorOptions none_pass;
+  none_pass.interior_threshold = 1.0;
+  Factored f;
+  FactorKkt(kkt, &f, none_pass);
+  ExpectInertia(f, DenseInertia(Dense(kkt.dimension, kkt.rows, kkt.cols, kkt.unscaled)));
+  EXPECT_GT(f.result.interior_left, 0);
+  const SolveCheck check =
+      CheckSolve(f, Dense(kkt.dimension, kkt.rows, kkt.cols, kkt.values), &random);
+  EXPECT_LT(check.backward_error, 1e-14);
+}
+
 // A constraint row on the next node alone: with delta = 0 its stage's block has a zero row
 // and column, so the row is delayed into the next stage; the matrix is not singular.
 TEST(StageLdlt, AStageSingularAloneDelaysItsRowAndKeepsTheExactInertia) {
