@@ -1,6 +1,6 @@
-// Both backends (stsopt::Backend) against each other: the same optimum on the paper, IPOPT's
-// delta_c regularization on a rank-deficient Jacobian with ipopt-ldl, and --backend on the
-// command line.
+// The backends (stsopt::Backend) against each other: the same optimum on the paper (ipopt-ldl
+// and ipopt-stage against ipopt-mumps), IPOPT's delta_c regularization on a rank-deficient
+// Jacobian with ipopt-ldl, and --backend on the command line.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -46,6 +46,31 @@ TEST(Backends, SameOptimumOnThePaperAtBothEndsAndTheMiddleOfTheFront) {
                 1e-6 * std::abs(reference.summary.objective))
         << "alpha " << alpha;
     EXPECT_NEAR(ours.final_time, reference.final_time, 1e-5 * reference.final_time);
+  }
+}
+
+// ipopt-stage factors IPOPT's main system in the stage order (StageLdlt) and finds MUMPS's
+// optimum at both ends and the middle of the front.
+TEST(Backends, StageOrderedKktSolveFindsTheSameOptimumOnThePaper) {
+  for (double alpha : {0.01, 0.5, 0.99}) {
+    Scenario scenario = PaperScenario(kSpatialPhases);
+    scenario.alpha = alpha;
+    SolveOptions mumps, stage;
+    mumps.backend = Backend::kIpoptMumps;
+    stage.backend = Backend::kIpoptStage;
+    const Solution reference = Solve(scenario, mumps);
+    linear_solver::ResetMa27ThreadStatistics();
+    const Solution ours = Solve(scenario, stage);
+    const linear_solver::Ma27Statistics statistics = linear_solver::Ma27ThreadStatistics();
+    ASSERT_TRUE(reference.summary.converged()) << reference.summary.FullReport();
+    ASSERT_TRUE(ours.summary.converged()) << "alpha " << alpha << ours.summary.FullReport();
+    EXPECT_EQ(ours.summary.backend, Backend::kIpoptStage);
+    EXPECT_NEAR(ours.summary.objective, reference.summary.objective,
+                1e-6 * std::abs(reference.summary.objective))
+        << "alpha " << alpha;
+    EXPECT_NEAR(ours.final_time, reference.final_time, 1e-5 * reference.final_time);
+    // The main system went through StageLdlt (the restoration phase, if any, need not).
+    EXPECT_GT(statistics.stage_factorizations, ours.summary.iterations / 2) << "alpha " << alpha;
   }
 }
 
