@@ -30,47 +30,34 @@ TEST(Backends, NamesReadBack) {
 
 // The ends of the front are where the 1x1 factorization alone got the inertia wrong near the
 // optimum and IPOPT stopped at its acceptable level; with the threshold-pivoting fallback
-// ipopt-ldl meets tol there too (README, Backends).
+// ipopt-ldl meets tol there too (README, Backends). ipopt-stage factors IPOPT's main system in
+// the stage order (StageLdlt) and must find the same optimum.
 TEST(Backends, SameOptimumOnThePaperAtBothEndsAndTheMiddleOfTheFront) {
   for (double alpha : {0.01, 0.5, 0.99}) {
     Scenario scenario = PaperScenario(kSpatialPhases);
     scenario.alpha = alpha;
-    SolveOptions mumps, ldl;
+    SolveOptions mumps;
     mumps.backend = Backend::kIpoptMumps;
-    ldl.backend = Backend::kIpoptLdl;
     const Solution reference = Solve(scenario, mumps);
-    const Solution ours = Solve(scenario, ldl);
     ASSERT_TRUE(reference.summary.converged()) << reference.summary.FullReport();
-    ASSERT_TRUE(ours.summary.converged()) << "alpha " << alpha << ours.summary.FullReport();
-    EXPECT_NEAR(ours.summary.objective, reference.summary.objective,
-                1e-6 * std::abs(reference.summary.objective))
-        << "alpha " << alpha;
-    EXPECT_NEAR(ours.final_time, reference.final_time, 1e-5 * reference.final_time);
-  }
-}
-
-// ipopt-stage factors IPOPT's main system in the stage order (StageLdlt) and finds MUMPS's
-// optimum at both ends and the middle of the front.
-TEST(Backends, StageOrderedKktSolveFindsTheSameOptimumOnThePaper) {
-  for (double alpha : {0.01, 0.5, 0.99}) {
-    Scenario scenario = PaperScenario(kSpatialPhases);
-    scenario.alpha = alpha;
-    SolveOptions mumps, stage;
-    mumps.backend = Backend::kIpoptMumps;
-    stage.backend = Backend::kIpoptStage;
-    const Solution reference = Solve(scenario, mumps);
-    linear_solver::ResetMa27ThreadStatistics();
-    const Solution ours = Solve(scenario, stage);
-    const linear_solver::Ma27Statistics statistics = linear_solver::Ma27ThreadStatistics();
-    ASSERT_TRUE(reference.summary.converged()) << reference.summary.FullReport();
-    ASSERT_TRUE(ours.summary.converged()) << "alpha " << alpha << ours.summary.FullReport();
-    EXPECT_EQ(ours.summary.backend, Backend::kIpoptStage);
-    EXPECT_NEAR(ours.summary.objective, reference.summary.objective,
-                1e-6 * std::abs(reference.summary.objective))
-        << "alpha " << alpha;
-    EXPECT_NEAR(ours.final_time, reference.final_time, 1e-5 * reference.final_time);
-    // The main system went through StageLdlt (the restoration phase, if any, need not).
-    EXPECT_GT(statistics.stage_factorizations, ours.summary.iterations / 2) << "alpha " << alpha;
+    for (Backend backend : {Backend::kIpoptLdl, Backend::kIpoptStage}) {
+      SCOPED_TRACE(std::string(ToString(backend)) + ", alpha " + std::to_string(alpha));
+      SolveOptions options;
+      options.backend = backend;
+      linear_solver::ResetMa27ThreadStatistics();
+      const Solution ours = Solve(scenario, options);
+      const linear_solver::Ma27Statistics statistics = linear_solver::Ma27ThreadStatistics();
+      ASSERT_TRUE(ours.summary.converged()) << ours.summary.FullReport();
+      EXPECT_EQ(ours.summary.backend, backend);
+      EXPECT_NEAR(ours.summary.objective, reference.summary.objective,
+                  1e-6 * std::abs(reference.summary.objective));
+      EXPECT_NEAR(ours.final_time, reference.final_time, 1e-5 * reference.final_time);
+      // ipopt-stage's main system went through StageLdlt (the restoration phase need not).
+      if (backend == Backend::kIpoptStage)
+        EXPECT_GT(statistics.stage_factorizations, ours.summary.iterations / 2);
+      else
+        EXPECT_EQ(statistics.stage_factorizations, 0);
+    }
   }
 }
 
