@@ -225,11 +225,13 @@ void BM_StageLdltIpoptMatrices(benchmark::State& state) {
   }
   int singular = 0, inertia_differs = 0, delayed = 0, growth_accepted = 0, leaves = 0;
   long long interior = 0, interior_left = 0, dense_rows = 0;
+  int poor_residuals = 0;  // refined residual above 1e-12
   double worst_residual = 0;
   std::vector<double> x;
   for (auto _ : state) {
     singular = inertia_differs = delayed = growth_accepted = leaves = 0;
     interior = interior_left = dense_rows = 0;
+    poor_residuals = 0;
     worst_residual = 0;
     for (const RecordedFactorization& f : m.factorizations) {
       matrix.SetValues(f.values.data());
@@ -246,7 +248,9 @@ void BM_StageLdltIpoptMatrices(benchmark::State& state) {
       }
       if (f.info1 == 0 && result.factor.negative_eigenvalues != f.negative) ++inertia_differs;
       x = m.rhs;
-      worst_residual = std::max(worst_residual, ldlt.Solve(matrix, x.data()).relative_residual);
+      const double residual = ldlt.Solve(matrix, x.data()).relative_residual;
+      worst_residual = std::max(worst_residual, residual);
+      poor_residuals += residual > 1e-12;
     }
   }
   const double count = static_cast<double>(m.factorizations.size());
@@ -262,6 +266,7 @@ void BM_StageLdltIpoptMatrices(benchmark::State& state) {
   state.counters["factor_entries"] = static_cast<double>(ldlt.factor_entries());  // the last
   state.counters["growth_accepted_per_matrix"] = growth_accepted / count;
   state.counters["worst_residual"] = worst_residual;
+  state.counters["residuals_over_1e-12"] = poor_residuals;
   state.counters["interior_pivots_per_matrix"] = interior / count;
   state.counters["interior_left_per_matrix"] = interior_left / count;
   state.counters["dense_rows_per_matrix"] = dense_rows / count;

@@ -38,6 +38,10 @@ constexpr double kSequenceThreshold = 1e-6;
 // wants more accurate solves; the threshold u of the pivoting factorization, clamped to MA27's
 // range.
 constexpr double kMinThreshold = 1e-12, kMaxThreshold = 0.5;
+// A stage-ordered solve whose refined residual stays above this (IPOPT's residual_ratio_max is
+// 1e-10) is redone, and the factorization's further solves made, by the pivoting
+// factorization (1 of IPOPT's 172 matrices of the paper at N 100: 8.5e-10).
+constexpr double kStageResidualLimit = 1e-10;
 
 // Each factorization tries the factorization with 1x1 and 2x2 pivots fixed in the analysis
 // first (fast, no pivoting) with the threshold test as its growth limit; where a pivot fails it
@@ -52,6 +56,7 @@ struct Instance {
   bool pivoted = false;  // the last factorization is the pivoting one
   bool staged = false;   // factored by `stage` in the scope's stage order instead
   StageLdlt stage;
+  bool stage_replaced = false;  // this factorization's solves go the pivoting way instead
 };
 
 void Analyse(Instance* instance) {
@@ -192,6 +197,7 @@ void stsopt_ma27bd(int* /*N*/, int* /*NZ*/, const int* /*IRN*/, const int* /*ICN
   const Clock::time_point start = Clock::now();
   instance->matrix.SetValues(A);
   if (instance->staged) {
+    instance->stage_replaced = false;
     const StageFactorResult staged = instance->stage.Factor(instance->matrix, {});
     statistics.factor_seconds += SecondsSince(start);
     ++statistics.factorizations;
@@ -240,14 +246,30 @@ void stsopt_ma27bd(int* /*N*/, int* /*NZ*/, const int* /*IRN*/, const int* /*ICN
 
 void stsopt_ma27cd(int* /*N*/, double* /*A*/, int* /*LA*/, int* IW, int* /*LIW*/, double* /*W*/,
                    int* /*MAXFRT*/, double* RHS, int* /*IW1*/, int* /*NSTEPS*/, int* /*ICNTL*/,
-                   double* /*CNTL*/) {
+                   double* CNTL) {
   using namespace stsopt::linear_solver;
   Instance* instance = FindInstance(IW);
   if (instance == nullptr) return;  // cannot happen after a successful ma27bd_
   const Clock::time_point start = Clock::now();
-  const SolveReport report = instance->staged    ? instance->stage.Solve(instance->matrix, RHS)
-                             : instance->pivoted ? instance->pivoting.Solve(instance->matrix, RHS)
-                                                 : instance->ldlt.Solve(instance->matrix, RHS);
+  SolveReport report;
+  if (instance->staged && !instance->stage_replaced) {
+    const std::vector<double> rhs(RHS, RHS + instance->matrix.dimension());
+    report = instance->stage.Solve(instance->matrix, RHS);
+    if (report.relative_residual > kStageResidualLimit) {
+      if (!instance->ordered) Analyse(instance);
+      const double threshold = std::max(std::clamp(CNTL[0], kMinThreshold, kMaxThreshold),
+                                        kSequenceThreshold);
+      if (!instance->pivoting.Factor(instance->matrix, threshold, kZeroPivotTolerance).singular) {
+        instance->stage_replaced = true;
+        ++statistics.stage_replacements;
+        std::copy(rhs.begin(), rhs.end(), RHS);
+        report = instance->pivoting.Solve(instance->matrix, RHS);
+      }
+    }
+  } else {
+    report = instance->staged || instance->pivoted ? instance->pivoting.Solve(instance->matrix, RHS)
+                                                   : instance->ldlt.Solve(instance->matrix, RHS);
+  }
   statistics.solve_seconds += SecondsSince(start);
   ++statistics.solves;
   statistics.refinement_steps += report.refinement_steps;

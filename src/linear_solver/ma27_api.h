@@ -52,6 +52,8 @@ struct Ma27Statistics {
   // Of those, redone with threshold pivoting (a fixed pivot failed the test).
   int pivoting_factorizations = 0;
   int stage_factorizations = 0;  // by StageLdlt (Ma27StageOrderScope)
+  // Of those, whose solves went to the pivoting factorization (a refined residual above 1e-10).
+  int stage_replacements = 0;
   int singular_reports = 0;
   int solves = 0;
   int refinement_steps = 0;
