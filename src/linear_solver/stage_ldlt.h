@@ -7,6 +7,12 @@
 //   S_0 = A_00,  S_k+1 = A_k+1,k+1 - C_k S_k^-1 C_k^T,  C_k = A_k+1,k.
 // Only the rows of stage k + 1 that have an entry in C_k (the next stage's first node, as a
 // transcription couples its stages), and the rows delayed (below), take part in the update.
+// - Condensed first (StageFactorOptions::condense_interior, the default): the stage's block
+//   holds its rows and, as a border, those rows of stage k + 1; the stage's rows are eliminated
+//   sparsely with fixed-order 1x1 and 2x2 threshold pivots (stage_interior.h), and only the rows
+//   whose pivots fail, the rows delayed in and the rows coupled to stage k - 1 (which take its
+//   dense update) are factored densely as below; the border's Schur complement is what the
+//   next stage takes (docs/performance.md, "Condensing each stage to its border").
 // - Inertia: A is congruent to diag(S_0, S_1, ...) (Haynsworth), and each S_k to its BK D
 //   (Sylvester); a 1x1 block counts by its sign, a 2x2 block by its two eigenvalues. Exact as
 //   long as no eigenvalue of a D block is tiny.
