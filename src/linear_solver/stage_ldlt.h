@@ -7,6 +7,12 @@
 //   S_0 = A_00,  S_k+1 = A_k+1,k+1 - C_k S_k^-1 C_k^T,  C_k = A_k+1,k.
 // Only the rows of stage k + 1 that have an entry in C_k (the next stage's first node, as a
 // transcription couples its stages), and the rows delayed (below), take part in the update.
+// - Condensed first (StageFactorOptions::condense_interior, the default): the stage's block
+//   holds its rows and, as a border, those rows of stage k + 1; the stage's rows are eliminated
+//   sparsely with fixed-order 1x1 and 2x2 threshold pivots (stage_interior.h), and only the rows
+//   whose pivots fail, the rows delayed in and the rows coupled to stage k - 1 (which take its
+//   dense update) are factored densely as below; the border's Schur complement is what the
+//   next stage takes (docs/performance.md, "Condensing each stage to its border").
 // - Inertia: A is congruent to diag(S_0, S_1, ...) (Haynsworth), and each S_k to its BK D
 //   (Sylvester); a 1x1 block counts by its sign, a 2x2 block by its two eigenvalues. Exact as
 //   long as no eigenvalue of a D block is tiny.
@@ -43,6 +49,7 @@
 
 #include "linear_solver/iterative_refinement.h"
 #include "linear_solver/sparse_ldlt.h"
+#include "linear_solver/stage_interior.h"
 #include "linear_solver/symmetric_matrix.h"
 
 namespace stsopt::linear_solver {
@@ -64,6 +71,15 @@ struct StageFactorOptions {
   double growth_limit = 1e8;  // IPOPT's default ma27_pivtol u = 1e-8 as a growth bound
   int max_delays = 20;
   double leaf_threshold = 0.1;  // u of the threshold test a leaf's pivot must pass
+  // Condense each stage to its border first: eliminate the stage's rows sparsely with 1x1 and
+  // 2x2 pivots in a fixed order, each where it passes the threshold test (stage_interior.h),
+  // and factor densely only the rows whose pivots failed and those delayed in.
+  bool condense_interior = true;
+  double interior_threshold = 0.1;  // u of the sparse pivots' threshold test
+  // Leave the rows coupled to the stage before (which take its dense Schur complement) to the
+  // dense factorization: eliminated sparsely, 3 of IPOPT's 357 matrices of the paper at N 400
+  // got one negative eigenvalue too many (IPOPT's 172 at N 100 all passed).
+  bool dense_interface = true;
 };
 
 struct StageFactorResult {
@@ -74,6 +90,9 @@ struct StageFactorResult {
   int refactorizations = 0;  // stage blocks factored again without their delayed rows
   int growth_accepted = 0;   // couplings whose growth exceeded the limit, left as they were
   double largest_growth = 0; // of the couplings carried, relative to the rows' entries
+  int interior_pivots = 0;   // 1x1 and 2x2 pivots of the sparse elimination
+  int interior_left = 0;     // rows whose sparse pivot failed, left for the dense blocks
+  int dense_rows = 0;        // rows factored densely (Bunch-Kaufman), summed over the stages
 };
 
 class StageLdlt {
@@ -94,6 +113,7 @@ class StageLdlt {
   // into it, less those delayed out), their BK factors (lower, column-major) and pivots, and
   // W = S^-1 C^T for the rows of the next block it couples with (`carried_rows`).
   struct Group {
+    InteriorFactor interior;  // the sparse pivots, eliminated first
     std::vector<int> eliminated;
     std::vector<double> factor;
     std::vector<int> pivots;
@@ -101,6 +121,7 @@ class StageLdlt {
     std::vector<double> carried;  // eliminated.size() x carried_rows.size()
   };
   void SolveOnce(double* b) const;
+  void OrderInteriors(const SymmetricMatrix& matrix);
 
   StagePartition partition_;
   std::vector<int> position_of_, stage_of_position_;
@@ -110,6 +131,9 @@ class StageLdlt {
   // one entry is the -1 to their inequality's multiplier): by position, the partner (-1 if not
   // a leaf) and where the diagonal and the entry are in the matrix's values (-1: no diagonal).
   std::vector<int> leaf_partner_, leaf_diagonal_slot_, leaf_entry_slot_;
+  // Per stage: its rows in the order of the sparse elimination (leaves first, then minimum
+  // degree on the graph of the stage's block, the border never eliminated).
+  std::vector<std::vector<int>> interior_order_;
   struct Leaf {
     int row = 0, partner = 0;  // positions
     double pivot = 0, entry = 0;
