@@ -178,12 +178,20 @@ add_library(stsopt
   src/io/convergence_output.cpp
   src/util/run_process.cpp
 )
-# The journal's key holds stsopt's version: a new version solves its legs afresh.
+# The journal's key holds stsopt's version and the digest of its sources (generated at every
+# build): other code solves its legs afresh.
 set_source_files_properties(src/bay/leg_key.cpp PROPERTIES
   COMPILE_DEFINITIONS STSOPT_VERSION="${PROJECT_VERSION}")
+add_custom_target(stsopt_source_digest
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}
+          -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/generated/source_digest.h
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/source_digest.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/source_digest.h
+  COMMENT "Digest of the library's sources (the journal's key)")
+add_dependencies(stsopt stsopt_source_digest)
 target_include_directories(stsopt
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(stsopt PUBLIC Eigen3::Eigen PRIVATE PkgConfig::IPOPT nlohmann_json::nlohmann_json)
 target_compile_options(stsopt PRIVATE -Wall -Wextra)
 target_link_libraries(stsopt PRIVATE Boost::headers OpenSSL::Crypto

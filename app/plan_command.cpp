@@ -38,15 +38,17 @@ void PrintTotals(const BayPlan& plan) {
                   t.converged, t.legs);
       continue;
     }
-    std::printf("  alpha %s: %.1f moves per hour, %.3g kWh per move, peak %.0f kW, %.0f s and "
+    std::printf("  alpha %s: %s moves per hour, %.3g kWh per move, peak %.0f kW, %.0f s and "
                 "%.4g kWh in all, %d of %d legs verified\n",
-                AlphaLabel(t.alpha).c_str(), t.moves_per_hour, t.energy_per_move / 3.6e6,
+                AlphaLabel(t.alpha).c_str(), MovesPerHourText(t.moves_per_hour).c_str(),
+                t.energy_per_move / 3.6e6,
                 t.peak_power / 1000.0, t.time, t.energy / 3.6e6, t.verified, t.legs);
   }
   if (plan.target && plan.target->met) {
-    std::printf("  target %.2f moves per hour: alpha %s, %.2f moves per hour, %.3g kWh per move\n",
+    std::printf("  target %.2f moves per hour: alpha %s, %s moves per hour, %.3g kWh per move\n",
                 plan.target->target, AlphaLabel(plan.target->alpha).c_str(),
-                plan.target->moves_per_hour, plan.target->energy_per_move / 3.6e6);
+                MovesPerHourText(plan.target->moves_per_hour).c_str(),
+                plan.target->energy_per_move / 3.6e6);
   }
 }
 
@@ -134,7 +136,9 @@ int RunPlan(const PlanArguments& args) {
   const BayPlan plan = PlanBay(bay, options, &error);
   progress.Finish();
   if (!plan.journal_error.empty()) return Fail(kExitOutputFailed, plan.journal_error);
-  if (plan.legs.empty()) return Fail(kExitBadInput, error);
+  // No legs and no error: a shard with no part of its own (more shards than moves x alphas)
+  // writes its empty part, so that the merge finds every shard.
+  if (plan.legs.empty() && !error.empty()) return Fail(kExitBadInput, error);
   if (!args.quiet) {
     std::printf("stsopt plan: %d legs solved, %d taken from %s", plan.solved, plan.from_journal,
                 journal.path().c_str());

@@ -1,8 +1,8 @@
 #include "plan_merge_command.h"
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
+#include <string>
+#include <vector>
 
 #include "cli_common.h"
 #include "plan_command.h"
@@ -37,19 +37,12 @@ int RunPlanMerge(const PlanMergeArguments& args) {
   if (!CheckReplaceableOutputDirectory(out, &error)) return Fail(kExitOutputFailed, error);
   OutputDirectoryLock lock(out);
   if (!lock.Acquire("stsopt plan merge", &error)) return Fail(kExitOutputFailed, error);
-  // The shards' journals, one after the other, as the merged folder's: a later unsharded rerun
-  // into it finds every leg. Lines are whole and self-checking, so the concatenation is one.
+  // The folder's own journal, then the shards': a later unsharded rerun into it finds every leg
+  // it found before and every leg of the shards.
+  std::vector<std::string> journals{out};
+  journals.insert(journals.end(), args.shards.begin(), args.shards.end());
   std::string journal_text;
-  for (const std::string& shard : args.shards) {
-    const std::filesystem::path path = std::filesystem::path(shard) / kLegJournalName;
-    if (!std::filesystem::exists(path)) continue;
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (!in.is_open() || in.bad()) return Fail(kExitOutputFailed, "cannot read " + path.string());
-    journal_text += text.str();
-    if (!journal_text.empty() && journal_text.back() != '\n') journal_text += '\n';  // torn
-  }
+  if (!JoinedJournals(journals, &journal_text, &error)) return Fail(kExitOutputFailed, error);
   const auto keep_journal = [&](const std::string& staging, std::string* write_error) {
     return WriteFileAtomically((std::filesystem::path(staging) / kLegJournalName).string(),
                                journal_text, write_error);

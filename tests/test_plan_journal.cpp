@@ -170,7 +170,8 @@ TEST_F(PlanJournal, MergedShardsEqualOneRun) {
   whole.erase(std::find(whole.begin(), whole.end(), "--no-figures"));
   const testing::Result one = Run(whole);
   ASSERT_EQ(one.exit_code, 0) << one.err;
-  for (int count : {2, 3}) {
+  // 8 shards for 6 (move, alpha) parts: shards 6 and 7 have none, and write their empty part.
+  for (int count : {2, 3, 8}) {
     std::vector<std::string> merge = {"plan", "merge"};
     int legs = 0;
     for (int index = count - 1; index >= 0; --index) {  // any order
@@ -198,6 +199,16 @@ TEST_F(PlanJournal, MergedShardsEqualOneRun) {
     ASSERT_EQ(merged.exit_code, 0) << merged.err;
     ExpectSamePlanFolder(work_ / "whole", work_ / out);
   }
+  // A merge into a folder keeps its journal and adds the shards': merged2's 10 lines, then the
+  // 3 shards' 10 more; a plain rerun there then takes every leg from it.
+  ASSERT_EQ(CountLines(work_ / "merged2" / "journal"), 10);
+  const testing::Result again = Run({"plan", "merge", "shards3/0", "shards3/1", "shards3/2",
+                                     "--out", "merged2"});
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(CountLines(work_ / "merged2" / "journal"), 20);
+  const testing::Result rerun = Run(Plan("merged2"));
+  ASSERT_EQ(rerun.exit_code, 0) << rerun.err;
+  EXPECT_EQ(SolvedAndReused(rerun.out), std::make_pair(0, 10)) << rerun.out;
 
   // Refused, exit 2, naming why, writing nothing: a shard missing, one twice, another plan's.
   const auto refused = [&](const std::vector<std::string>& args, const std::string& why) {

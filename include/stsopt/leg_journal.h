@@ -5,6 +5,7 @@
 
 #include <map>
 #include <string>
+#include <vector>
 
 #include "stsopt/plan.h"
 
@@ -49,9 +50,16 @@ class LegJournal {
   int damaged_lines_ = 0;
 };
 
+// The journals of `folders` (those that have one), one after the other, as one journal's text:
+// lines are whole and self-checking, so the concatenation is a journal, a torn last line closed.
+// For `plan merge`, whose folder keeps its own journal first and gains the shards'.
+bool JoinedJournals(const std::vector<std::string>& folders, std::string* text,
+                    std::string* error);
+
 // Whether a finished leg belongs in the journal: what a rerun would reproduce. Not a leg stopped
 // by its time limit, nor one whose worker died (the machine's doing, not the problem's), nor one
-// refused as input (Solve's memory check depends on the memory free at the time).
+// refused as input (Solve's memory check depends on the memory free at the time), nor one IPOPT
+// stopped for want of memory.
 bool Journalled(const LegResult& result);
 
 }  // namespace stsopt

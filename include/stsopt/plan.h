@@ -125,6 +125,10 @@ struct BayPlan {
 // options.verify. A refused bay or options: legs empty, *error says why.
 BayPlan PlanBay(const Bay& bay, const PlanOptions& options, std::string* error);
 
+// [moves/h] as people read it: two decimals, rounded down, so that a rate just short of a target
+// (128.996 against 129) never reads as meeting it (128.99). summary.md and the CLI alike.
+std::string MovesPerHourText(double moves_per_hour);
+
 // plan.csv: one row per leg and alpha: move, leg, box, mass, from, to, alpha, status,
 // verified, t_s, energy_kWh, peak_kW, iterations; every number exact.
 std::string PlanToCsv(const BayPlan& plan);

@@ -36,7 +36,10 @@ bool WriteAll(int fd, const std::string& bytes) {
   while (written < bytes.size()) {
     const ssize_t n = write(fd, bytes.data() + written, bytes.size() - written);
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return false;
+    if (n <= 0) {
+      if (n == 0) errno = EIO;  // nothing written and no reason given: not a stale errno
+      return false;
+    }
     written += static_cast<size_t>(n);
   }
   return true;
@@ -45,8 +48,9 @@ bool WriteAll(int fd, const std::string& bytes) {
 }  // namespace
 
 bool Journalled(const LegResult& result) {
+  // Not what depends on the run rather than the leg: a time limit, a dead worker, memory.
   return result.status != SolveStatus::kTimeLimit && result.status != SolveStatus::kInvalidInput &&
-         result.solver_status != "Worker_Failed";
+         result.solver_status != "Worker_Failed" && result.solver_status != "Insufficient_Memory";
 }
 
 LegJournal::~LegJournal() {
@@ -117,12 +121,34 @@ bool LegJournal::KeepIn(const std::string& folder, std::string* error) const {
   const std::string kept = (std::filesystem::path(folder) / kLegJournalName).string();
   if (link(path_.c_str(), kept.c_str()) == 0) return io::SyncDirectory(folder) == 0 ||
                                                      Fail(error, kept, "fsync");
-  std::string text;
   std::ifstream in(path_, std::ios::binary);
   std::ostringstream read;
   read << in.rdbuf();
-  if (!in.is_open() || in.bad()) return Fail(error, path_, "read");
+  if (!in.is_open() || in.bad()) {
+    errno = EIO;  // a stream gives no reason of its own
+    return Fail(error, path_, "read");
+  }
   return WriteFileAtomically(kept, read.str(), error);
+}
+
+bool JoinedJournals(const std::vector<std::string>& folders, std::string* text,
+                    std::string* error) {
+  text->clear();
+  for (const std::string& folder : folders) {
+    const std::string path = (std::filesystem::path(folder) / kLegJournalName).string();
+    std::error_code missing;
+    if (!std::filesystem::exists(path, missing)) continue;
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream read;
+    read << in.rdbuf();
+    if (!in.is_open() || in.bad()) {
+      errno = EIO;
+      return Fail(error, path, "read");
+    }
+    *text += read.str();
+    if (!text->empty() && text->back() != '\n') *text += '\n';  // a torn line, closed
+  }
+  return true;
 }
 
 }  // namespace stsopt

@@ -1,6 +1,7 @@
 // The journal's key of a leg (src/bay/leg_key.h).
 #include "bay/leg_key.h"
 
+#include "source_digest.h"  // generated: cmake/source_digest.cmake
 #include "stsopt/io.h"
 #include "util/sha256.h"
 #include "util/worker_processes.h"
@@ -16,6 +17,7 @@ std::string LegKey(const Scenario& scenario, const PlanOptions& options) {
   const util::Json key{
       {"journal_format", kLegJournalFormat},
       {"stsopt", STSOPT_VERSION},
+      {"sources", STSOPT_SOURCE_DIGEST},
       {"scenario", util::Json::parse(ScenarioToJson(scenario, -1))},
       {"solve", {{"backend", ToString(solve.backend)},
                  {"max_iterations", solve.max_iterations},

@@ -36,14 +36,6 @@ std::string Verified(const BayPlan& plan, const LegResult& leg) {
   return leg.verified ? "true" : "false";
 }
 
-// [moves/h] to two decimals, rounded down: a rate just short of a target (128.996 against 129)
-// reads as short of it (128.99), never as meeting it. The table and the target's sentence alike.
-std::string RateText(double moves_per_hour) {
-  const std::string nearest = Format("%.2f", moves_per_hour);
-  if (std::strtod(nearest.c_str(), nullptr) <= moves_per_hour) return nearest;
-  return Format("%.2f", moves_per_hour - 0.005);
-}
-
 // The complete alphas (every leg converged), the ones the summary compares.
 std::vector<PlanTotals> Complete(const BayPlan& plan) {
   std::vector<PlanTotals> complete;
@@ -72,7 +64,7 @@ std::string Comparison(const PlanTotals& a, const PlanTotals& b) {
 }
 
 // The target's sentence: the alpha chosen and what it costs, or that none reaches it; rates as
-// in the table (RateText).
+// in the table (MovesPerHourText).
 std::string TargetSentence(const BayPlan& plan) {
   const TargetChoice& t = *plan.target;
   std::string tried;
@@ -90,11 +82,19 @@ std::string TargetSentence(const BayPlan& plan) {
   return Format("Target %.2f moves per hour: alpha %s is the cheapest plan that meets it, %s "
                 "moves per hour at %.3g kWh per move, the least energy among the alphas tried "
                 "that reach the target (%s%s).\n",
-                t.target, AlphaLabel(t.alpha).c_str(), RateText(t.moves_per_hour).c_str(),
+                t.target, AlphaLabel(t.alpha).c_str(), MovesPerHourText(t.moves_per_hour).c_str(),
                 t.energy_per_move / kJoulesPerKwh, tried.c_str(), added.c_str());
 }
 
 }  // namespace
+
+// [moves/h] to two decimals, rounded down: a rate just short of a target (128.996 against 129)
+// reads as short of it (128.99), never as meeting it. The table and the target's sentence alike.
+std::string MovesPerHourText(double moves_per_hour) {
+  const std::string nearest = Format("%.2f", moves_per_hour);
+  if (std::strtod(nearest.c_str(), nullptr) <= moves_per_hour) return nearest;
+  return Format("%.2f", moves_per_hour - 0.005);
+}
 
 std::string PlanToCsv(const BayPlan& plan) {
   std::string csv =
@@ -200,7 +200,7 @@ std::string PlanSummaryMarkdown(const BayPlan& plan) {
       continue;
     }
     md += Format("| %s | %s | %.3g | %.0f | %.0f s (%.2f h) | %.4g | %s |\n",
-                 AlphaLabel(t.alpha).c_str(), RateText(t.moves_per_hour).c_str(),
+                 AlphaLabel(t.alpha).c_str(), MovesPerHourText(t.moves_per_hour).c_str(),
                  t.energy_per_move / kJoulesPerKwh, t.peak_power / 1000.0, t.time,
                  t.time / 3600.0, t.energy / kJoulesPerKwh, counts.c_str());
   }
