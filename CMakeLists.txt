@@ -55,8 +55,24 @@ endforeach()
 configure_file(src/io/builtin_scenarios.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenarios.cpp
                @ONLY)
 
+# The HTML report's page (stsopt report), compiled in from its own source files: each one a raw
+# string, so the delimiter must not occur in it.
+foreach(part html css js)
+  set(part_file ${CMAKE_CURRENT_SOURCE_DIR}/src/report/html/report.${part})
+  file(READ ${part_file} part_text)
+  string(FIND "${part_text}" ")stsopt_page\"" delimiter_at)
+  if(NOT delimiter_at EQUAL -1)
+    message(FATAL_ERROR "${part_file} holds the raw-string delimiter )stsopt_page\"")
+  endif()
+  string(TOUPPER ${part} part_upper)
+  set(STSOPT_REPORT_${part_upper} "${part_text}")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${part_file})
+endforeach()
+configure_file(src/report/html_page.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/html_page.cpp @ONLY)
+
 add_library(stsopt
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenarios.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/html_page.cpp
   src/scenario.cpp
   src/scenario_drives.cpp
   src/scenario_storage.cpp
@@ -159,6 +175,7 @@ add_library(stsopt
   src/report/solution_figures.cpp
   src/report/convergence_figure.cpp
   src/report/animation.cpp
+  src/report/html_report.cpp
   src/study/convergence_study.cpp
   src/io/convergence_output.cpp
   src/util/run_process.cpp
@@ -193,6 +210,7 @@ add_executable(stsopt_cli
   app/sweep_eta.cpp
   app/plan_command.cpp
   app/animate_command.cpp
+  app/report_command.cpp
 )
 set_target_properties(stsopt_cli PROPERTIES OUTPUT_NAME stsopt)
 target_link_libraries(stsopt_cli PRIVATE stsopt CLI11::CLI11)

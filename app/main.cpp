@@ -12,6 +12,7 @@
 #include "option_suggestion.h"
 #include "pareto_command.h"
 #include "plan_command.h"
+#include "report_command.h"
 #include "solve_command.h"
 #include "verify_command.h"
 
@@ -44,6 +45,8 @@ int main(int argc, char** argv) {
   CLI::App* plan_command = AddPlanCommand(&app, &plan);
   AnimateArguments animate;
   CLI::App* animate_command = AddAnimateCommand(&app, &animate);
+  ReportArguments report;
+  CLI::App* report_command = AddReportCommand(&app, &report);
 
   try {
     app.parse(argc, argv);
@@ -61,5 +64,6 @@ int main(int argc, char** argv) {
   if (alpha_command->parsed()) return RunAlpha(alpha);
   if (plan_command->parsed()) return RunPlan(plan);
   if (animate_command->parsed()) return RunAnimate(animate);
+  if (report_command->parsed()) return RunReport(report);
   return Fail(kExitBadInput, "no command given; see stsopt --help");
 }

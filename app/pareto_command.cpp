@@ -10,6 +10,7 @@
 #include "progress_bar.h"
 #include "sweep_eta.h"
 #include "stsopt/figures.h"
+#include "stsopt/report.h"
 #include "stsopt/io.h"
 #include "stsopt/output_directory_lock.h"
 #include "stsopt/objective_advice.h"
@@ -54,6 +55,8 @@ CLI::App* AddParetoCommand(CLI::App* app, ParetoArguments* args) {
                       "(default 25; fixed by the alphas, so --jobs never changes the front)");
   command->add_flag("--cold", args->cold,
                     "Start every alpha from the built-in guess instead of its neighbour");
+  command->add_flag("--no-report", args->no_report,
+                    "Do not write DIR/report.html, the interactive HTML report (stsopt report)");
   command->add_flag("--no-verify", args->no_verify,
                     "Do not replay the highlighted solutions in the time domain");
   args->figures.AddTo(command, "Write the data only");
@@ -116,13 +119,19 @@ int RunPareto(const ParetoArguments& args) {
   std::string figure_error;
   const bool drawn_all = args.figures.no_figures || front.converged_count() == 0 ||
                          DrawParetoFigures(staging, front, figures, &files, &figure_error);
+  // From the staged files themselves, as `stsopt report` reads a folder.
+  std::string report_error;
+  const bool reported = args.no_report ||
+                        WriteHtmlReport(staging, staging + "/" + kHtmlReportFile, &report_error);
   if (!staged.Commit(&error)) return Fail(kExitOutputFailed, error);
   if (!drawn_all) return Fail(kExitOutputFailed, figure_error);
+  if (!reported) return Fail(kExitOutputFailed, report_error);
   files = InFolder(files, staging, out);
 
   if (!args.quiet) {
     std::printf("%s", front.Report().c_str());
-    std::printf("\nwrote %s/pareto.csv, pareto.json, tradeoff.md", out.c_str());
+    std::printf("\nwrote %s/pareto.csv, pareto.json, tradeoff.md%s", out.c_str(),
+                args.no_report ? "" : ", report.html");
     for (const Solution& s : front.highlighted)
       if (s.summary.converged()) std::printf(", %s/", AlphaDirectoryName(s.scenario.alpha).c_str());
     std::printf("\n");

@@ -27,6 +27,7 @@ struct ParetoArguments {
   bool cold = false;
   FigureArguments figures;
   bool no_verify = false;
+  bool no_report = false;  // skip DIR/report.html
   bool quiet = false;
 };
 

@@ -9,6 +9,7 @@
 #include "time_limit_argument.h"
 #include "stsopt/bay.h"
 #include "stsopt/figures.h"
+#include "stsopt/report.h"
 #include "stsopt/io.h"
 #include "stsopt/output_directory_lock.h"
 #include "stsopt/pareto.h"
@@ -66,6 +67,8 @@ CLI::App* AddPlanCommand(CLI::App* app, PlanArguments* args) {
                       "may hold only what stsopt writes");
   AddBackendOption(command, &args->backend);
   AddTimeLimitOption(command, "each leg's solve", &args->time_limit);
+  command->add_flag("--no-report", args->no_report,
+                    "Do not write DIR/report.html, the interactive HTML report (stsopt report)");
   command->add_flag("--no-verify", args->no_verify,
                     "Do not replay the legs in the time domain (plan.csv says \"skipped\")");
   command->add_flag("--quiet", args->quiet, "No progress and no summary on success");
@@ -111,12 +114,18 @@ int RunPlan(const PlanArguments& args) {
   std::string figure_error;
   const bool drawn_all = args.figures.no_figures || plan.converged_count() == 0 ||
                          DrawPlanFigures(staging, bay, plan, figures, &files, &figure_error);
+  // From the staged files themselves, as `stsopt report` reads a folder.
+  std::string report_error;
+  const bool reported = args.no_report ||
+                        WriteHtmlReport(staging, staging + "/" + kHtmlReportFile, &report_error);
   if (!staged.Commit(&error)) return Fail(kExitOutputFailed, error);
   if (!drawn_all) return Fail(kExitOutputFailed, figure_error);
+  if (!reported) return Fail(kExitOutputFailed, report_error);
   files = InFolder(files, staging, out);
   if (!args.quiet) {
     PrintTotals(plan);
-    std::printf("\nwrote %s/plan.csv, plan.json, summary.md\n", out.c_str());
+    std::printf("\nwrote %s/plan.csv, plan.json, summary.md%s\n", out.c_str(),
+                args.no_report ? "" : ", report.html");
     PrintFigureFiles(files);
   }
   const int total = static_cast<int>(plan.legs.size());

@@ -20,6 +20,7 @@ struct PlanArguments {
   std::string backend;
   double time_limit = 0.0;  // [s] per leg, 0: none
   bool no_verify = false;
+  bool no_report = false;  // skip DIR/report.html
   bool quiet = false;
   FigureArguments figures;
 };

@@ -16,6 +16,7 @@
 #include "io/temporary_names.h"
 #include "stsopt/figures.h"
 #include "stsopt/io.h"
+#include "stsopt/report.h"
 
 namespace stsopt {
 
@@ -35,7 +36,7 @@ bool WrittenByStsopt(const fs::directory_entry& entry) {
   static const char* const kFiles[] = {"solution.json", "trajectory.csv", "pareto.csv",
                                        "pareto.json",   "tradeoff.md",    "convergence.csv",
                                        "convergence.md", "plan.csv",       "plan.json",
-                                       "summary.md"};
+                                       "summary.md",     kHtmlReportFile};
   // The figures' own lists, so that a figure added there is one this folder may replace.
   static const std::vector<std::string> kFigures = [] {
     std::vector<std::string> names = ParetoFigureNames();  // the front's and the solutions'
