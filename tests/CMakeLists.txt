@@ -8,7 +8,7 @@ include(GoogleTest)
 set(STSOPT_SOLVE_HEAVY_TESTS test_paper_solve test_time_phases test_pareto test_pareto_cli
     test_replay test_ipopt_retry test_warm_start test_mirrored_move test_drive_limits
     test_cli_next_steps test_convergence test_figures_cli test_drive_solve
-    test_random_scenario_solves test_storage_solve test_plan_run)
+    test_random_scenario_solves test_storage_solve test_plan_run test_html_report_sweep)
 # Off where they would not run (`make test-sanitize` without them): their compile is saved too.
 option(STSOPT_BUILD_SOLVE_HEAVY_TESTS "Build the tests labelled solve-heavy" ON)
 
@@ -58,4 +58,17 @@ if(NOT STSOPT_SANITIZE)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR}
                    ${PROJECT_SOURCE_DIR} ${STSOPT_TEST_PYTHON})
   set_tests_properties(install_and_use PROPERTIES LABELS unit TIMEOUT 600)
+endif()
+
+# The HTML report in headless Chromium (README, "Report"): skipped (exit 77) only where chromium,
+# chromedriver or python3-selenium is missing, and failed instead under CI. Not under the
+# sanitizers (make test-sanitize): the page's script is the browser's, not ours to instrument.
+if(NOT STSOPT_SANITIZE)
+  find_program(STSOPT_BROWSER_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  add_test(NAME report_in_browser
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/report_in_browser.sh
+                   $<TARGET_FILE:stsopt_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}
+                   ${STSOPT_BROWSER_PYTHON})
+  set_tests_properties(report_in_browser PROPERTIES LABELS browser TIMEOUT 300
+                       SKIP_RETURN_CODE 77)
 endif()

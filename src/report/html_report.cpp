@@ -164,8 +164,10 @@ bool GatherSolution(const std::string& folder, const std::string& relative,
 }
 
 // One unit per quantity for the whole page, so that two solutions' charts compare.
-Ordered UnitsJson(const std::vector<GatheredSolution>& solutions, double front_energy) {
-  double energy = std::fabs(front_energy), power = 0, force = 0;
+// `front_energy` and `front_power`: the largest of a front's or a plan's own numbers.
+Ordered UnitsJson(const std::vector<GatheredSolution>& solutions, double front_energy,
+                  double front_power) {
+  double energy = std::fabs(front_energy), power = std::fabs(front_power), force = 0;
   for (const GatheredSolution& g : solutions) {
     energy = std::max(energy, std::fabs(g.solution.energy_total()));
     for (const TrajectoryPoint& p : g.solution.trajectory) {
@@ -270,7 +272,7 @@ bool GatherPareto(const std::string& folder, Ordered* data, std::string* error) 
   }
   (*data)["kind"] = "pareto";
   (*data)["title"] = title;
-  (*data)["units"] = UnitsJson(solutions, largest_energy);
+  (*data)["units"] = UnitsJson(solutions, largest_energy, 0.0);
   const Ordered& energy_unit = (*data)["units"]["energy"];
   (*data)["front"] = {{"x_label", "final time t_f"},
                       {"x_unit", {{"name", "s"}, {"si", 1.0}}},
@@ -298,7 +300,7 @@ bool GatherPlan(const std::string& folder, Ordered* data, std::string* error) {
   if (!totals->is_array()) return io::Fail(error, path + ": totals: not an array");
   if (!legs->is_array()) return io::Fail(error, path + ": legs: not an array");
 
-  double largest_energy = 0;
+  double largest_energy = 0, largest_power = 0;
   struct Total {
     double alpha, moves_per_hour, energy_per_move, time, energy, peak_power;
   };
@@ -333,6 +335,7 @@ bool GatherPlan(const std::string& folder, Ordered* data, std::string* error) {
       json["energy_J"] = t.energy;
       json["peak_power_W"] = t.peak_power;
       largest_energy = std::max(largest_energy, std::fabs(t.energy_per_move));
+      largest_power = std::max(largest_power, std::fabs(t.peak_power));
       complete.push_back(t);
     }
     all_totals.push_back(std::move(json));
@@ -361,7 +364,7 @@ bool GatherPlan(const std::string& folder, Ordered* data, std::string* error) {
   const std::vector<GatheredSolution> none;
   (*data)["kind"] = "plan";
   (*data)["title"] = bay;
-  (*data)["units"] = UnitsJson(none, largest_energy);
+  (*data)["units"] = UnitsJson(none, largest_energy, largest_power);
   const Ordered& energy_unit = (*data)["units"]["energy"];
   (*data)["front"] = {{"x_label", "moves per hour"},
                       {"x_unit", {{"name", "moves/h"}, {"si", 1.0}}},
@@ -378,7 +381,7 @@ bool GatherSolve(const std::string& folder, Ordered* data, std::string* error) {
   if (!GatherSolution(folder, ".", &solutions, error)) return false;
   (*data)["kind"] = "solve";
   (*data)["title"] = solutions.front().solution.scenario.name;
-  (*data)["units"] = UnitsJson(solutions, 0.0);
+  (*data)["units"] = UnitsJson(solutions, 0.0, 0.0);
   (*data)["front"] = Ordered();
   (*data)["solutions"] = SolutionsJson(solutions);
   (*data)["plan"] = Ordered();

@@ -212,8 +212,9 @@
     table.textContent = "";
     const columns = [["move", "move", "text"], ["leg", "leg", "text"], ["box", "box", "text"],
                      ["from", "from", "text"], ["to", "to", "text"], ["status", "status", "text"],
-                     ["verified", "verified", "text"], ["time_s", "time [s]"],
-                     ["energy_kWh", "energy [kWh]"], ["peak_kW", "peak [kW]"]];
+                     ["verified", "verified", "text"], ["time_s", "time [s]", null, { si: 1 }],
+                     ["energy_J", "energy [" + units.energy.name + "]", null, units.energy],
+                     ["peak_power_W", "peak [" + units.power.name + "]", null, units.power]];
     const head = html("tr", null, html("thead", null, table));
     for (const c of columns) html("th", c[1], head, c[2]);
     const body = html("tbody", null, table);
@@ -221,7 +222,7 @@
       const row = html("tr", null, body);
       for (const c of columns) {
         const v = leg[c[0]];
-        html("td", v === undefined ? "\u2014" : (typeof v === "number" && c[2] !== "text" ? fmt(v) : String(v)), row, c[2]);
+        html("td", v === undefined ? "\u2014" : (c[3] ? fmt(v / c[3].si) : String(v)), row, c[2]);
       }
     }
   }

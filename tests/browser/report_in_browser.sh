@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# ctest's report_in_browser (tests/CMakeLists.txt): writes a short sweep (whose report.html
+# pareto writes itself), reports its alpha-0.50/ folder as a solve's and a small bay plan, and
+# checks each page in headless Chromium (report_in_browser.py). The screenshots stay in
+# BUILD/test-artifacts/ (README, "Report").
+# usage: report_in_browser.sh STSOPT_BINARY SOURCE_DIR BUILD_DIR PYTHON
+set -euo pipefail
+stsopt=$1 source_dir=$2 build_dir=$3 python=$4
+artifacts=$build_dir/test-artifacts
+work=$build_dir/test-artifacts/report-work
+rm -rf "$work"
+mkdir -p "$work"
+
+set +e
+"$python" -c "import selenium" 2>/dev/null
+has_selenium=$?
+set -e
+if ! command -v chromium >/dev/null 2>&1 || ! command -v chromedriver >/dev/null 2>&1 ||
+   [[ $has_selenium -ne 0 ]]; then
+  message="no chromium, chromedriver or python3-selenium (Debian: chromium chromium-driver python3-selenium, which scripts/install-deps.sh installs)"
+  if [[ -n "${CI:-}" ]]; then
+    echo "FAILED: $message, but CI installs them"
+    exit 1
+  fi
+  echo "SKIPPED: $message"
+  exit 77
+fi
+
+"$stsopt" pareto paper --alphas 0.1:0.2:0.9 --out "$work/pareto" --no-figures --quiet
+"$stsopt" report "$work/pareto/alpha-0.50" --out "$work/pareto/alpha-0.50/report.html" --quiet
+"$stsopt" plan "$source_dir/tests/data/small_bay.json" --out "$work/plan" --no-figures --quiet
+
+status=0
+for kind in pareto:report.png solve:report-solve.png plan:report-plan.png; do
+  folder=${kind%%:*} shot=$artifacts/${kind#*:}
+  [[ $folder == solve ]] && folder=pareto/alpha-0.50
+  echo "== $folder"
+  "$python" "$source_dir/tests/browser/report_in_browser.py" "$work/$folder" "$shot" || status=1
+done
+exit $status
