@@ -16,6 +16,7 @@ packages=(
   libgtest-dev libbenchmark-dev
   python3-dev python3-pybind11 python3-numpy  # the Python module and its tests
   clang libclang-rt-14-dev  # make fuzz: clang and its libFuzzer, ASan and UBSan runtimes
+  chromium chromium-driver python3-selenium  # the HTML report's test in a headless browser
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -10,7 +10,7 @@ stops them. A plan's: one point per complete alpha of plan.json and its legs tab
 screenshot. Exit 0: passed; 1: failed; 77: skipped (no chromium or no selenium), which ctest
 reports as skipped (SKIP_RETURN_CODE).
 
-usage: report_in_browser.py REPORT_DIR SCREENSHOT.png
+usage: report_in_browser.py REPORT_DIR=SCREENSHOT.png ...  (one browser for every page)
 """
 import csv
 import json
@@ -31,7 +31,7 @@ def find_program(names):
 
 
 def main():
-    report_dir, screenshot = sys.argv[1], sys.argv[2]
+    pages = [arg.split("=", 1) for arg in sys.argv[1:]]
     chromium = find_program(["chromium", "chromium-browser"])
     driver_path = find_program(["chromedriver"]) or (
         "/usr/bin/chromedriver" if os.path.exists("/usr/bin/chromedriver") else None)
@@ -50,7 +50,6 @@ def main():
     from selenium.webdriver.common.action_chains import ActionChains
     from selenium.webdriver.support.ui import Select
 
-    page = os.path.abspath(os.path.join(report_dir, "report.html"))
     options = webdriver.ChromeOptions()
     options.binary_location = chromium
     for flag in ["--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
@@ -106,8 +105,9 @@ def main():
         check(len(driver.find_elements(By.CSS_SELECTOR, "#charts svg")) >= 5,
               "the charts against x_p are drawn")
 
-    try:
-        driver.get("file://" + page)
+    def check_page(report_dir, screenshot):
+        print("== " + report_dir)
+        driver.get("file://" + os.path.abspath(os.path.join(report_dir, "report.html")))
         time.sleep(0.3)
         if os.path.exists(os.path.join(report_dir, "plan.json")):
             with open(os.path.join(report_dir, "plan.json")) as f:
@@ -145,6 +145,10 @@ def main():
             print("browser console: %s %s" % (entry["level"], entry["message"]))
             if entry["level"] == "SEVERE":
                 failures.append("console: " + entry["message"])
+
+    try:
+        for report_dir, screenshot in pages:
+            check_page(report_dir, screenshot)
     finally:
         driver.quit()
     if failures:

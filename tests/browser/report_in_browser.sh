@@ -26,15 +26,11 @@ if ! command -v chromium >/dev/null 2>&1 || ! command -v chromedriver >/dev/null
   exit 77
 fi
 
-"$stsopt" pareto paper --alphas 0.1:0.2:0.9 --out "$work/pareto" --no-figures --quiet
+"$stsopt" pareto paper --alphas 0.1:0.2:0.9 --jobs 2 --out "$work/pareto" --no-figures --quiet
 "$stsopt" report "$work/pareto/alpha-0.50" --out "$work/pareto/alpha-0.50/report.html" --quiet
 "$stsopt" plan "$source_dir/tests/data/small_bay.json" --out "$work/plan" --no-figures --quiet
 
-status=0
-for kind in pareto:report.png solve:report-solve.png plan:report-plan.png; do
-  folder=${kind%%:*} shot=$artifacts/${kind#*:}
-  [[ $folder == solve ]] && folder=pareto/alpha-0.50
-  echo "== $folder"
-  "$python" "$source_dir/tests/browser/report_in_browser.py" "$work/$folder" "$shot" || status=1
-done
-exit $status
+"$python" "$source_dir/tests/browser/report_in_browser.py" \
+  "$work/pareto=$artifacts/report.png" \
+  "$work/pareto/alpha-0.50=$artifacts/report-solve.png" \
+  "$work/plan=$artifacts/report-plan.png"
