@@ -185,7 +185,7 @@
       });
       circle.addEventListener("mouseleave", function () { tooltip.hidden = true; });
       circle.addEventListener("click", function () {
-        if (isPlan) selectPlanAlpha(i);
+        if (isPlan) selectPlanAlpha(p.alpha);
         else if (saved) selectSolution(p.solution);
       });
       frontPoints.push(circle);
@@ -196,15 +196,17 @@
   }
 
   // ---- a plan's legs ----
-  function selectPlanAlpha(i) {
-    const point = data.front.points[i];
-    markFront(p => p === point);
+  // The legs of one alpha, with its totals when every leg converged.
+  function selectPlanAlpha(alpha) {
+    markFront(p => p.alpha === alpha);
     const plan = data.plan;
     document.getElementById("plan-section").hidden = false;
-    document.getElementById("plan-alpha").textContent = "at alpha = " + fmt(point.alpha);
-    const totals = plan.totals.find(t => t.alpha === point.alpha);
+    document.getElementById("plan-alpha").textContent = "at alpha = " + fmt(alpha);
+    const totals = plan.totals.find(t => t.alpha === alpha);
     const totalsBox = document.getElementById("plan-totals");
-    totalsBox.textContent = totals ? (totals.legs + " legs, " + totals.converged + " converged, " +
+    totalsBox.textContent = !totals ? "" : !totals.complete
+      ? totals.legs + " legs, only " + totals.converged + " converged: no totals"
+      : (totals.legs + " legs, " + totals.converged + " converged, " +
       totals.verified + " verified; bay time " + fmt(totals.time_s) + " s, " +
       fmt(totals.moves_per_hour) + " moves/h, " + inUnit(totals.energy_per_move_J, units.energy) +
       " per move, peak " + inUnit(totals.peak_power_W, units.power)) : "";
@@ -218,7 +220,7 @@
     const head = html("tr", null, html("thead", null, table));
     for (const c of columns) html("th", c[1], head, c[2]);
     const body = html("tbody", null, table);
-    for (const leg of plan.legs.filter(l => l.alpha === point.alpha)) {
+    for (const leg of plan.legs.filter(l => l.alpha === alpha)) {
       const row = html("tr", null, body);
       for (const c of columns) {
         const v = leg[c[0]];
@@ -414,7 +416,9 @@
     note.textContent = data.kind === "plan"
       ? "A bay plan keeps no leg's trajectory, so there is nothing to animate; solve a leg with stsopt solve for that."
       : "No solution was saved in this folder.";
-    if (data.kind === "plan" && data.front && data.front.points.length) selectPlanAlpha(0);
+    // A plan's first alpha with every leg converged, else its first alpha.
+    if (data.kind === "plan" && data.plan.totals.length)
+      selectPlanAlpha(data.front.points.length ? data.front.points[0].alpha : data.plan.totals[0].alpha);
   }
   // For tests and the curious: what is shown.
   window.stsoptReport = { data: data, selected: () => selected, time: () => time, playing: () => playing };
