@@ -198,6 +198,14 @@ Ordered SolutionsJson(const std::vector<GatheredSolution>& solutions) {
   return json;
 }
 
+// The top-level array `key` of the file at `path`, required.
+bool FindArray(const Json& document, const std::string& path, const char* key, const Json** array,
+               std::string* error) {
+  if (!io::FindField(document, "", key, true, array, error)) return FieldError(path, error);
+  if (!(*array)->is_array()) return io::Fail(error, path + ": " + key + ": not an array");
+  return true;
+}
+
 bool ReadPointNumber(const Json& point, const std::string& where, const char* key, double* value,
                      const std::string& path, std::string* error) {
   return io::ReadNumber(point, where, key, value, error) || FieldError(path, error);
@@ -210,11 +218,9 @@ bool GatherPareto(const std::string& folder, Ordered* data, std::string* error) 
   if (!ReadJsonFile(path, &document, error)) return false;
   const Json* points = nullptr;
   const Json* highlighted = nullptr;
-  if (!io::FindField(document, "", "points", true, &points, error) ||
-      !io::FindField(document, "", "highlighted", true, &highlighted, error))
-    return FieldError(path, error);
-  if (!points->is_array()) return io::Fail(error, path + ": points: not an array");
-  if (!highlighted->is_array()) return io::Fail(error, path + ": highlighted: not an array");
+  if (!FindArray(document, path, "points", &points, error) ||
+      !FindArray(document, path, "highlighted", &highlighted, error))
+    return false;
 
   std::vector<GatheredSolution> solutions;
   std::vector<double> solution_alphas;
@@ -293,12 +299,10 @@ bool GatherPlan(const std::string& folder, Ordered* data, std::string* error) {
   const Json* totals = nullptr;
   const Json* legs = nullptr;
   std::string bay;
-  if (!io::FindField(document, "", "totals", true, &totals, error) ||
-      !io::FindField(document, "", "legs", true, &legs, error) ||
-      !io::ReadString(document, "", "bay", &bay, error))
-    return FieldError(path, error);
-  if (!totals->is_array()) return io::Fail(error, path + ": totals: not an array");
-  if (!legs->is_array()) return io::Fail(error, path + ": legs: not an array");
+  if (!FindArray(document, path, "totals", &totals, error) ||
+      !FindArray(document, path, "legs", &legs, error))
+    return false;
+  if (!io::ReadString(document, "", "bay", &bay, error)) return FieldError(path, error);
 
   double largest_energy = 0, largest_power = 0;
   struct Total {

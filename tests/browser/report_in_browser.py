@@ -148,7 +148,12 @@ def main():
 
     try:
         for report_dir, screenshot in pages:
-            check_page(report_dir, screenshot)
+            try:
+                check_page(report_dir, screenshot)
+            except Exception as error:  # an element missing: that page failed, go on
+                check(False, "%s: %s" % (report_dir, str(error).splitlines()[0]))
+                for entry in driver.get_log("browser"):
+                    print("browser console: %s %s" % (entry["level"], entry["message"]))
     finally:
         driver.quit()
     if failures:

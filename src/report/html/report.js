@@ -209,7 +209,7 @@
       : (totals.legs + " legs, " + totals.converged + " converged, " +
       totals.verified + " verified; bay time " + fmt(totals.time_s) + " s, " +
       fmt(totals.moves_per_hour) + " moves/h, " + inUnit(totals.energy_per_move_J, units.energy) +
-      " per move, peak " + inUnit(totals.peak_power_W, units.power)) : "";
+      " per move, peak " + inUnit(totals.peak_power_W, units.power));
     const table = document.getElementById("legs");
     table.textContent = "";
     const columns = [["move", "move", "text"], ["leg", "leg", "text"], ["box", "box", "text"],
