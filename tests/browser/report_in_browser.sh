@@ -11,15 +11,14 @@ work=$build_dir/test-artifacts/report-work
 rm -rf "$work"
 mkdir -p "$work"
 
-set +e
-"$python" -c "import selenium" 2>/dev/null
-has_selenium=$?
-set -e
-if ! command -v chromium >/dev/null 2>&1 || ! command -v chromedriver >/dev/null 2>&1 ||
-   [[ $has_selenium -ne 0 ]]; then
-  message="no chromium, chromedriver or python3-selenium (Debian: chromium chromium-driver python3-selenium, which scripts/install-deps.sh installs)"
+missing=()
+command -v chromium >/dev/null 2>&1 || missing+=(chromium)
+command -v chromedriver >/dev/null 2>&1 || missing+=(chromium-driver)
+"$python" -c "import selenium" 2>/dev/null || missing+=("python3-selenium (for $python)")
+if ((${#missing[@]} > 0)); then
+  message="missing: ${missing[*]} (Debian packages, which scripts/install-deps.sh installs)"
   if [[ -n "${CI:-}" ]]; then
-    echo "FAILED: $message, but CI installs them"
+    echo "FAILED: $message; CI must run this test"
     exit 1
   fi
   echo "SKIPPED: $message"
