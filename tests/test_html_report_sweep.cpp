@@ -26,7 +26,10 @@ TEST_F(HtmlReportSweep, DataCarriesTheFilesNumbers) {
   options.alphas = {0.3, 0.5, 0.7};
   options.highlight = {0.3, 0.7};
   std::string error;
-  const ParetoFront front = SweepParetoFront(PaperScenario(), options, &error);
+  // A name that would end the page's data element were it not escaped.
+  Scenario scenario = PaperScenario();
+  scenario.name = "paper</script><script>alert(1)</script>";
+  const ParetoFront front = SweepParetoFront(scenario, options, &error);
   ASSERT_EQ(front.converged_count(), 3) << error;
   const fs::path folder = work_ / "sweep";
   ASSERT_TRUE(WriteParetoResults(folder.string(), front, &error)) << error;
@@ -35,7 +38,16 @@ TEST_F(HtmlReportSweep, DataCarriesTheFilesNumbers) {
   ASSERT_TRUE(HtmlReportData(folder.string(), &text, &error)) << error;
   const Json data = Json::parse(text);
   EXPECT_EQ(data["kind"], "pareto");
-  EXPECT_EQ(data["title"], "paper");
+  EXPECT_EQ(data["title"], scenario.name);
+  EXPECT_EQ(data["solutions"][0]["name"], scenario.name);
+  // In the page: the template's own script elements end, no other; the data reads back whole.
+  ASSERT_TRUE(WriteHtmlReport(folder.string(), (folder / kHtmlReportFile).string(), &error))
+      << error;
+  const std::string page = ReadFile(folder / kHtmlReportFile);
+  EXPECT_EQ(page.find("<script>alert"), std::string::npos);
+  const std::string open = "<script type=\"application/json\" id=\"stsopt-data\">";
+  const size_t begin = page.find(open) + open.size();
+  EXPECT_EQ(Json::parse(page.substr(begin, page.find("</script", begin) - begin)), data);
   EXPECT_EQ(data["units"]["energy"]["name"], "J");  // the lab-scale paper: J, W, N
 
   // Every row of pareto.csv is a point, its numbers read back bit for bit.
