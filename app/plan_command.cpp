@@ -10,6 +10,7 @@
 #include "time_limit_argument.h"
 #include "stsopt/bay.h"
 #include "stsopt/figures.h"
+#include "stsopt/report.h"
 #include "stsopt/io.h"
 #include "stsopt/leg_journal.h"
 #include "stsopt/output_directory_lock.h"
@@ -82,6 +83,8 @@ CLI::App* AddPlanCommand(CLI::App* app, PlanArguments* args, PlanMergeArguments*
                       "same command skip them");
   AddBackendOption(command, &args->backend);
   AddTimeLimitOption(command, "each leg's solve", &args->time_limit);
+  command->add_flag("--no-report", args->no_report,
+                    "Do not write DIR/report.html, the interactive HTML report (stsopt report)");
   command->add_flag("--no-verify", args->no_verify,
                     "Do not replay the legs in the time domain (plan.csv says \"skipped\")");
   command->add_flag("--quiet", args->quiet, "No progress and no summary on success");
@@ -149,12 +152,13 @@ int RunPlan(const PlanArguments& args) {
   const auto keep_journal = [&](const std::string& staging, std::string* keep_error) {
     return journal.KeepIn(staging, keep_error);
   };
-  return WritePlanFolder(out, bay, plan, bay_source, keep_journal, args.figures, args.quiet);
+  return WritePlanFolder(out, bay, plan, bay_source, keep_journal, args.figures, args.no_report,
+                         args.quiet);
 }
 
 int WritePlanFolder(const std::string& out, const Bay& bay, const BayPlan& plan,
                     const std::string& bay_source, const KeepJournal& keep_journal,
-                    const FigureArguments& figure_args, bool quiet) {
+                    const FigureArguments& figure_args, bool no_report, bool quiet) {
   std::string error;
   FigureOptions figures;
   if (!figure_args.ApplyTo(&figures, &error)) return Fail(kExitBadInput, error);
@@ -170,13 +174,21 @@ int WritePlanFolder(const std::string& out, const Bay& bay, const BayPlan& plan,
   const bool drawn_all = !plan.shard.whole() || figure_args.no_figures ||
                          plan.converged_count() == 0 ||
                          DrawPlanFigures(staging, bay, plan, figures, &files, &figure_error);
+  // From the staged files themselves, as `stsopt report` reads a folder; a shard has no plan.json
+  // to report (the merge writes the page).
+  const bool write_report = plan.shard.whole() && !no_report;
+  std::string report_error;
+  const bool reported = !write_report ||
+                        WriteHtmlReport(staging, staging + "/" + kHtmlReportFile, &report_error);
   if (!staged.Commit(&error)) return Fail(kExitOutputFailed, error);
   if (!drawn_all) return Fail(kExitOutputFailed, figure_error);
+  if (!reported) return Fail(kExitOutputFailed, report_error);
   files = InFolder(files, staging, out);
   if (!quiet) {
     PrintTotals(plan);
     if (plan.shard.whole()) {
-      std::printf("\nwrote %s/plan.csv, plan.json, summary.md\n", out.c_str());
+      std::printf("\nwrote %s/plan.csv, plan.json, summary.md%s\n", out.c_str(),
+                  write_report ? ", report.html" : "");
     } else {
       std::printf("\nwrote %s/plan.csv, shard.json; join the %d shards with stsopt plan merge\n",
                   out.c_str(), plan.shard.count);

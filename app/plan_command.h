@@ -25,6 +25,7 @@ struct PlanArguments {
   std::string backend;
   double time_limit = 0.0;  // [s] per leg, 0: none
   bool no_verify = false;
+  bool no_report = false;  // skip DIR/report.html
   bool quiet = false;
   FigureArguments figures;
 };
@@ -35,13 +36,13 @@ CLI::App* AddPlanCommand(CLI::App* app, PlanArguments* args, PlanMergeArguments*
 
 int RunPlan(const PlanArguments& args);
 
-// The plan's folder, staged and committed as a whole: plan.csv, plan.json, summary.md and the
-// figures (a shard: plan.csv and shard.json), and the journal that `keep_journal` puts into the
+// The plan's folder, staged and committed as a whole: plan.csv, plan.json, summary.md, the
+// figures and report.html (a shard: plan.csv and shard.json), and the journal that `keep_journal` puts into the
 // staged folder; then the totals on standard output and the exit code the plan's legs earn.
 // Called with `out`'s lock held.
 using KeepJournal = std::function<bool(const std::string& staging, std::string* error)>;
 int WritePlanFolder(const std::string& out, const Bay& bay, const BayPlan& plan,
                     const std::string& bay_source, const KeepJournal& keep_journal,
-                    const FigureArguments& figures, bool quiet);
+                    const FigureArguments& figures, bool no_report, bool quiet);
 
 }  // namespace stsopt::cli

@@ -16,11 +16,14 @@ namespace stsopt::cli {
 CLI::App* AddPlanMergeCommand(CLI::App* plan, PlanMergeArguments* args) {
   CLI::App* command = plan->add_subcommand(
       "merge", "Join the shard folders of `stsopt plan --shard I/N` (every I of one N, once "
-               "each) into the plan.csv, plan.json, summary.md and figures one run writes.");
+               "each) into the plan.csv, plan.json, summary.md, figures and report.html one run "
+               "writes.");
   command->add_option("shards", args->shards, "The shards' output folders")->required();
   command->add_option("--out", args->out,
                       "Output folder (default results/<bay name>-plan), replaced as a whole; it "
                       "gets the shards' journals too");
+  command->add_flag("--no-report", args->no_report,
+                    "Do not write OUT/report.html, the interactive HTML report (stsopt report)");
   command->add_flag("--quiet", args->quiet, "No summary on success");
   args->figures.AddTo(command, "Write the plan's files only");
   return command;
@@ -47,7 +50,8 @@ int RunPlanMerge(const PlanMergeArguments& args) {
     return WriteFileAtomically((std::filesystem::path(staging) / kLegJournalName).string(),
                                journal_text, write_error);
   };
-  return WritePlanFolder(out, bay, plan, "", keep_journal, args.figures, args.quiet);
+  return WritePlanFolder(out, bay, plan, "", keep_journal, args.figures, args.no_report,
+                         args.quiet);
 }
 
 }  // namespace stsopt::cli

@@ -14,6 +14,7 @@ namespace stsopt::cli {
 struct PlanMergeArguments {
   std::vector<std::string> shards;
   std::string out;
+  bool no_report = false;  // skip OUT/report.html
   bool quiet = false;
   FigureArguments figures;
 };
