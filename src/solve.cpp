@@ -111,6 +111,15 @@ Solution Solve(const Scenario& scenario, const SolveOptions& options,
   settings.complementarity_tolerance = options.complementarity_tolerance;
   settings.print_level = options.print_level;
   settings.options = options.ipopt_options;
+  // A cold start of a slow move (the automatic resolution bound: energy outweighs time) keeps
+  // IPOPT's adaptive barrier rule from falling back to its monotone mode, as a warm start
+  // does (ipopt_solver.cpp). There the fallback drove mu to 1e-10 with the dual infeasibility
+  // still ~1, then back up to 1e-5: tests/data/real40t-unit.json (N 30, d 2) took 496 / 204 /
+  // 233 / 315 iterations at alpha 0.1 / 0.5 / 0.9 / 0.99, 200 / 213 / 296 / 253 without it, all
+  // verified. Not for other moves: the presets at alpha 0.1 / 0.5 / 0.9 would go from 192 / 173
+  // / 186 (post-panamax) and 152 / 203 / 189 (megamax) to 184 / 150 / 145 and 154 / 245 / 250.
+  if (warm_start == nullptr && transcription::HasAutomaticResolutionBound(frame.scenario()))
+    settings.options.emplace("adaptive_mu_globalization", "never-monotone-mode");
   if (options.progress) {
     // IPOPT sees the scaled objective; people read the scenario's own J (as in the summary).
     const double objective_scale = problem.scaling().objective;
