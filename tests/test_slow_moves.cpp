@@ -2,7 +2,7 @@
 // much as 1 J), whose optimum is a move of minutes (issue 8, item 1's "cases like the one
 // above"). The guess's duration from the objective is checked against its closed form; the
 // automatic resolution bound applies to that case and to no other built-in or test scenario;
-// and the issue's own case converges cold within the 300-iteration target, with every
+// and the issue's own case converges cold within the 300-iteration target (alpha 0.1 and 0.9), with every
 // collocation defect below 1e-6 in the NLP's units, to a plan the drive replay verifies.
 #include <gtest/gtest.h>
 
@@ -80,11 +80,15 @@ TEST(SlowMoves, OnlyAnEnergyHeavyObjectiveGetsTheAutomaticBound) {
   EXPECT_EQ(transcription::ResolutionBoundOf(own), 0.5);
 }
 
-// The issue's own case at its default discretization (timed ends, N 30, d 2), alpha 0.9, as a
-// user runs it: one cold solve, no options (measured: 233 iterations, 16 s; a 90.1 s move).
-TEST(SlowMoves, TheIssuesCaseWithoutObjectiveScalesConvergesColdAndVerifies) {
+// The issue's own case at its default discretization (timed ends, N 30, d 2) as a user runs it:
+// one cold solve, no options, at the energy-heavy alpha 0.1 and the time-heavy 0.9 (measured:
+// 200 and 296 iterations, 12 and 16 s; 95.2 s and 90.1 s moves; with IPOPT's monotone fallback
+// in the adaptive barrier rule, solve.cpp, 496 and 233).
+class IssueCase : public ::testing::TestWithParam<double> {};
+
+TEST_P(IssueCase, WithoutObjectiveScalesConvergesColdWithin300IterationsAndVerifies) {
   Scenario scenario = Load(kUnitCase);
-  scenario.alpha = 0.9;
+  scenario.alpha = GetParam();
   const Solution solution = Solve(scenario, SolveOptions{});
   ASSERT_TRUE(solution.summary.converged()) << solution.summary.FullReport();
   EXPECT_LE(solution.summary.iterations, 300);
@@ -107,6 +111,8 @@ TEST(SlowMoves, TheIssuesCaseWithoutObjectiveScalesConvergesColdAndVerifies) {
   EXPECT_LT(std::fabs(drive.end_depth_error), 0.01);
   EXPECT_LT(std::fabs(drive.end_speed_error), 0.01);
 }
+
+INSTANTIATE_TEST_SUITE_P(SlowMoves, IssueCase, ::testing::Values(0.1, 0.9));
 
 }  // namespace
 }  // namespace stsopt
