@@ -123,6 +123,7 @@ add_library(stsopt
   src/transcription/resolution_bound.cpp
   src/transcription/trajectory_points.cpp
   src/transcription/initial_guess.cpp
+  src/transcription/guess_stretch.cpp
   src/transcription/characteristic_scales.cpp
   src/transcription/solver_frame.cpp
   src/nlp/scaled_problem.cpp

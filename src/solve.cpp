@@ -118,8 +118,8 @@ Solution Solve(const Scenario& scenario, const SolveOptions& options,
   // 233 / 315 iterations at alpha 0.1 / 0.5 / 0.9 / 0.99, 200 / 213 / 296 / 253 without it, all
   // verified. Not for other moves: the presets at alpha 0.1 / 0.5 / 0.9 would go from 192 / 173
   // / 186 (post-panamax) and 152 / 203 / 189 (megamax) to 184 / 150 / 145 and 154 / 245 / 250.
-  if (warm_start == nullptr && transcription::HasAutomaticResolutionBound(frame.scenario()))
-    settings.options.emplace("adaptive_mu_globalization", "never-monotone-mode");
+  settings.never_monotone_barrier =
+      warm_start == nullptr && transcription::HasAutomaticResolutionBound(frame.scenario());
   if (options.progress) {
     // IPOPT sees the scaled objective; people read the scenario's own J (as in the summary).
     const double objective_scale = problem.scaling().objective;

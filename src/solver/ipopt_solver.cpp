@@ -395,9 +395,10 @@ IpoptResult RunIpopt(const nlp::Problem& problem, const IpoptSettings& settings,
     options.SetStringValue("warm_start_init_point", "yes");
     PushLittle(&options, "warm_start_");
     options.SetNumericValue("warm_start_mult_bound_push", 1e-6);
-    options.SetStringValue("adaptive_mu_globalization", "never-monotone-mode");
     options.SetNumericValue("mu_max", 1e-4);
   }
+  if (primal_dual_start || settings.never_monotone_barrier)
+    options.SetStringValue("adaptive_mu_globalization", "never-monotone-mode");
   for (const auto& [name, value] : settings.options) {
     if (!ApplyOption(*app, name, value, &result.message)) {
       result.status = SolveStatus::kInvalidInput;

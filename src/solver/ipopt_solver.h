@@ -29,6 +29,9 @@ struct IpoptSettings {
   // of kStallRegularization or more; 0: never. SolveWithIpopt sets it on a cold start that it
   // may retry, so that a start IPOPT is lost on costs seconds, not the whole time limit.
   int stall_iterations = 0;
+  // Keep IPOPT's adaptive barrier rule from falling back to its monotone mode, as a warm start
+  // always does. Solve sets it on the cold start of a slow move (solve.cpp says why).
+  bool never_monotone_barrier = false;
 };
 
 // A healthy solve regularizes the Hessian by 1e3 at most (README, "Solve one move").

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <initializer_list>
 #include <limits>
 #include <optional>
 
@@ -10,6 +9,7 @@
 #include "transcription/collocation_defects.h"
 #include "transcription/drive_limit_rows.h"
 #include "transcription/epigraph_rows.h"
+#include "transcription/guess_stretch.h"
 #include "transcription/initial_guess.h"
 #include "transcription/interval_duration_rows.h"
 #include "transcription/resolution_bound.h"
@@ -82,36 +82,6 @@ std::vector<std::unique_ptr<RowFamily>> PointFamilies(
     for (auto& family : piece->PointFamilies(scenario, stages, units, first_interval))
       made.push_back(std::move(family));
   return made;
-}
-
-// The guess's timing for a problem with a resolution bound of `periods`: stretched toward the
-// objective's own duration (ObjectiveTransferTime), as far as the bound lets every interval
-// of the guess go, measured like the bound's rows against the sway period at the interval's
-// rope (here the shorter end's). Every interval's duration grows with the transfer time in
-// proportion, so one look at the fast guess gives the longest the bound allows.
-GuessTiming ResolvedStretch(const Scenario& horizontal, const GuessTiming& fast, double periods,
-                            const SpatialStages& spatial,
-                            std::initializer_list<const TimeStages*> time_phases) {
-  const InitialGuess probe(horizontal, fast);
-  const double g = horizontal.crane.gravity;
-  double worst = 0.0;  // the fast guess's longest interval, in sway periods
-  auto interval = [&](double from, double to, int intervals) {
-    const GuessPoint a = probe.At(from), b = probe.At(to);
-    const double rope = std::min(a.state[model::kSpatialRope], b.state[model::kSpatialRope]);
-    const double duration = (b.state[model::kTime] - a.state[model::kTime]) / intervals;
-    worst = std::max(worst, duration / (2.0 * M_PI * std::sqrt(rope / g)));
-  };
-  const std::vector<double>& grid = spatial.grid();
-  for (size_t k = 0; k + 1 < grid.size(); ++k) interval(grid[k], grid[k + 1], 1);
-  for (const TimeStages* phase : time_phases)
-    if (phase != nullptr)
-      interval(phase->window().from, phase->window().to, phase->layout().intervals());
-  GuessTiming stretched = fast;
-  const double longest = worst > 0.0 ? fast.transfer_time * periods / worst : fast.transfer_time;
-  stretched.transfer_time = std::clamp(ObjectiveTransferTime(horizontal, fast),
-                                       fast.transfer_time,
-                                       std::max(fast.transfer_time, longest));
-  return stretched;
 }
 
 }  // namespace
