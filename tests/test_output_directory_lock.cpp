@@ -2,6 +2,7 @@
 // first run's pid; the lock goes with the run that held it, however that run ends.
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -71,7 +72,7 @@ TEST_F(OutputDirectoryLockTest, ASecondLockOnTheSameFolderIsRefusedUntilTheFirst
   EXPECT_EQ(first.lock_path(), LockFile().string());
   EXPECT_EQ(ReadFile(LockFile()), "pid " + std::to_string(getpid()) + ", stsopt solve\n");
 
-  OutputDirectoryLock second(Out());  // its own open file: flock refuses it in one process too
+  OutputDirectoryLock second(Out());  // the same process: refused all the same
   EXPECT_FALSE(second.Acquire("stsopt pareto", &error));
   EXPECT_NE(error.find("another stsopt run (pid " + std::to_string(getpid()) + ", stsopt solve)"),
             std::string::npos) << error;
@@ -119,6 +120,35 @@ TEST_F(OutputDirectoryLockTest, AForkedChildDoesNotKeepTheLock) {
   ExitCodeOf(holder);
   OutputDirectoryLock after(Out());
   EXPECT_TRUE(after.Acquire("test", &error)) << error;  // the sleeping grandchild holds nothing
+}
+
+// The race that made the test above flaky, made certain: a child that has not run any fork
+// handler yet (here: one that never runs them, forked by the raw system call) still shares the
+// lock file's open description. The lock must go with its holder all the same.
+TEST_F(OutputDirectoryLockTest, AChildThatRanNoForkHandlerDoesNotKeepTheLock) {
+  const pid_t holder = fork();
+  if (holder == 0) {
+    OutputDirectoryLock lock(Out());
+    std::string ignored;
+    if (!lock.Acquire("holder", &ignored)) _exit(1);
+    if (syscall(SYS_clone, SIGCHLD, 0, 0, 0, 0) == 0) {
+      const int null = open("/dev/null", O_RDWR);
+      dup2(null, STDOUT_FILENO);
+      dup2(null, STDERR_FILENO);
+      sleep(5);
+      _exit(0);
+    }
+    pause();  // until killed
+    _exit(0);
+  }
+  ASSERT_TRUE(WaitUntilLockedBy(LockFile(), holder));
+  std::string error;
+  OutputDirectoryLock while_held(Out());
+  EXPECT_FALSE(while_held.Acquire("test", &error));
+  kill(holder, SIGKILL);
+  ExitCodeOf(holder);
+  OutputDirectoryLock after(Out());
+  EXPECT_TRUE(after.Acquire("test", &error)) << error;
 }
 
 TEST_F(OutputDirectoryLockTest, EveryCommandThatWritesIsRefusedWhileAnotherRunHoldsTheFolder) {

@@ -6,14 +6,17 @@
 
 namespace stsopt {
 
-// An flock(2) on DIR.stsopt-lock beside DIR (inside DIR, as DIR/.stsopt-lock, when DIR's parent
-// cannot be written, so that no run can replace DIR as a whole), held from Acquire() until
-// Release() or the destructor. The kernel drops it when the process ends however it ends, so a
-// killed run leaves no stale lock; the file holds the holder's pid and command, for the message
-// a second run prints. Release() removes the file (while still holding the lock: a run that
-// opened it meanwhile sees it gone and locks the new one) and the parents Acquire() created.
-// Forked children (pareto's workers) close their copy at once: they never hold the lock of a
-// parent that was killed, and closing a copy does not release the parent's flock.
+// A POSIX record lock (fcntl F_SETLK) on DIR.stsopt-lock beside DIR (inside DIR, as
+// DIR/.stsopt-lock, when DIR's parent cannot be written, so that no run can replace DIR as a
+// whole), held from Acquire() until Release() or the destructor. The kernel drops it when the
+// process ends however it ends, so a killed run leaves no stale lock; and a record lock is never
+// inherited over fork, so pareto's workers hold nothing once their parent is gone. The file holds
+// the holder's pid and command, for the message a second run prints. Release() removes the file
+// (while still holding the lock: a run that opened it meanwhile sees it gone and locks the new
+// one) and the parents Acquire() created.
+// Record locks belong to the process, so a second lock of the same folder in this process is
+// refused by a table of the locks it holds, checked before the file is opened. Do not open the
+// lock file otherwise in a process that holds it: closing any descriptor of it drops the lock.
 class OutputDirectoryLock {
  public:
   explicit OutputDirectoryLock(const std::string& directory);

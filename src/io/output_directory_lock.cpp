@@ -2,17 +2,15 @@
 #include "stsopt/output_directory_lock.h"
 
 #include <fcntl.h>
-#include <pthread.h>
-#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include <atomic>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include "io/temporary_names.h"
 
@@ -24,37 +22,55 @@ namespace {
 
 std::string Quoted(const std::string& path) { return "\"" + path + "\""; }
 
-// The lock descriptors this process holds, closed in every forked child (there is no
-// close-on-fork flag; O_CLOEXEC covers exec). Atomics: the child handler may not take a mutex.
-constexpr int kHeldSlots = 8;
-std::atomic<int> held_descriptors[kHeldSlots];
+// The locks this process holds. A POSIX record lock belongs to the process, so a second
+// F_SETLK on the same file from this process would succeed: this table refuses it instead, and
+// it is consulted before the file is opened, since closing any descriptor of a locked file
+// drops this process's lock on it. Entries carry the pid that made them: a forked child (which
+// holds no record locks) ignores its parent's.
+struct HeldLock {
+  std::string path;
+  dev_t device;
+  ino_t inode;
+  pid_t owner;
+  std::string holder;  // as written into the file
+};
+std::mutex held_mutex;
+std::vector<HeldLock>& HeldLocks() {
+  static std::vector<HeldLock> held;
+  return held;
+}
 
-void CloseHeldLocksInChild() {
-  for (std::atomic<int>& slot : held_descriptors) {
-    const int fd = slot.exchange(-1);
-    if (fd >= 0) close(fd);
+// The holder text of this process's lock on `path`, if it holds one; call with held_mutex.
+const HeldLock* HeldByThisProcess(const std::string& path) {
+  struct stat named {};
+  const bool exists = stat(path.c_str(), &named) == 0;
+  for (const HeldLock& lock : HeldLocks()) {
+    if (lock.owner != getpid()) continue;
+    if (lock.path == path ||
+        (exists && lock.device == named.st_dev && lock.inode == named.st_ino))
+      return &lock;
+  }
+  return nullptr;
+}
+
+void ForgetHeld(const std::string& path) {
+  std::vector<HeldLock>& held = HeldLocks();
+  for (auto it = held.begin(); it != held.end(); ++it) {
+    if (it->path == path && it->owner == getpid()) {
+      held.erase(it);
+      return;
+    }
   }
 }
 
-void RememberHeld(int fd) {
-  static std::once_flag registered;
-  std::call_once(registered, [] {
-    for (std::atomic<int>& slot : held_descriptors) slot = -1;
-    pthread_atfork(nullptr, nullptr, CloseHeldLocksInChild);
-  });
-  for (std::atomic<int>& slot : held_descriptors) {
-    int empty = -1;
-    if (slot.compare_exchange_strong(empty, fd)) return;
-  }
-  // More locks at once than slots: this one stays open in children, which only delays its
-  // release after a kill until they end.
-}
-
-void ForgetHeld(int fd) {
-  for (std::atomic<int>& slot : held_descriptors) {
-    int held = fd;
-    if (slot.compare_exchange_strong(held, -1)) return;
-  }
+// A write lock on the whole file, not waiting; errno as fcntl left it on failure.
+bool LockWholeFile(int fd) {
+  struct flock whole {};
+  whole.l_type = F_WRLCK;
+  whole.l_whence = SEEK_SET;
+  whole.l_start = 0;
+  whole.l_len = 0;
+  return fcntl(fd, F_SETLK, &whole) == 0;
 }
 
 // Beside the folder, unless its parent cannot take a file: then no run can replace the folder
@@ -108,6 +124,7 @@ bool OutputDirectoryLock::CreateParents(std::string* error) {
 
 bool OutputDirectoryLock::Acquire(const std::string& holder, std::string* error) {
   if (fd_ >= 0) return true;
+  const std::lock_guard<std::mutex> guard(held_mutex);
   const auto fail = [&](const std::string& reason) {
     if (error != nullptr) *error = reason;
     Release();  // the parents made for the lock file
@@ -117,6 +134,10 @@ bool OutputDirectoryLock::Acquire(const std::string& holder, std::string* error)
   constexpr int kAttempts = 20;
   for (int attempt = 0; attempt < kAttempts; ++attempt) {
     if (!CreateParents(error)) return fail(error != nullptr ? *error : "");
+    if (const HeldLock* mine = HeldByThisProcess(lock_path_))
+      return fail("another stsopt run (" + mine->holder + ") is writing the output folder " +
+                  Quoted(shown_) + " (it holds " + Quoted(lock_path_) +
+                  "); wait for it to end, or write to another folder");
     const int fd = open(lock_path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0666);
     if (fd < 0) {
       if (errno == ENOENT) continue;  // a parent was removed by a run that ended
@@ -124,11 +145,11 @@ bool OutputDirectoryLock::Acquire(const std::string& holder, std::string* error)
                   ": cannot create its lock file " + Quoted(lock_path_) + ": " +
                   std::strerror(errno));
     }
-    if (flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    if (!LockWholeFile(fd)) {
       const int lock_error = errno;
       const std::string other = HolderOf(fd);
       close(fd);
-      if (lock_error == EWOULDBLOCK)
+      if (lock_error == EACCES || lock_error == EAGAIN)
         return fail("another stsopt run (" + other + ") is writing the output folder " +
                     Quoted(shown_) + " (it holds " + Quoted(lock_path_) +
                     "); wait for it to end, or write to another folder");
@@ -141,12 +162,13 @@ bool OutputDirectoryLock::Acquire(const std::string& holder, std::string* error)
       close(fd);  // removed or replaced as its holder ended: lock the file there now
       continue;
     }
-    const std::string text = "pid " + std::to_string(getpid()) + ", " + holder + "\n";
+    const std::string recorded = "pid " + std::to_string(getpid()) + ", " + holder;
+    const std::string text = recorded + "\n";
     if (ftruncate(fd, 0) != 0 || pwrite(fd, text.data(), text.size(), 0) < 0) {
       // Only the message of a second run would lack the pid; the lock itself holds.
     }
     fd_ = fd;
-    RememberHeld(fd_);
+    HeldLocks().push_back({lock_path_, locked.st_dev, locked.st_ino, getpid(), recorded});
     return true;
   }
   return fail("cannot lock the output folder " + Quoted(shown_) + ": its lock file " +
@@ -155,8 +177,9 @@ bool OutputDirectoryLock::Acquire(const std::string& holder, std::string* error)
 
 void OutputDirectoryLock::Release() {
   if (fd_ >= 0) {
+    const std::lock_guard<std::mutex> guard(held_mutex);
     unlink(lock_path_.c_str());  // before the close: see the class comment
-    ForgetHeld(fd_);
+    ForgetHeld(lock_path_);
     close(fd_);
     fd_ = -1;
   }
