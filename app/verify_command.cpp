@@ -54,10 +54,21 @@ int VerifyFolder(const std::string& directory, const VerifyArguments& args) {
     return Fail(kExitOutputFailed, error);
   if (!args.quiet) {
     const Scenario& s = solution.scenario;
-    std::printf("stsopt verify: %s: %s, alpha %.4g, %s, objective %.6f\n\n%s", path.c_str(),
+    std::printf("stsopt verify: %s: %s, alpha %.4g, %s, objective %.6f\n", path.c_str(),
                 s.name.c_str(), s.alpha, DiscretizationLabel(s.discretization).c_str(),
-                solution.summary.objective,
-                VerificationReport(verification).c_str());
+                solution.summary.objective);
+    // The bound the NLP had, as solution.json records it: a plan at it is the grid's, not the
+    // crane's.
+    if (solution.resolution_bound > 0.0) {
+      std::printf("resolution bound: every interval within %.3g sway periods (%s), %d "
+                  "interval%s at it\n",
+                  solution.resolution_bound,
+                  solution.resolution_bound_automatic ? "set automatically"
+                                                      : "discretization.max_interval_periods",
+                  solution.intervals_at_resolution_bound,
+                  solution.intervals_at_resolution_bound == 1 ? "" : "s");
+    }
+    std::printf("\n%s", VerificationReport(verification).c_str());
     if (args.write) std::printf("\nwrote the verification into %s\n", path.c_str());
   }
   if (!verification.verified()) {

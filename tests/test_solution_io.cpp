@@ -48,6 +48,21 @@ const Solution& FasterSolution() {
   return solution;
 }
 
+// A slow move under the automatic resolution bound: the 40 t case without an `objective`
+// block at alpha 0.1, N 20 (measured: 186 iterations, 5 s, 10 intervals at the bound).
+const Solution& BoundedSolution() {
+  static const Solution solution = [] {
+    Scenario scenario;
+    std::string error;
+    EXPECT_TRUE(LoadScenario(STSOPT_SOURCE_DIR "/tests/data/real40t-unit.json", &scenario, &error))
+        << error;
+    scenario.alpha = 0.1;
+    scenario.discretization.intervals = 20;
+    return Solve(scenario, SolveOptions{});
+  }();
+  return solution;
+}
+
 const Verification& PaperVerification() {
   static const Verification verification = Verify(PaperSolution());
   return verification;
@@ -373,6 +388,28 @@ const BadSolution kBadSolutions[] = {
     {"UnknownBackend", [](Json& d) { d["backend"] = "ma57"; }, {"backend", "ma57", "ipopt-ldl"}},
     {"UnknownField", [](Json& d) { d["colour"] = "blue"; }, {"colour", "unknown"}},
     {"VerificationNotAnObject", [](Json& d) { d["verification"] = 1; }, {"verification"}},
+    // The paper has no bound: a file that claims one is not this transcription's.
+    {"ResolutionBoundNotTheTranscriptions",
+     [](Json& d) { d.at("resolution_bound")["max_interval_periods"] = 0.5; },
+     {"resolution_bound.max_interval_periods", "0.5", "none"}},
+    {"ResolutionBoundNotPositive",
+     [](Json& d) { d.at("resolution_bound")["max_interval_periods"] = 0.0; },
+     {"resolution_bound.max_interval_periods", "> 0"}},
+    {"ResolutionBoundCalledAutomatic",
+     [](Json& d) { d.at("resolution_bound")["automatic"] = true; },
+     {"resolution_bound.automatic", "true"}},
+    {"ResolutionBoundAutomaticNotABoolean",
+     [](Json& d) { d.at("resolution_bound")["automatic"] = "yes"; },
+     {"resolution_bound.automatic", "true or false"}},
+    {"ResolutionBoundAutomaticMissing",
+     [](Json& d) { d.at("resolution_bound").erase("automatic"); },
+     {"resolution_bound.automatic: missing"}},
+    {"IntervalsAtBoundNotTheSolutions",
+     [](Json& d) { d.at("resolution_bound")["intervals_at_bound"] = 2; },
+     {"resolution_bound.intervals_at_bound", "2", "nlp_solution.x gives 0"}},
+    {"ResolutionBoundUnknownField",
+     [](Json& d) { d.at("resolution_bound")["colour"] = "blue"; },
+     {"colour", "unknown"}},
 };
 
 INSTANTIATE_TEST_SUITE_P(SolutionJson, ParseBadSolution, testing::ValuesIn(kBadSolutions),
@@ -426,6 +463,49 @@ TEST(ParseSolution, TakesAFileWithoutVerificationOrMultipliers) {
   EXPECT_TRUE(read.iterate.constraint_multipliers.empty());
   document.erase("verification");
   EXPECT_TRUE(ParseSolution(document.dump(), &read, &error)) << error;
+}
+
+// What bound the NLP had, and whether the solve chose it, read back as written; a file from
+// before the field reads as the transcription gives it.
+TEST(ParseSolution, RecordsTheResolutionBoundAndWhetherItWasAutomatic) {
+  const Solution& solved = BoundedSolution();
+  ASSERT_TRUE(solved.summary.converged()) << solved.summary.FullReport();
+  ASSERT_GT(solved.intervals_at_resolution_bound, 0);  // else the count below proves little
+  Json document = Json::parse(SolutionToJson(solved));
+  const Json& bound = document.at("resolution_bound");
+  EXPECT_EQ(bound.at("max_interval_periods"), 0.25);
+  EXPECT_EQ(bound.at("automatic"), true);
+  EXPECT_EQ(bound.at("intervals_at_bound"), solved.intervals_at_resolution_bound);
+  Solution read;
+  std::string error;
+  ASSERT_TRUE(ParseSolution(document.dump(), &read, &error)) << error;
+  EXPECT_EQ(read.resolution_bound, 0.25);
+  EXPECT_TRUE(read.resolution_bound_automatic);
+  EXPECT_EQ(read.intervals_at_resolution_bound, solved.intervals_at_resolution_bound);
+  // The summary of the read solution says what the solve's said.
+  EXPECT_EQ(ResultReport(read), ResultReport(solved));
+  // Said not automatic, or another bound, the file is refused, the field named.
+  Json manual = document;
+  manual.at("resolution_bound")["automatic"] = false;
+  EXPECT_FALSE(ParseSolution(manual.dump(), &read, &error));
+  EXPECT_NE(error.find("resolution_bound.automatic"), std::string::npos) << error;
+  Json other = document;
+  other.at("resolution_bound")["max_interval_periods"] = nullptr;
+  EXPECT_FALSE(ParseSolution(other.dump(), &read, &error));
+  EXPECT_NE(error.find("resolution_bound.max_interval_periods: null"), std::string::npos) << error;
+  // Before the field: the transcription's bound, which the reader's own rows are built with.
+  document.erase("resolution_bound");
+  Solution old;
+  ASSERT_TRUE(ParseSolution(document.dump(), &old, &error)) << error;
+  EXPECT_EQ(old.resolution_bound, 0.25);
+  EXPECT_TRUE(old.resolution_bound_automatic);
+  EXPECT_EQ(old.intervals_at_resolution_bound, solved.intervals_at_resolution_bound);
+
+  // Without a bound: null, not automatic, none at it.
+  const Json paper = Json::parse(SolutionToJson(PaperSolution()));
+  EXPECT_TRUE(paper.at("resolution_bound").at("max_interval_periods").is_null());
+  EXPECT_EQ(paper.at("resolution_bound").at("automatic"), false);
+  EXPECT_EQ(paper.at("resolution_bound").at("intervals_at_bound"), 0);
 }
 
 TEST(ParseSolution, RecordsTheBackendThatSolvedIt) {

@@ -180,6 +180,13 @@ std::string SolutionToJson(const Solution& solution, const Verification* verific
   json["alpha"] = solution.scenario.alpha;
   json["objective"] = summary.objective;
   json["final_time"] = solution.final_time;
+  // The bound the NLP had on every interval (null for none), whether the solve chose it
+  // (no `objective` block at crane scale) or the scenario did, and how many intervals it holds.
+  json["resolution_bound"] = {
+      {"max_interval_periods",
+       solution.resolution_bound > 0.0 ? Ordered(solution.resolution_bound) : Ordered(nullptr)},
+      {"automatic", solution.resolution_bound_automatic},
+      {"intervals_at_bound", solution.intervals_at_resolution_bound}};
   json["energy"] = EnergyJson(solution);
   if (solution.scenario.drives.storage) json["storage"] = StorageJson(solution);
   json["iterations"] = summary.iterations;

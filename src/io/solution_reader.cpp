@@ -11,6 +11,8 @@
 #include "stsopt/io.h"
 #include "transcription/collocation_problem.h"
 #include "transcription/energy_breakdown.h"
+#include "transcription/interval_duration_rows.h"
+#include "transcription/resolution_bound.h"
 #include "transcription/storage_outcome.h"
 #include "transcription/solver_frame.h"
 #include "util/enum_names.h"
@@ -129,6 +131,42 @@ bool ReadIterate(const Json& root, NlpIterate* iterate, std::string* error) {
                      &iterate->constraint_multipliers, error);
 }
 
+// The recorded resolution bound, optional (files from before it was recorded): absent, the
+// transcription's own is taken. *recorded says whether the file had it.
+bool ReadResolutionBound(const Json& root, Solution* solution, bool* recorded,
+                         std::string* error) {
+  const Json* bound = nullptr;
+  *recorded = false;
+  if (!ReadObject(root, "resolution_bound", {"max_interval_periods", "automatic",
+                                             "intervals_at_bound"},
+                  false, &bound, error))
+    return false;
+  if (bound == nullptr) return true;
+  const Json* periods = nullptr;
+  const Json* automatic = nullptr;
+  if (!FindField(*bound, "resolution_bound", "max_interval_periods", true, &periods, error) ||
+      !FindField(*bound, "resolution_bound", "automatic", true, &automatic, error))
+    return false;
+  solution->resolution_bound = 0.0;
+  if (!periods->is_null()) {
+    if (!ToNumber(*periods, "resolution_bound.max_interval_periods", &solution->resolution_bound,
+                  error))
+      return false;
+    if (!(solution->resolution_bound > 0.0))
+      return Fail(error, "resolution_bound.max_interval_periods: must be > 0 sway periods, or "
+                         "null for none (got " + Number(solution->resolution_bound) + ")");
+  }
+  if (!automatic->is_boolean())
+    return Fail(error, std::string("resolution_bound.automatic: expected true or false, got ") +
+                           automatic->type_name());
+  solution->resolution_bound_automatic = automatic->get<bool>();
+  if (!ReadInteger(*bound, "resolution_bound", "intervals_at_bound",
+                   &solution->intervals_at_resolution_bound, error, true))
+    return false;
+  *recorded = true;
+  return true;
+}
+
 // The trajectory as numbers, its columns checked against ours: all of them, or those before
 // the phase column (a file from before the time phases) or before the store's columns (from
 // before the DC-bus store); *count says which.
@@ -212,8 +250,8 @@ bool CheckMultipliersAllOrNone(const NlpIterate& iterate, std::string* error) {
 // (final time, energies, trajectory) must be what it gives: a stored solution is replayed from
 // x, so a file whose summary says something else would report on a solution it does not hold.
 // Sets the trajectory from x, which also gives the fields the file does not hold (interval).
-bool CheckAgainstTranscription(const std::vector<std::vector<double>>& rows, Solution* read,
-                               std::string* error) {
+bool CheckAgainstTranscription(const std::vector<std::vector<double>>& rows,
+                               bool bound_recorded, Solution* read, std::string* error) {
   const Solution& solution = *read;
   // nlp_solution is in the solver's frame, the trajectory in the scenario's (solver_frame.h).
   const transcription::SolverFrame frame(solution.scenario);
@@ -257,6 +295,31 @@ bool CheckAgainstTranscription(const std::vector<std::vector<double>>& rows, Sol
   const double storage = transcription::StorageOf(problem, x).energy;
   if (!Agrees(solution.storage.energy, storage))
     return differs("energy.storage", solution.storage.energy, storage);
+  // The bound is part of the transcription (its rows): the file's must be the one it builds.
+  const double bound = problem.scenario().discretization.max_interval_periods.value_or(0.0);
+  const bool automatic = transcription::HasAutomaticResolutionBound(frame.scenario());
+  const int at_bound = transcription::IntervalsAtDurationBound(problem, x);
+  if (bound_recorded) {
+    if (solution.resolution_bound != bound) {
+      return Fail(error, "resolution_bound.max_interval_periods: " +
+                             (solution.resolution_bound > 0.0 ? Number(solution.resolution_bound)
+                                                              : std::string("null")) +
+                             ", but the scenario's transcription has " +
+                             (bound > 0.0 ? Number(bound) : std::string("none")));
+    }
+    if (solution.resolution_bound_automatic != automatic) {
+      return Fail(error, std::string("resolution_bound.automatic: ") +
+                             (automatic ? "false" : "true") + ", but the scenario's bound is " +
+                             (automatic ? "the automatic one" : "not the automatic one"));
+    }
+    if (solution.intervals_at_resolution_bound != at_bound) {
+      return Fail(error, Format("resolution_bound.intervals_at_bound: %d, but nlp_solution.x "
+                                "gives %d", solution.intervals_at_resolution_bound, at_bound));
+    }
+  }
+  read->resolution_bound = bound;
+  read->resolution_bound_automatic = automatic;
+  read->intervals_at_resolution_bound = at_bound;
 
   std::vector<TrajectoryPoint> trajectory = frame.Trajectory(problem, x);
   if (rows.size() != trajectory.size()) {
@@ -312,7 +375,7 @@ bool ReadSolutionDocument(const Json& root, Solution* solution, int* columns,
                           std::string* error) {
   if (!CheckObject(root, "",
                    {"status", "solver_status", "backend", "message", "alpha", "objective", "final_time",
-                    "energy", "storage", "iterations", "timing", "problem_size", "scenario",
+                    "resolution_bound", "energy", "storage", "iterations", "timing", "problem_size", "scenario",
                     "verification",
                     "trajectory_csv_sha256", "trajectory", "nlp_solution"},
                    error) ||
@@ -343,10 +406,12 @@ bool ReadSolutionDocument(const Json& root, Solution* solution, int* columns,
   }
   std::string digest;
   std::vector<std::vector<double>> rows;
-  return ReadString(root, "", "trajectory_csv_sha256", &digest, error) &&
+  bool bound_recorded = false;
+  return ReadResolutionBound(root, solution, &bound_recorded, error) &&
+         ReadString(root, "", "trajectory_csv_sha256", &digest, error) &&
          ReadIterate(root, &solution->iterate, error) &&
          ReadTrajectoryRows(root, &rows, columns, error) &&
-         CheckAgainstTranscription(rows, solution, error) &&
+         CheckAgainstTranscription(rows, bound_recorded, solution, error) &&
          CheckTrajectoryDigest(digest, *solution, *columns, error);
 }
 
