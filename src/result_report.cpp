@@ -28,27 +28,35 @@ std::string ResultReport(const Solution& s) {
                 s.summary.objective, alpha, s.final_time, scales.time_scale, 1.0 - alpha,
                 energy_term.c_str(), util::FormatEnergy(scales.energy_scale, scale_unit).c_str());
   out += Format("  final time   %.4f s\n", s.final_time);
-  if (s.resolution_bound_automatic) {
-    out += Format("  resolution   every interval within %.3g sway periods, set automatically: "
-                  "without an\n"
-                  "               `objective` block a second weighs as much as a joule, and "
-                  "the optimum\n"
-                  "               is a slow move the grid must resolve "
-                  "(discretization.max_interval_periods)\n",
-                  s.resolution_bound);
-  }
-  if (s.intervals_at_resolution_bound > 0) {
-    const char* at = s.resolution_bound_automatic ? "               " : "  resolution   ";
-    out += Format("%s%d interval%s at %s:\n"
-                  "               the grid, not the crane, limits how slow this move is; more "
-                  "intervals\n"
-                  "               may find a slower, cheaper one\n",
-                  at, s.intervals_at_resolution_bound,
-                  s.intervals_at_resolution_bound == 1 ? "" : "s",
-                  s.resolution_bound_automatic
-                      ? "that bound"
-                      : Format("discretization.max_interval_periods (%.3g sway periods)",
-                               s.resolution_bound).c_str());
+  if (s.resolution_bound > 0.0) {
+    if (!s.resolution_bound_automatic) {
+      out += Format("  resolution   every interval within %.3g sway periods "
+                    "(discretization.max_interval_periods)\n",
+                    s.resolution_bound);
+    } else if (alpha < 1.0) {
+      out += Format("  resolution   every interval within %.3g sway periods, set automatically: "
+                    "without an\n"
+                    "               `objective` block a second weighs as much as a joule, and "
+                    "the optimum\n"
+                    "               is a slow move the grid must resolve "
+                    "(discretization.max_interval_periods)\n",
+                    s.resolution_bound);
+    } else {
+      // At alpha 1 the energy has no weight: the optimum is the fastest move, not a slow one.
+      out += Format("  resolution   every interval within %.3g sway periods, set automatically "
+                    "(no `objective`\n"
+                    "               block at crane scale); at alpha 1 only time counts and the "
+                    "optimum is\n"
+                    "               the fastest move (discretization.max_interval_periods)\n",
+                    s.resolution_bound);
+    }
+    if (s.intervals_at_resolution_bound > 0) {
+      out += Format("               %d interval%s at that bound: the grid, not the crane, limits "
+                    "how slow\n"
+                    "               this move is; more intervals may find a slower, cheaper one\n",
+                    s.intervals_at_resolution_bound,
+                    s.intervals_at_resolution_bound == 1 ? "" : "s");
+    }
   }
   std::string auxiliary =
       s.energy_auxiliary != 0.0

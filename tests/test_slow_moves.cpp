@@ -94,7 +94,10 @@ TEST_P(IssueCase, WithoutObjectiveScalesConvergesColdWithin300IterationsAndVerif
   EXPECT_LE(solution.summary.iterations, 300);
   EXPECT_TRUE(solution.resolution_bound_automatic);
   EXPECT_EQ(solution.resolution_bound, transcription::kAutomaticIntervalPeriods);
-  EXPECT_NE(ResultReport(solution).find("set automatically"), std::string::npos);
+  const std::string report = ResultReport(solution);
+  EXPECT_NE(report.find("set automatically"), std::string::npos) << report;
+  EXPECT_NE(report.find("the optimum\n               is a slow move"), std::string::npos)
+      << report;
   // A slow move, several times the fast one, that the bound keeps resolved.
   EXPECT_GT(solution.final_time, 3.0 * transcription::EstimatedTransferTime(scenario));
 
@@ -113,6 +116,25 @@ TEST_P(IssueCase, WithoutObjectiveScalesConvergesColdWithin300IterationsAndVerif
 }
 
 INSTANTIATE_TEST_SUITE_P(SlowMoves, IssueCase, ::testing::Values(0.1, 0.9));
+
+// At alpha 1 the energy has no weight: the automatic bound still applies (the scenario's
+// scales decide it), but the optimum is the fastest move, and the summary must not call it slow.
+TEST(SlowMoves, AtAlphaOneTheSummaryDoesNotCallTheOptimumASlowMove) {
+  Scenario scenario = Load(kUnitCase);
+  scenario.alpha = 1.0;
+  scenario.discretization.intervals = 20;  // measured: 112 iterations, 4 s
+  const Solution solution = Solve(scenario, SolveOptions{});
+  ASSERT_TRUE(solution.summary.converged()) << solution.summary.FullReport();
+  ASSERT_TRUE(solution.resolution_bound_automatic);
+  // Independently of the text: a fast move, within 1.5 times the fast guess's duration (the
+  // slow ones above take more than 3 times it).
+  EXPECT_LT(solution.final_time, 1.5 * transcription::EstimatedTransferTime(scenario));
+  const std::string report = ResultReport(solution);
+  EXPECT_NE(report.find("set automatically"), std::string::npos) << report;
+  EXPECT_EQ(report.find("slow move"), std::string::npos) << report;
+  EXPECT_NE(report.find("the optimum is\n               the fastest move"), std::string::npos)
+      << report;
+}
 
 }  // namespace
 }  // namespace stsopt
