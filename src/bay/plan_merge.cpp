@@ -37,7 +37,23 @@ bool MergePlanShards(const std::vector<std::string>& directories, Bay* bay, BayP
       return Refuse(error, read_error);
   }
   const io::ShardPart& first = parts.front();
+  std::string bay_error;
+  std::vector<BayLeg> legs;
+  if (!ParseBay(first.bay_source, bay, &bay_error) || !PlanLegs(*bay, &legs, &bay_error))
+    return Refuse(error, "\"" + first.folder + "\": its bay does not read: " + bay_error);
+  const int leg_count = static_cast<int>(legs.size());
+  if (leg_count != first.legs_per_alpha || legs.back().move + 1 != first.moves)
+    return Refuse(error, "\"" + first.folder + "\": its bay has other legs than its plan");
+  const int tasks = leg_count * static_cast<int>(first.alphas.size());
+  // More shards than legs leaves some empty, which plan allows; but more than legs and than the
+  // folders given cannot be a whole plan, and is not trusted to size the check below with.
   const int count = first.shard.count;
+  if (count > tasks && count > static_cast<int>(directories.size())) {
+    return Refuse(error, "\"" + first.folder + "\": shard.count " + std::to_string(count) +
+                             " is more than the plan's " + std::to_string(tasks) +
+                             " legs and the " + std::to_string(directories.size()) +
+                             " shard folders given (a damaged shard.json?)");
+  }
   std::vector<const io::ShardPart*> by_index(count, nullptr);
   for (const io::ShardPart& part : parts) {
     if (!SamePlan(part, first)) {
@@ -64,14 +80,6 @@ bool MergePlanShards(const std::vector<std::string>& directories, Bay* bay, BayP
       missing += (missing.empty() ? "" : ", ") + std::to_string(i) + "/" + std::to_string(count);
   if (!missing.empty()) return Refuse(error, "shard " + missing + " missing");
 
-  std::string bay_error;
-  std::vector<BayLeg> legs;
-  if (!ParseBay(first.bay_source, bay, &bay_error) || !PlanLegs(*bay, &legs, &bay_error))
-    return Refuse(error, "\"" + first.folder + "\": its bay does not read: " + bay_error);
-  const int leg_count = static_cast<int>(legs.size());
-  if (leg_count != first.legs_per_alpha || legs.back().move + 1 != first.moves)
-    return Refuse(error, "\"" + first.folder + "\": its bay has other legs than its plan");
-  const int tasks = leg_count * static_cast<int>(first.alphas.size());
 
   BayPlan merged;
   merged.bay = first.bay;
@@ -86,16 +94,17 @@ bool MergePlanShards(const std::vector<std::string>& directories, Bay* bay, BayP
     merged.jobs_asked = std::max(merged.jobs_asked, part.jobs);
     merged.wall_time = std::max(merged.wall_time, part.wall_time);  // the slowest shard's
     for (const io::ShardLeg& leg : part.legs) {
-      const int alpha_index = leg.task / std::max(1, leg_count);
-      if (leg.task < 0 || leg.task >= tasks || seen[leg.task] ||
-          bay::ShardOfLeg(alpha_index, legs[leg.task % leg_count].move, merged.moves, count) !=
+      const bool in_plan = leg.task >= 0 && leg.task < tasks;
+      const bay::TaskPlace place = bay::PlaceOfTask(in_plan ? leg.task : 0, leg_count);
+      if (!in_plan || seen[leg.task] ||
+          bay::ShardOfLeg(place.alpha_index, legs[place.leg].move, merged.moves, count) !=
               part.shard.index) {
         return Refuse(error, "\"" + part.folder + "\": leg " + std::to_string(leg.task) +
                                  " is not one its shard solves, or is there twice");
       }
       seen[leg.task] = true;
       merged.legs[leg.task] = bay::LegOutcomeFromJson(
-          bay::UnsolvedLeg(legs[leg.task % leg_count], first.alphas[alpha_index]), leg.outcome);
+          bay::UnsolvedLeg(legs[place.leg], first.alphas[place.alpha_index]), leg.outcome);
     }
   }
   const int lacking = static_cast<int>(std::count(seen.begin(), seen.end(), false));

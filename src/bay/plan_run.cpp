@@ -104,7 +104,7 @@ namespace {
 struct Task {
   int leg = 0;       // index into PlanLegs' list
   double alpha = 0.0;
-  int index = 0;     // in the whole plan: alpha index * legs + leg
+  int index = 0;     // in the whole plan: bay::TaskIndex
   std::string key;   // LegKey
 };
 
@@ -115,7 +115,8 @@ std::vector<Task> TasksAt(const std::vector<BayLeg>& legs, double alpha, int alp
   for (int leg = 0; leg < leg_count; ++leg) {
     Scenario scenario = legs[leg].scenario;
     scenario.alpha = alpha;
-    tasks.push_back({leg, alpha, alpha_index * leg_count + leg, bay::LegKey(scenario, options)});
+    tasks.push_back({leg, alpha, bay::TaskIndex(alpha_index, leg, leg_count),
+                     bay::LegKey(scenario, options)});
   }
   return tasks;
 }

@@ -16,6 +16,14 @@ int ShardOfLeg(int alpha_index, int move, int moves, int shard_count) {
   return static_cast<int>((static_cast<long long>(alpha_index) * moves + move) % shard_count);
 }
 
+int TaskIndex(int alpha_index, int leg, int legs_per_alpha) {
+  return alpha_index * legs_per_alpha + leg;
+}
+
+TaskPlace PlaceOfTask(int task, int legs_per_alpha) {
+  return {task / legs_per_alpha, task % legs_per_alpha};
+}
+
 }  // namespace bay
 
 namespace {

@@ -10,4 +10,13 @@ namespace stsopt::bay {
 // together, so every shard gets laden and empty legs alike and the shards balance to one move.
 int ShardOfLeg(int alpha_index, int move, int moves, int shard_count);
 
+// A task's place in the plan: the alpha it is solved at and the leg (index into PlanLegs'
+// list). TaskIndex and PlaceOfTask are each other's inverse for legs_per_alpha > 0.
+struct TaskPlace {
+  int alpha_index = 0;
+  int leg = 0;
+};
+int TaskIndex(int alpha_index, int leg, int legs_per_alpha);
+TaskPlace PlaceOfTask(int task, int legs_per_alpha);
+
 }  // namespace stsopt::bay
