@@ -109,6 +109,10 @@ class LegJournalFile : public ::testing::Test {
   std::string path_;
 };
 
+int CountLines(const std::string& text) {
+  return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+}
+
 TEST_F(LegJournalFile, ReadsBackWhatItAppendedExactly) {
   std::string error;
   {
@@ -165,8 +169,43 @@ TEST_F(LegJournalFile, TrustsNoTornOrAlteredLine) {
   LegJournal journal;
   ASSERT_TRUE(journal.Open(path_, &error)) << error;
   EXPECT_EQ(journal.entries(), 2);
+  // The damaged lines were dropped when they were found: reported once, not on every rerun.
+  EXPECT_EQ(journal.damaged_lines(), 0);
+  EXPECT_EQ(CountLines(testing::ReadFile(path_)), 2);
   LegResult leg;
+  EXPECT_TRUE(journal.Find("a", &leg));
   EXPECT_TRUE(journal.Find("c", &leg));
+}
+
+// Where no hard link can be made (here: the name is taken, as it is on a file system without
+// links, or across two), KeepIn copies the journal: the same bytes, a file of its own.
+TEST_F(LegJournalFile, KeepInCopiesWhereItCannotLink) {
+  std::string error;
+  LegJournal journal;
+  ASSERT_TRUE(journal.Open(path_, &error)) << error;
+  ASSERT_TRUE(journal.Append("a", SomeLeg(1.0), &error)) << error;
+  const fs::path staging = folder_ / "staging";
+  fs::create_directory(staging);
+  const fs::path kept = staging / kLegJournalName;
+  testing::WriteFile(kept, "a stale journal\n");
+  ASSERT_TRUE(journal.KeepIn(staging.string(), &error)) << error;
+  EXPECT_EQ(testing::ReadFile(kept), testing::ReadFile(path_));
+  EXPECT_FALSE(fs::equivalent(kept, path_));
+  ASSERT_TRUE(journal.Append("b", SomeLeg(2.0), &error)) << error;
+  EXPECT_EQ(CountLines(testing::ReadFile(kept)), 1);  // a copy: the journal's later lines not in it
+  // And where it can link, one file: the later lines are in it.
+  const fs::path linked = folder_ / "linked";
+  fs::create_directory(linked);
+  ASSERT_TRUE(journal.KeepIn(linked.string(), &error)) << error;
+  EXPECT_TRUE(fs::equivalent(linked / kLegJournalName, path_));
+  // Across file systems (when /dev/shm is another one): link(2) fails with EXDEV, copied.
+  char shm_pattern[] = "/dev/shm/stsopt_test_journal.XXXXXX";
+  if (fs::is_directory("/dev/shm") && mkdtemp(shm_pattern) != nullptr) {
+    const fs::path other(shm_pattern);
+    ASSERT_TRUE(journal.KeepIn(other.string(), &error)) << error;
+    EXPECT_EQ(testing::ReadFile(other / kLegJournalName), testing::ReadFile(path_));
+    fs::remove_all(other);
+  }
 }
 
 TEST(LegJournal, KeepsOnlyWhatARerunWouldReproduce) {
@@ -217,6 +256,49 @@ TEST(PlanShard, DealsEveryLegToOneShardAndBalances) {
   EXPECT_EQ(total, alphas * 61);
   const auto [fewest, most] = std::minmax_element(per_shard.begin(), per_shard.end());
   EXPECT_LE(*most - *fewest, 2 + 1) << "shards of " << *fewest << " to " << *most << " legs";
+}
+
+// The rule itself, against an independent enumeration: deal the (alpha, move) units in the
+// files' order, alpha by alpha, move by move, to shards 0, 1, ..., N-1, 0, 1, ... as cards are
+// dealt; each unit's shard must be ShardOfLeg's. N even, odd, prime, 1, more than the units.
+TEST(PlanShard, TheRuleDealsAlphaMoveUnitsRoundRobin) {
+  for (const int moves : {1, 5, 31}) {
+    for (const int alphas : {1, 3}) {
+      for (const int count : {1, 2, 3, 7, 8, 200}) {
+        int dealt_to = 0;
+        std::vector<int> units_per_shard(count, 0);
+        for (int alpha = 0; alpha < alphas; ++alpha) {
+          for (int move = 0; move < moves; ++move) {
+            EXPECT_EQ(bay::ShardOfLeg(alpha, move, moves, count), dealt_to)
+                << "alpha " << alpha << ", move " << move << " of " << moves << ", N " << count;
+            ++units_per_shard[dealt_to];
+            dealt_to = dealt_to + 1 == count ? 0 : dealt_to + 1;
+          }
+        }
+        const auto [fewest, most] =
+            std::minmax_element(units_per_shard.begin(), units_per_shard.end());
+        EXPECT_LE(*most - *fewest, 1);  // balanced to one move
+      }
+    }
+  }
+  // Past int: the product is taken in 64 bits (200 alphas of 20 million moves is 4e9 units).
+  EXPECT_EQ(bay::ShardOfLeg(199, 19999999, 20000000, 7),
+            static_cast<int>((199LL * 20000000 + 19999999) % 7));
+}
+
+// Task t = alpha index * legs + leg, and back, as the files order them.
+TEST(PlanShard, TaskIndexAndPlaceAreEachOthersInverse) {
+  for (const int legs : {1, 5, 61}) {
+    int task = 0;
+    for (int alpha = 0; alpha < 4; ++alpha) {
+      for (int leg = 0; leg < legs; ++leg, ++task) {
+        EXPECT_EQ(bay::TaskIndex(alpha, leg, legs), task);
+        const bay::TaskPlace place = bay::PlaceOfTask(task, legs);
+        EXPECT_EQ(place.alpha_index, alpha);
+        EXPECT_EQ(place.leg, leg);
+      }
+    }
+  }
 }
 
 }  // namespace

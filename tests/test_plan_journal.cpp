@@ -162,6 +162,31 @@ TEST_F(PlanJournal, ATornOrDamagedLineIsIgnoredAndItsLegSolvedAgain) {
   EXPECT_EQ(ReadFile(work_ / "clean" / "plan.csv"), ReadFile(work_ / "torn" / "plan.csv"));
   EXPECT_EQ(Untimed(work_ / "clean" / "plan.json"), Untimed(work_ / "torn" / "plan.json"));
   EXPECT_EQ(ReadFile(work_ / "clean" / "summary.md"), ReadFile(work_ / "torn" / "summary.md"));
+  // Reported once: the rerun dropped the damaged lines, so the next run finds none, and every
+  // leg in the journal.
+  const testing::Result again = Run(plan);
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(SolvedAndReused(again.out), std::make_pair(0, 5)) << again.out;
+  EXPECT_EQ(again.out.find("damaged"), std::string::npos) << again.out;
+  EXPECT_EQ(CountLines(work_ / "torn" / "journal"), 5);
+}
+
+// A journal that cannot take a leg (here: the file-size limit, EFBIG, as a full disk gives
+// ENOSPC) stops the run with exit 5, naming the journal, and writes no results.
+TEST_F(PlanJournal, AJournalWriteFailureExitsFive) {
+  std::vector<std::string> plan = Plan("limited");
+  plan[3] = "0.5";
+  plan.push_back("--quiet");
+  // 1 KiB: the lock file's line fits, a leg's journal line does not. SIGXFSZ ignored, so the
+  // write fails with EFBIG rather than killing the run.
+  const testing::Result result =
+      Run(plan, {"bash", "-c", "trap '' XFSZ; ulimit -f 1; exec \"$@\"", "limit"});
+  EXPECT_EQ(result.exit_code, 5) << result.err;
+  EXPECT_NE(result.err.find("cannot append to the plan's journal \"limited/journal\""),
+            std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("File too large"), std::string::npos) << result.err;
+  EXPECT_EQ(Files(work_ / "limited"), std::vector<std::string>{"journal"});
+  EXPECT_FALSE(fs::exists(work_ / "limited.stsopt-lock"));
 }
 
 // Shards, each in its own folder, merged: the files of one unsharded run (figures included).
@@ -226,6 +251,22 @@ TEST_F(PlanJournal, MergedShardsEqualOneRun) {
   other.insert(other.end(), {"--shard", "1/2"});
   ASSERT_EQ(Run(other).exit_code, 0);
   refused({"plan", "merge", "shards2/0", "other", "--out", "refused"}, "another plan");
+  // A shard solved with another backend: its legs' keys, so its plan's, differ.
+  std::vector<std::string> ldl = Plan("ldl");
+  ldl.insert(ldl.end(), {"--shard", "1/2", "--backend", "ipopt-ldl"});
+  ASSERT_EQ(Run(ldl).exit_code, 0);
+  refused({"plan", "merge", "shards2/0", "ldl", "--out", "refused"}, "another plan");
+  // A damaged shard.count is refused, field named, before it sizes anything (1e9 shards).
+  fs::create_directory(work_ / "damaged");
+  for (const std::string index : {"0", "1"}) {
+    fs::copy(work_ / "shards2" / index, work_ / "damaged" / index, fs::copy_options::recursive);
+    const fs::path shard_json = work_ / "damaged" / index / "shard.json";
+    nlohmann::json json = nlohmann::json::parse(ReadFile(shard_json));
+    json["shard"]["count"] = 1000000000;
+    WriteFile(shard_json, json.dump());
+  }
+  refused({"plan", "merge", "damaged/0", "damaged/1", "--out", "refused"},
+          "shard.count 1000000000 is more than the plan's 10 legs");
 }
 
 class PlanShardArguments : public testing::CliTest {};

@@ -18,7 +18,9 @@ inline constexpr const char* kLegJournalName = "journal";
 // SHA256 the digest of JSON's bytes. K is LegKey (src/bay/leg_key.h): a hash of the leg's
 // scenario and every option that can change its result. A line is trusted only when it ends in
 // its newline, its digest matches and its outcome reads whole: anything else (the torn tail a
-// crash may leave) is counted in damaged_lines() and ignored, so its leg is solved again.
+// crash may leave) is counted in damaged_lines() and ignored, so its leg is solved again. Open
+// drops such lines for good (the journal is replaced atomically by its trusted lines), so the
+// run that finds them reports them and later runs do not.
 class LegJournal {
  public:
   LegJournal() = default;
@@ -27,7 +29,8 @@ class LegJournal {
   LegJournal& operator=(const LegJournal&) = delete;
 
   // Reads `path` (creating it, not its folder, when missing) and opens it for appending, with
-  // O_APPEND. A torn last line is closed with a newline first, so the next line is whole.
+  // O_APPEND. With damaged lines (a torn last line among them) the file is first rewritten
+  // without them, so the next line appended is whole.
   bool Open(const std::string& path, std::string* error);
   // The recorded outcome of `key` onto `leg` (its own fields kept); false when not recorded.
   bool Find(const std::string& key, LegResult* leg) const;

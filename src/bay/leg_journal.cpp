@@ -74,6 +74,7 @@ bool LegJournal::Open(const std::string& path, std::string* error) {
     text.append(buffer, static_cast<size_t>(n));
     offset += n;
   }
+  std::string trusted_lines;  // what the journal keeps when it has damaged ones
   size_t begin = 0;
   for (size_t end; (end = text.find('\n', begin)) != std::string::npos; begin = end + 1) {
     const std::string line = text.substr(begin, end - begin);
@@ -91,12 +92,20 @@ bool LegJournal::Open(const std::string& path, std::string* error) {
         trusted = false;
       }
     }
-    if (!trusted) ++damaged_lines_;
+    if (trusted) {
+      trusted_lines += line + "\n";
+    } else {
+      ++damaged_lines_;
+    }
   }
-  if (begin < text.size()) {  // a torn last line: ignored, and closed so the next is whole
-    ++damaged_lines_;
-    if (!WriteAll(fd_, "\n") || fsync(fd_) != 0) return Fail(error, path, "write");
-  }
+  if (begin < text.size()) ++damaged_lines_;  // a torn last line
+  if (damaged_lines_ == 0) return true;
+  // Dropped, not kept: the journal is replaced (atomically) by its trusted lines, so that only
+  // this run reports the damage, and the next line appended is whole.
+  if (!WriteFileAtomically(path, trusted_lines, error)) return false;
+  close(fd_);
+  fd_ = open(path.c_str(), O_RDWR | O_APPEND | O_CLOEXEC);
+  if (fd_ < 0) return Fail(error, path, "open");
   return true;
 }
 
