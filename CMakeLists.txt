@@ -239,6 +239,7 @@ add_executable(stsopt_cli
   app/plan_merge_command.cpp
   app/animate_command.cpp
   app/report_command.cpp
+  app/staged_write.cpp
 )
 set_target_properties(stsopt_cli PROPERTIES OUTPUT_NAME stsopt)
 target_link_libraries(stsopt_cli PRIVATE stsopt CLI11::CLI11)

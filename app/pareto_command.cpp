@@ -6,6 +6,7 @@
 #include "backend_argument.h"
 #include "time_limit_argument.h"
 #include "cli_common.h"
+#include "staged_write.h"
 #include "not_verified_advice.h"
 #include "progress_bar.h"
 #include "sweep_eta.h"
@@ -111,22 +112,20 @@ int RunPareto(const ParetoArguments& args) {
 
   // Into a new folder that then replaces `out` whole, as for solve: no alpha-*/ folder or
   // figure of an earlier sweep stays behind.
-  StagedOutputDirectory staged(out);
-  if (!staged.Begin(&error) || !WriteParetoResults(staged.staging(), front, &error))
-    return Fail(kExitOutputFailed, error);
-  const std::string staging = staged.staging();
+  StagedWrite write;
+  write.results = [&front](const std::string& staging, std::string* write_error) {
+    return WriteParetoResults(staging, front, write_error);
+  };
+  if (!args.figures.no_figures && front.converged_count() > 0) {
+    write.figures = [&](const std::string& staging, std::vector<std::string>* drawn,
+                        std::string* figure_error) {
+      return DrawParetoFigures(staging, front, figures, drawn, figure_error);
+    };
+  }
+  write.report = !args.no_report;
   std::vector<std::string> files;
-  std::string figure_error;
-  const bool drawn_all = args.figures.no_figures || front.converged_count() == 0 ||
-                         DrawParetoFigures(staging, front, figures, &files, &figure_error);
-  // From the staged files themselves, as `stsopt report` reads a folder.
-  std::string report_error;
-  const bool reported = args.no_report ||
-                        WriteHtmlReport(staging, staging + "/" + kHtmlReportFile, &report_error);
-  if (!staged.Commit(&error)) return Fail(kExitOutputFailed, error);
-  if (!drawn_all) return Fail(kExitOutputFailed, figure_error);
-  if (!reported) return Fail(kExitOutputFailed, report_error);
-  files = InFolder(files, staging, out);
+  int exit_code = kExitSolved;
+  if (!WriteStagedFolder(out, write, &files, &exit_code)) return exit_code;
 
   if (!args.quiet) {
     std::printf("%s", front.Report().c_str());

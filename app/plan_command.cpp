@@ -5,6 +5,7 @@
 
 #include "backend_argument.h"
 #include "cli_common.h"
+#include "staged_write.h"
 #include "list_arguments.h"
 #include "progress_bar.h"
 #include "time_limit_argument.h"
@@ -162,28 +163,25 @@ int WritePlanFolder(const std::string& out, const Bay& bay, const BayPlan& plan,
   std::string error;
   FigureOptions figures;
   if (!figure_args.ApplyTo(&figures, &error)) return Fail(kExitBadInput, error);
-  StagedOutputDirectory staged(out);
-  if (!staged.Begin(&error)) return Fail(kExitOutputFailed, error);
-  const std::string staging = staged.staging();
-  const bool written = plan.shard.whole() ? WritePlanResults(staging, plan, &error)
-                                          : WriteShardResults(staging, plan, bay_source, &error);
-  if (!written || !keep_journal(staging, &error))
-    return Fail(kExitOutputFailed, error);
-  std::vector<std::string> files;
-  std::string figure_error;
-  const bool drawn_all = !plan.shard.whole() || figure_args.no_figures ||
-                         plan.converged_count() == 0 ||
-                         DrawPlanFigures(staging, bay, plan, figures, &files, &figure_error);
-  // From the staged files themselves, as `stsopt report` reads a folder; a shard has no plan.json
-  // to report (the merge writes the page).
+  StagedWrite write;
+  write.results = [&](const std::string& staging, std::string* write_error) {
+    const bool written = plan.shard.whole()
+                             ? WritePlanResults(staging, plan, write_error)
+                             : WriteShardResults(staging, plan, bay_source, write_error);
+    return written && keep_journal(staging, write_error);
+  };
+  if (plan.shard.whole() && !figure_args.no_figures && plan.converged_count() > 0) {
+    write.figures = [&](const std::string& staging, std::vector<std::string>* drawn,
+                        std::string* figure_error) {
+      return DrawPlanFigures(staging, bay, plan, figures, drawn, figure_error);
+    };
+  }
+  // A shard has no plan.json to report (the merge writes the page).
   const bool write_report = plan.shard.whole() && !no_report;
-  std::string report_error;
-  const bool reported = !write_report ||
-                        WriteHtmlReport(staging, staging + "/" + kHtmlReportFile, &report_error);
-  if (!staged.Commit(&error)) return Fail(kExitOutputFailed, error);
-  if (!drawn_all) return Fail(kExitOutputFailed, figure_error);
-  if (!reported) return Fail(kExitOutputFailed, report_error);
-  files = InFolder(files, staging, out);
+  write.report = write_report;
+  std::vector<std::string> files;
+  int exit_code = kExitSolved;
+  if (!WriteStagedFolder(out, write, &files, &exit_code)) return exit_code;
   if (!quiet) {
     PrintTotals(plan);
     if (plan.shard.whole()) {

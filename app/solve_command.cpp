@@ -7,6 +7,7 @@
 
 #include "backend_argument.h"
 #include "cli_common.h"
+#include "staged_write.h"
 #include "not_verified_advice.h"
 #include "solve_progress.h"
 #include "time_limit_argument.h"
@@ -115,22 +116,22 @@ int RunSolve(const SolveArguments& args) {
   const Verification* written = verification ? &*verification : nullptr;
   // Everything goes into a new folder that then replaces `out` whole: no figure of an earlier
   // run stays behind, and an interrupted run leaves the earlier one as it was.
-  StagedOutputDirectory staged(out);
-  if (!staged.Begin(&error) || !WriteSolution(staged.staging(), solution, written, &error))
-    return Fail(kExitOutputFailed, error);
-  const std::string staging = staged.staging();
-  std::vector<std::string> files;
-  std::string figure_error;
-  bool drawn_all = true;
+  StagedWrite write;
+  write.results = [&](const std::string& staging, std::string* write_error) {
+    return WriteSolution(staging, solution, written, write_error);
+  };
   if (!args.figures.no_figures) {
     // The path the crane takes beside the plan, unless the replays were skipped.
-    const FigureSolution drawn{&solution, 0, written ? &drive_replay : nullptr};
-    drawn_all = DrawSolutionFigures(staging, {drawn}, figures, &files, &figure_error);
+    write.figures = [&](const std::string& staging, std::vector<std::string>* drawn,
+                        std::string* figure_error) {
+      const FigureSolution figure{&solution, 0, written ? &drive_replay : nullptr};
+      return DrawSolutionFigures(staging, {figure}, figures, drawn, figure_error);
+    };
   }
   // A figure that failed still leaves the solution: it is written, as the README promises.
-  if (!staged.Commit(&error)) return Fail(kExitOutputFailed, error);
-  if (!drawn_all) return Fail(kExitOutputFailed, figure_error);
-  files = InFolder(files, staging, out);
+  std::vector<std::string> files;
+  int exit_code = kExitSolved;
+  if (!WriteStagedFolder(out, write, &files, &exit_code)) return exit_code;
   if (!args.quiet) {
     PrintSolution(solution);
     std::printf("\n%s", written ? VerificationReport(*written).c_str()
