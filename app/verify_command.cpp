@@ -23,8 +23,7 @@ namespace fs = std::filesystem;
 std::vector<std::string> SolutionFolders(const std::string& path) {
   std::error_code ignored;
   const fs::path given(path);
-  if (given.filename() == "solution.json" && fs::is_regular_file(given, ignored))
-    return {given.has_parent_path() ? given.parent_path().string() : "."};
+  if (SolutionFolderOf(path) != path) return {SolutionFolderOf(path)};
   if (fs::exists(SolutionJsonPath(path), ignored) || !fs::is_directory(given, ignored))
     return {path};
   std::vector<std::string> folders;
@@ -114,11 +113,10 @@ int RunVerify(const VerifyArguments& args) {
   // --write: the folder given is locked as solve and pareto lock theirs (a pareto folder as a
   // whole), so that verify does not rewrite a folder a running solve or sweep is replacing.
   std::error_code ignored;
-  const fs::path given(args.directory);
-  const fs::path written = fs::is_directory(given, ignored) ? given : given.parent_path();
-  OutputDirectoryLock lock(written.string());
+  const std::string written = SolutionFolderOf(args.directory);
+  OutputDirectoryLock lock(written);
   std::string error;
-  if (args.write && fs::is_directory(written.empty() ? "." : written, ignored) &&
+  if (args.write && fs::is_directory(written, ignored) &&
       !lock.Acquire("stsopt verify --write", &error))
     return Fail(kExitOutputFailed, error);
   for (size_t i = 0; i < folders.size(); ++i) {

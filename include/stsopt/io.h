@@ -72,6 +72,10 @@ bool WriteSolutionJson(const std::string& directory, const Solution& solution,
 // DIR/solution.json and DIR/trajectory.csv, as the functions here spell them.
 std::string SolutionJsonPath(const std::string& directory);
 std::string TrajectoryCsvPath(const std::string& directory);
+// The folder a path to a solution names: its folder when it names a solution.json file ("."
+// for a bare name), else the path itself (a solution's folder, or a pareto folder of them).
+// What `stsopt verify --write` writes, so what it locks.
+std::string SolutionFolderOf(const std::string& path);
 
 // Reads a solution.json written by SolutionToJson back: the scenario (through ParseScenario,
 // so it must still validate), the summary, final time, energies and the NLP point, whose sizes

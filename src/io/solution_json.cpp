@@ -276,4 +276,13 @@ std::string TrajectoryCsvPath(const std::string& directory) {
   return (std::filesystem::path(directory.empty() ? "." : directory) / "trajectory.csv").string();
 }
 
+std::string SolutionFolderOf(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ignored;
+  const fs::path given(path);
+  if (given.filename() == "solution.json" && fs::is_regular_file(given, ignored))
+    return given.has_parent_path() ? given.parent_path().string() : ".";
+  return path;
+}
+
 }  // namespace stsopt
