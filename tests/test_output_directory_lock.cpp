@@ -63,6 +63,35 @@ class OutputDirectoryLockTest : public testing::CliTest {
   }
 
   fs::path LockFile() const { return work_ / "out.stsopt-lock"; }
+
+  // A process takes the lock, makes a child with `fork_child` (still running, asleep, when its
+  // parent is killed) and waits; the lock holds while it lives and goes when it is killed.
+  void ExpectTheLockGoesWithItsHolderNotItsChild(pid_t (*fork_child)()) const {
+    const pid_t holder = fork();
+    if (holder == 0) {
+      OutputDirectoryLock lock(Out());
+      std::string ignored;
+      if (!lock.Acquire("holder", &ignored)) _exit(1);
+      if (fork_child() == 0) {
+        // A worker still solving; off the test's streams, which ctest waits to see closed.
+        const int null = open("/dev/null", O_RDWR);
+        dup2(null, STDOUT_FILENO);
+        dup2(null, STDERR_FILENO);
+        sleep(5);
+        _exit(0);
+      }
+      pause();  // until killed
+      _exit(0);
+    }
+    ASSERT_TRUE(WaitUntilLockedBy(LockFile(), holder));
+    std::string error;
+    OutputDirectoryLock while_held(Out());
+    EXPECT_FALSE(while_held.Acquire("test", &error));  // the child closing its copy kept it
+    kill(holder, SIGKILL);
+    ExitCodeOf(holder);
+    OutputDirectoryLock after(Out());
+    EXPECT_TRUE(after.Acquire("test", &error)) << error;  // the sleeping child holds nothing
+  }
 };
 
 TEST_F(OutputDirectoryLockTest, ASecondLockOnTheSameFolderIsRefusedUntilTheFirstIsReleased) {
@@ -96,59 +125,15 @@ TEST_F(OutputDirectoryLockTest, TheParentsMadeForTheLockGoWithIt) {
 TEST_F(OutputDirectoryLockTest, AForkedChildDoesNotKeepTheLock) {
   // What pareto's workers do: fork. When the parent dies, its lock must go, even while a
   // child still runs; and a child closing its copy must not release the parent's lock.
-  const pid_t holder = fork();
-  if (holder == 0) {
-    OutputDirectoryLock lock(Out());
-    std::string ignored;
-    if (!lock.Acquire("holder", &ignored)) _exit(1);
-    if (fork() == 0) {
-      // A worker still solving; off the test's streams, which ctest waits to see closed.
-      const int null = open("/dev/null", O_RDWR);
-      dup2(null, STDOUT_FILENO);
-      dup2(null, STDERR_FILENO);
-      sleep(5);
-      _exit(0);
-    }
-    pause();  // until killed
-    _exit(0);
-  }
-  ASSERT_TRUE(WaitUntilLockedBy(LockFile(), holder));
-  std::string error;
-  OutputDirectoryLock while_held(Out());
-  EXPECT_FALSE(while_held.Acquire("test", &error));  // the child closing its copy kept it
-  kill(holder, SIGKILL);
-  ExitCodeOf(holder);
-  OutputDirectoryLock after(Out());
-  EXPECT_TRUE(after.Acquire("test", &error)) << error;  // the sleeping grandchild holds nothing
+  ExpectTheLockGoesWithItsHolderNotItsChild([] { return fork(); });
 }
 
 // The race that made the test above flaky, made certain: a child that has not run any fork
 // handler yet (here: one that never runs them, forked by the raw system call) still shares the
 // lock file's open description. The lock must go with its holder all the same.
 TEST_F(OutputDirectoryLockTest, AChildThatRanNoForkHandlerDoesNotKeepTheLock) {
-  const pid_t holder = fork();
-  if (holder == 0) {
-    OutputDirectoryLock lock(Out());
-    std::string ignored;
-    if (!lock.Acquire("holder", &ignored)) _exit(1);
-    if (syscall(SYS_clone, SIGCHLD, 0, 0, 0, 0) == 0) {
-      const int null = open("/dev/null", O_RDWR);
-      dup2(null, STDOUT_FILENO);
-      dup2(null, STDERR_FILENO);
-      sleep(5);
-      _exit(0);
-    }
-    pause();  // until killed
-    _exit(0);
-  }
-  ASSERT_TRUE(WaitUntilLockedBy(LockFile(), holder));
-  std::string error;
-  OutputDirectoryLock while_held(Out());
-  EXPECT_FALSE(while_held.Acquire("test", &error));
-  kill(holder, SIGKILL);
-  ExitCodeOf(holder);
-  OutputDirectoryLock after(Out());
-  EXPECT_TRUE(after.Acquire("test", &error)) << error;
+  ExpectTheLockGoesWithItsHolderNotItsChild(
+      [] { return static_cast<pid_t>(syscall(SYS_clone, SIGCHLD, 0, 0, 0, 0)); });
 }
 
 TEST_F(OutputDirectoryLockTest, EveryCommandThatWritesIsRefusedWhileAnotherRunHoldsTheFolder) {
