@@ -164,10 +164,13 @@ TEST_F(OutputDirectoryLockTest, VerifyWriteIsRefusedWhileAnotherRunHoldsTheFolde
   std::string error;
   OutputDirectoryLock other(Out());
   ASSERT_TRUE(other.Acquire("stsopt solve", &error)) << error;
-  const testing::Result result = Run({"verify", "out", "--write"});
-  EXPECT_EQ(result.exit_code, 5) << result.err;
-  EXPECT_NE(result.err.find("another stsopt run"), std::string::npos) << result.err;
-  EXPECT_EQ(ReadFile(work_ / "out" / "solution.json"), before);
+  // The folder, or its solution.json: the folder written either way, so the one locked.
+  for (const std::string& given : {std::string("out"), std::string("out/solution.json")}) {
+    const testing::Result result = Run({"verify", given, "--write"});
+    EXPECT_EQ(result.exit_code, 5) << given << ": " << result.err;
+    EXPECT_NE(result.err.find("another stsopt run"), std::string::npos) << result.err;
+    EXPECT_EQ(ReadFile(work_ / "out" / "solution.json"), before) << given;
+  }
 }
 
 // Two real runs: the second is refused while the first runs, and a run after it succeeds.
