@@ -23,8 +23,7 @@ namespace fs = std::filesystem;
 std::vector<std::string> SolutionFolders(const std::string& path) {
   std::error_code ignored;
   const fs::path given(path);
-  if (given.filename() == "solution.json" && fs::is_regular_file(given, ignored))
-    return {given.has_parent_path() ? given.parent_path().string() : "."};
+  if (SolutionFolderOf(path) != path) return {SolutionFolderOf(path)};
   if (fs::exists(SolutionJsonPath(path), ignored) || !fs::is_directory(given, ignored))
     return {path};
   std::vector<std::string> folders;
@@ -54,10 +53,21 @@ int VerifyFolder(const std::string& directory, const VerifyArguments& args) {
     return Fail(kExitOutputFailed, error);
   if (!args.quiet) {
     const Scenario& s = solution.scenario;
-    std::printf("stsopt verify: %s: %s, alpha %.4g, %s, objective %.6f\n\n%s", path.c_str(),
+    std::printf("stsopt verify: %s: %s, alpha %.4g, %s, objective %.6f\n", path.c_str(),
                 s.name.c_str(), s.alpha, DiscretizationLabel(s.discretization).c_str(),
-                solution.summary.objective,
-                VerificationReport(verification).c_str());
+                solution.summary.objective);
+    // The bound the NLP had, as solution.json records it: a plan at it is the grid's, not the
+    // crane's.
+    if (solution.resolution_bound > 0.0) {
+      std::printf("resolution bound: every interval within %.3g sway periods (%s), %d "
+                  "interval%s at it\n",
+                  solution.resolution_bound,
+                  solution.resolution_bound_automatic ? "set automatically"
+                                                      : "discretization.max_interval_periods",
+                  solution.intervals_at_resolution_bound,
+                  solution.intervals_at_resolution_bound == 1 ? "" : "s");
+    }
+    std::printf("\n%s", VerificationReport(verification).c_str());
     if (args.write) std::printf("\nwrote the verification into %s\n", path.c_str());
   }
   if (!verification.verified()) {
@@ -103,11 +113,10 @@ int RunVerify(const VerifyArguments& args) {
   // --write: the folder given is locked as solve and pareto lock theirs (a pareto folder as a
   // whole), so that verify does not rewrite a folder a running solve or sweep is replacing.
   std::error_code ignored;
-  const fs::path given(args.directory);
-  const fs::path written = fs::is_directory(given, ignored) ? given : given.parent_path();
-  OutputDirectoryLock lock(written.string());
+  const std::string written = SolutionFolderOf(args.directory);
+  OutputDirectoryLock lock(written);
   std::string error;
-  if (args.write && fs::is_directory(written.empty() ? "." : written, ignored) &&
+  if (args.write && fs::is_directory(written, ignored) &&
       !lock.Acquire("stsopt verify --write", &error))
     return Fail(kExitOutputFailed, error);
   for (size_t i = 0; i < folders.size(); ++i) {

@@ -2,6 +2,7 @@
 // first run's pid; the lock goes with the run that held it, however that run ends.
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -62,6 +63,35 @@ class OutputDirectoryLockTest : public testing::CliTest {
   }
 
   fs::path LockFile() const { return work_ / "out.stsopt-lock"; }
+
+  // A process takes the lock, makes a child with `fork_child` (still running, asleep, when its
+  // parent is killed) and waits; the lock holds while it lives and goes when it is killed.
+  void ExpectTheLockGoesWithItsHolderNotItsChild(pid_t (*fork_child)()) const {
+    const pid_t holder = fork();
+    if (holder == 0) {
+      OutputDirectoryLock lock(Out());
+      std::string ignored;
+      if (!lock.Acquire("holder", &ignored)) _exit(1);
+      if (fork_child() == 0) {
+        // A worker still solving; off the test's streams, which ctest waits to see closed.
+        const int null = open("/dev/null", O_RDWR);
+        dup2(null, STDOUT_FILENO);
+        dup2(null, STDERR_FILENO);
+        sleep(5);
+        _exit(0);
+      }
+      pause();  // until killed
+      _exit(0);
+    }
+    ASSERT_TRUE(WaitUntilLockedBy(LockFile(), holder));
+    std::string error;
+    OutputDirectoryLock while_held(Out());
+    EXPECT_FALSE(while_held.Acquire("test", &error));  // the child closing its copy kept it
+    kill(holder, SIGKILL);
+    ExitCodeOf(holder);
+    OutputDirectoryLock after(Out());
+    EXPECT_TRUE(after.Acquire("test", &error)) << error;  // the sleeping child holds nothing
+  }
 };
 
 TEST_F(OutputDirectoryLockTest, ASecondLockOnTheSameFolderIsRefusedUntilTheFirstIsReleased) {
@@ -71,7 +101,7 @@ TEST_F(OutputDirectoryLockTest, ASecondLockOnTheSameFolderIsRefusedUntilTheFirst
   EXPECT_EQ(first.lock_path(), LockFile().string());
   EXPECT_EQ(ReadFile(LockFile()), "pid " + std::to_string(getpid()) + ", stsopt solve\n");
 
-  OutputDirectoryLock second(Out());  // its own open file: flock refuses it in one process too
+  OutputDirectoryLock second(Out());  // the same process: refused all the same
   EXPECT_FALSE(second.Acquire("stsopt pareto", &error));
   EXPECT_NE(error.find("another stsopt run (pid " + std::to_string(getpid()) + ", stsopt solve)"),
             std::string::npos) << error;
@@ -95,30 +125,15 @@ TEST_F(OutputDirectoryLockTest, TheParentsMadeForTheLockGoWithIt) {
 TEST_F(OutputDirectoryLockTest, AForkedChildDoesNotKeepTheLock) {
   // What pareto's workers do: fork. When the parent dies, its lock must go, even while a
   // child still runs; and a child closing its copy must not release the parent's lock.
-  const pid_t holder = fork();
-  if (holder == 0) {
-    OutputDirectoryLock lock(Out());
-    std::string ignored;
-    if (!lock.Acquire("holder", &ignored)) _exit(1);
-    if (fork() == 0) {
-      // A worker still solving; off the test's streams, which ctest waits to see closed.
-      const int null = open("/dev/null", O_RDWR);
-      dup2(null, STDOUT_FILENO);
-      dup2(null, STDERR_FILENO);
-      sleep(5);
-      _exit(0);
-    }
-    pause();  // until killed
-    _exit(0);
-  }
-  ASSERT_TRUE(WaitUntilLockedBy(LockFile(), holder));
-  std::string error;
-  OutputDirectoryLock while_held(Out());
-  EXPECT_FALSE(while_held.Acquire("test", &error));  // the child closing its copy kept it
-  kill(holder, SIGKILL);
-  ExitCodeOf(holder);
-  OutputDirectoryLock after(Out());
-  EXPECT_TRUE(after.Acquire("test", &error)) << error;  // the sleeping grandchild holds nothing
+  ExpectTheLockGoesWithItsHolderNotItsChild([] { return fork(); });
+}
+
+// The race that made the test above flaky, made certain: a child that has not run any fork
+// handler yet (here: one that never runs them, forked by the raw system call) still shares the
+// lock file's open description. The lock must go with its holder all the same.
+TEST_F(OutputDirectoryLockTest, AChildThatRanNoForkHandlerDoesNotKeepTheLock) {
+  ExpectTheLockGoesWithItsHolderNotItsChild(
+      [] { return static_cast<pid_t>(syscall(SYS_clone, SIGCHLD, 0, 0, 0, 0)); });
 }
 
 TEST_F(OutputDirectoryLockTest, EveryCommandThatWritesIsRefusedWhileAnotherRunHoldsTheFolder) {
@@ -149,10 +164,13 @@ TEST_F(OutputDirectoryLockTest, VerifyWriteIsRefusedWhileAnotherRunHoldsTheFolde
   std::string error;
   OutputDirectoryLock other(Out());
   ASSERT_TRUE(other.Acquire("stsopt solve", &error)) << error;
-  const testing::Result result = Run({"verify", "out", "--write"});
-  EXPECT_EQ(result.exit_code, 5) << result.err;
-  EXPECT_NE(result.err.find("another stsopt run"), std::string::npos) << result.err;
-  EXPECT_EQ(ReadFile(work_ / "out" / "solution.json"), before);
+  // The folder, or its solution.json: the folder written either way, so the one locked.
+  for (const std::string& given : {std::string("out"), std::string("out/solution.json")}) {
+    const testing::Result result = Run({"verify", given, "--write"});
+    EXPECT_EQ(result.exit_code, 5) << given << ": " << result.err;
+    EXPECT_NE(result.err.find("another stsopt run"), std::string::npos) << result.err;
+    EXPECT_EQ(ReadFile(work_ / "out" / "solution.json"), before) << given;
+  }
 }
 
 // Two real runs: the second is refused while the first runs, and a run after it succeeds.
