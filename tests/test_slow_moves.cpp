@@ -53,8 +53,36 @@ TEST(SlowMoves, TheGuessDurationMinimisesTheObjectiveInClosedForm) {
   // Where a second costs more than the fast move's kinetic losses save, the fast move stays.
   const Scenario paper = PaperScenario();
   const transcription::GuessTiming paper_fast = transcription::GuessTimingOf(paper);
-  EXPECT_NEAR(transcription::ObjectiveTransferTime(paper, paper_fast), paper_fast.transfer_time,
-              1e-5 * paper_fast.transfer_time);
+  EXPECT_EQ(transcription::ObjectiveTransferTime(paper, paper_fast), paper_fast.transfer_time);
+}
+
+// objective.peak_weight w prices the guess's peak grid power too. On the level move the trolley
+// draws M a v = M pi^3 L^2 sin(2 pi t / T) / (8 T^3) at most (the lossless motor's z = P), so
+// the objective is alpha T + (1 - alpha) [(1 - gamma) M pi^2 L^2 / (8 T^2) + w M pi^3 L^2 /
+// (8 T^3)], least where its derivative vanishes (found here by bisection): a slower move.
+TEST(SlowMoves, TheGuessDurationPricesThePeakPower) {
+  Scenario level = Load(kUnitCase);
+  level.stacks.clear();
+  level.start.depth = level.end.depth = 30.0;
+  level.alpha = 0.5;
+  level.objective.peak_weight = 100.0;  // [J/W]: the peak's term then outweighs the losses'
+  const double mass = level.crane.trolley_mass + level.crane.payload_mass;
+  const double travel = level.end.x - level.start.x;
+  const double gamma = level.regeneration.trolley;
+  const double w = level.objective.peak_weight, a = level.alpha;
+  auto slope = [&](double T) {
+    return a - (1.0 - a) * ((1.0 - gamma) * mass * M_PI * M_PI * travel * travel / (4.0 * T * T * T) +
+                            3.0 * w * mass * std::pow(M_PI, 3) * travel * travel /
+                                (8.0 * T * T * T * T));
+  };
+  double lo = 1.0, hi = 1e4;
+  for (int i = 0; i < 100; ++i) (slope(0.5 * (lo + hi)) < 0.0 ? lo : hi) = 0.5 * (lo + hi);
+  const double expected = 0.5 * (lo + hi);
+  const transcription::GuessTiming fast = transcription::GuessTimingOf(level);
+  Scenario unpriced = level;
+  unpriced.objective.peak_weight = 0.0;
+  ASSERT_GT(expected, 1.1 * transcription::ObjectiveTransferTime(unpriced, fast));
+  EXPECT_NEAR(transcription::ObjectiveTransferTime(level, fast), expected, 2e-3 * expected);
 }
 
 TEST(SlowMoves, OnlyAnEnergyHeavyObjectiveGetsTheAutomaticBound) {

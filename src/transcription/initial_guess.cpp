@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 
 #include "model/drive_losses.h"
@@ -97,20 +98,24 @@ double SpeedLimitExcess(const Scenario& s, const GuessTiming& timing) {
 }
 
 // What the scenario's objective charges for the guess's motion stretched to take T:
-// alpha T / time_scale + (1 - alpha) E(T) / energy_scale, E the drives' grid energy along it
-// (max(P, gamma P) with the drive losses, as the epigraph bounds it) and the auxiliaries' T.
+// alpha T / time_scale + (1 - alpha) (E(T) + peak_weight max P_grid) / energy_scale, E the
+// drives' grid energy along it (max(P, gamma P) with the drive losses, as the epigraph bounds
+// it) and the auxiliaries' T, P_grid the drives' grid power with the auxiliaries'
+// (CollocationProblem::GridPowerAt without a storage).
 double GuessObjective(const Scenario& s, double T, double lift_slope) {
   constexpr int kSamples = 400;  // in time: the half-cosine dwells at both rest points
   const double length = s.end.x - s.start.x;
-  double energy = 0.0, previous = 0.0;
+  double energy = 0.0, previous = 0.0, peak = -std::numeric_limits<double>::infinity();
   for (int i = 0; i <= kSamples; ++i) {
     const double u = 0.5 * (1.0 - std::cos(kPi * i / kSamples));
     const GuessPoint g = GuessPointAt(s, T, lift_slope, s.start.x + length * u);
     const double power = g.aux[model::kTrolleyDrive] + g.aux[model::kHoistDrive];
     if (i > 0) energy += 0.5 * (T / kSamples) * (power + previous);
     previous = power;
+    peak = std::max(peak, power);
   }
   energy += s.drives.auxiliary_power * T;
+  energy += s.objective.peak_weight * (peak + s.drives.auxiliary_power);
   return s.alpha * T / s.objective.time_scale +
          (1.0 - s.alpha) * energy / s.objective.energy_scale;
 }
@@ -146,7 +151,12 @@ double ObjectiveTransferTime(const Scenario& scenario, const GuessTiming& timing
       lo = a, a = b, cost_a = cost_b, b = lo + ratio * (hi - lo), cost_b = cost(b);
     }
   }
-  return fast * std::exp(0.5 * (lo + hi));
+  // The section's bracket never closes on its ends: where the least cost is the fast move's
+  // (or the longest's) the scan's end is the answer itself.
+  const double section = 0.5 * (lo + hi);
+  if (best == 0 && cost(0.0) <= cost(section)) return fast;
+  if (best == kScan - 1 && cost(longest) <= cost(section)) return fast * kLongestStretch;
+  return fast * std::exp(section);
 }
 
 GuessTiming GuessTimingOf(const Scenario& scenario) {

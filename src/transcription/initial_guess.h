@@ -35,7 +35,9 @@ double EstimatedTransferTime(const Scenario& scenario);
 // motion, stretched in time, costs the least by the scenario's own objective. It is the fast
 // move's own, or close to it, where the `objective` block makes alpha meaningful (measured:
 // the presets' at alpha 0.5-0.99, 1.24 times it at 0.1); without the block at crane scale it
-// is minutes (tests/data/real40t-unit.json: 442 s at alpha 0.5, 19 s fast).
+// is minutes (tests/data/real40t-unit.json: 442 s at alpha 0.5, 19 s fast). The objective
+// includes objective.peak_weight's price of the guess's peak grid power. Exactly the fast move
+// (or 100 times it) where the least cost is there.
 double ObjectiveTransferTime(const Scenario& scenario, const GuessTiming& timing);
 
 class InitialGuess {
