@@ -120,6 +120,7 @@ add_library(stsopt
   src/transcription/boundary_conditions.cpp
   src/transcription/collocation_problem.cpp
   src/transcription/interval_duration_rows.cpp
+  src/transcription/move_scale.cpp
   src/transcription/resolution_bound.cpp
   src/transcription/trajectory_points.cpp
   src/transcription/initial_guess.cpp

@@ -1,6 +1,6 @@
 #include "stsopt/objective_advice.h"
 
-
+#include "transcription/move_scale.h"
 #include "transcription/resolution_bound.h"
 #include "util/format.h"
 
@@ -27,16 +27,11 @@ std::string ObjectiveBlockFor(const Scenario& scenario) {
 
 std::vector<std::string> ObjectiveScaleWarning(const Scenario& scenario,
                                                const std::string& scenario_argument) {
-  const ObjectiveScales defaults;
-  if (scenario.objective.time_scale != defaults.time_scale ||
-      scenario.objective.energy_scale != defaults.energy_scale)
-    return {};
+  const transcription::RulingTerm ruling = transcription::RulingTermOf(scenario);
+  if (ruling == transcription::RulingTerm::kNeither) return {};
   const CharacteristicObjective c = CharacteristicObjectiveOf(scenario);
   const double ratio = c.energy_per_time();  // in J/s: what one second weighs in joules
-  if (!(ratio > 0.0) ||
-      (ratio <= kObjectiveScaleMismatch && ratio >= 1.0 / kObjectiveScaleMismatch))
-    return {};
-  const bool energy_rules = ratio > 1.0;
+  const bool energy_rules = ruling == transcription::RulingTerm::kEnergy;
   // transcription/resolution_bound.h: such a move gets a resolution bound of its own.
   const std::string slow_move =
       transcription::HasAutomaticResolutionBound(scenario)

@@ -2,8 +2,9 @@
 // much as 1 J), whose optimum is a move of minutes (issue 8, item 1's "cases like the one
 // above"). The guess's duration from the objective is checked against its closed form; the
 // automatic resolution bound applies to that case and to no other built-in or test scenario;
-// and the issue's own case converges cold within the 300-iteration target (alpha 0.1 and 0.9), with every
-// collocation defect below 1e-6 in the NLP's units, to a plan the drive replay verifies.
+// and the issue's own case converges cold within the 300-iteration target (alpha 0.1 and 0.9),
+// with every collocation defect below 1e-6 in the NLP's units, to a plan the drive replay
+// verifies; so do three variants of it, two of them still over the target.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -108,22 +109,19 @@ TEST(SlowMoves, OnlyAnEnergyHeavyObjectiveGetsTheAutomaticBound) {
   EXPECT_EQ(transcription::ResolutionBoundOf(own), 0.5);
 }
 
-// The issue's own case at its default discretization (timed ends, N 30, d 2) as a user runs it:
-// one cold solve, no options, at the energy-heavy alpha 0.1 and the time-heavy 0.9 (measured:
-// 200 and 296 iterations, 12 and 16 s; 95.2 s and 90.1 s moves; with IPOPT's monotone fallback
-// in the adaptive barrier rule, solve.cpp, 496 and 233).
-class IssueCase : public ::testing::TestWithParam<double> {};
-
-TEST_P(IssueCase, WithoutObjectiveScalesConvergesColdWithin300IterationsAndVerifies) {
-  Scenario scenario = Load(kUnitCase);
-  scenario.alpha = GetParam();
+// A cold solve as a user runs it (timed ends, N 30, d 2, no options): converged within
+// `ceiling` iterations under the automatic bound, a slow move several times the fast one, every
+// collocation defect below 1e-6 in the NLP's units, and a plan the drive replay verifies and
+// ends within 1 cm and 1 cm/s.
+void ExpectSlowMoveSolved(const std::string& file, double alpha, int ceiling) {
+  Scenario scenario = Load(file);
+  scenario.alpha = alpha;
   const Solution solution = Solve(scenario, SolveOptions{});
   ASSERT_TRUE(solution.summary.converged()) << solution.summary.FullReport();
-  EXPECT_LE(solution.summary.iterations, 300);
+  EXPECT_LE(solution.summary.iterations, ceiling);
   EXPECT_TRUE(solution.resolution_bound_automatic);
   EXPECT_EQ(solution.resolution_bound, transcription::kAutomaticIntervalPeriods);
   EXPECT_NE(ResultReport(solution).find("set automatically"), std::string::npos);
-  // A slow move, several times the fast one, that the bound keeps resolved.
   EXPECT_GT(solution.final_time, 3.0 * transcription::EstimatedTransferTime(scenario));
 
   const Verification verification = Verify(solution);
@@ -140,7 +138,41 @@ TEST_P(IssueCase, WithoutObjectiveScalesConvergesColdWithin300IterationsAndVerif
   EXPECT_LT(std::fabs(drive.end_speed_error), 0.01);
 }
 
+// The issue's own case at the energy-heavy alpha 0.1 and the time-heavy 0.9 (measured: 200 and
+// 296 iterations, 12 and 16 s; 95.2 s and 90.1 s moves; with IPOPT's monotone fallback in the
+// adaptive barrier rule, solve.cpp, 496 and 233).
+class IssueCase : public ::testing::TestWithParam<double> {};
+
+TEST_P(IssueCase, WithoutObjectiveScalesConvergesColdWithin300IterationsAndVerifies) {
+  ExpectSlowMoveSolved(kUnitCase, GetParam(), 300);
+}
+
 INSTANTIATE_TEST_SUITE_P(SlowMoves, IssueCase, ::testing::Values(0.1, 0.9));
+
+// Variants of the issue's case, each without an `objective` block (README, "Real scale"):
+// real60t-unit (60 t, 60 m travel, rail 50) at alpha 0.1 and real20t-load-unit (20 t, the
+// loading direction 50 m -> 0) at 0.5 reproduce the misses of the 300-iteration target, 436
+// and 315 measured (9 s each): their optimum lies in a nearly flat valley (when the hoist
+// lowers costs the same potential energy; README) along which IPOPT travels for 150-250
+// iterations after the objective has settled. Their ceilings guard against worse; the target
+// stays open. real10t-75m-unit (10 t, 75 m travel) at 0.5 meets it (243).
+struct Variant {
+  const char* file;
+  double alpha;
+  int ceiling;
+};
+
+class VariantCase : public ::testing::TestWithParam<Variant> {};
+
+TEST_P(VariantCase, WithoutObjectiveScalesConvergesColdAndVerifies) {
+  ExpectSlowMoveSolved(std::string(STSOPT_SOURCE_DIR "/tests/data/") + GetParam().file,
+                       GetParam().alpha, GetParam().ceiling);
+}
+
+INSTANTIATE_TEST_SUITE_P(SlowMoves, VariantCase,
+                         ::testing::Values(Variant{"real60t-unit.json", 0.1, 500},
+                                           Variant{"real20t-load-unit.json", 0.5, 400},
+                                           Variant{"real10t-75m-unit.json", 0.5, 300}));
 
 }  // namespace
 }  // namespace stsopt
