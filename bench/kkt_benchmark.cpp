@@ -45,8 +45,6 @@ void KktPaperSolve(benchmark::State& state, stsopt::Backend backend) {
     state.counters["stage_share"] =
         static_cast<double>(ldl.stage_factorizations) / std::max(1, ldl.factorizations);
     state.counters["stage_replaced"] = ldl.stage_replacements;
-    state.counters["inertia_rechecks"] = ldl.stage_inertia_rechecks;
-    state.counters["inertia_corrected"] = ldl.stage_inertia_corrected;
     state.counters["singular_share"] =
         static_cast<double>(ldl.singular_reports) / std::max(1, ldl.factorizations);
     state.counters["solve_ms"] = 1e3 * ldl.solve_seconds / std::max(1, ldl.solves);

@@ -77,7 +77,6 @@ Registry& TheRegistry() {
 
 thread_local std::vector<int>* scope_handles = nullptr;
 thread_local const StagePartition* stage_partition = nullptr;
-thread_local int stage_constraint_rows = -1;  // Ma27StageOrderScope's constraint_rows
 thread_local Ma27Statistics statistics;
 
 int CreateInstance() {
@@ -127,19 +126,12 @@ Ma27InstanceScope::~Ma27InstanceScope() {
   scope_handles = outer_;
 }
 
-Ma27StageOrderScope::Ma27StageOrderScope(StagePartition partition, int constraint_rows)
-    : partition_(std::move(partition)),
-      constraint_rows_(constraint_rows),
-      outer_(stage_partition),
-      outer_constraint_rows_(stage_constraint_rows) {
+Ma27StageOrderScope::Ma27StageOrderScope(StagePartition partition)
+    : partition_(std::move(partition)), outer_(stage_partition) {
   stage_partition = &partition_;
-  stage_constraint_rows = constraint_rows_;
 }
 
-Ma27StageOrderScope::~Ma27StageOrderScope() {
-  stage_partition = outer_;
-  stage_constraint_rows = outer_constraint_rows_;
-}
+Ma27StageOrderScope::~Ma27StageOrderScope() { stage_partition = outer_; }
 
 Ma27Statistics Ma27ThreadStatistics() { return statistics; }
 void ResetMa27ThreadStatistics() { statistics = Ma27Statistics(); }
@@ -149,7 +141,6 @@ void ResetMa27ThreadStatistics() { statistics = Ma27Statistics(); }
 using stsopt::linear_solver::FindInstance;
 using stsopt::linear_solver::Instance;
 using stsopt::linear_solver::kMagic;
-using stsopt::linear_solver::stage_constraint_rows;
 using stsopt::linear_solver::stage_partition;
 using stsopt::linear_solver::statistics;
 
@@ -208,36 +199,19 @@ void stsopt_ma27bd(int* /*N*/, int* /*NZ*/, const int* /*IRN*/, const int* /*ICN
   if (instance->staged) {
     instance->stage_replaced = false;
     const StageFactorResult staged = instance->stage.Factor(instance->matrix, {});
-    ++statistics.stage_factorizations;
-    FactorResult result = staged.factor;
-    // An inertia IPOPT would correct (its delta_w, which distorts the step) is confirmed by the
-    // threshold-pivoting factorization first: StageLdlt's accepted growth can miscount near
-    // the optimum, where IPOPT then regularizes every iteration and stalls at its acceptable
-    // level (tests/data/real40t-unit.json at alpha 0.5). Its result stands, and its solves.
-    if (!result.singular && stage_constraint_rows >= 0 &&
-        result.negative_eigenvalues != stage_constraint_rows) {
-      if (!instance->ordered) Analyse(instance);
-      const double threshold = std::max(std::clamp(CNTL[0], kMinThreshold, kMaxThreshold),
-                                        kSequenceThreshold);
-      result = instance->pivoting.Factor(instance->matrix, threshold, kZeroPivotTolerance);
-      instance->stage_replaced = true;
-      ++statistics.stage_replacements;
-      ++statistics.stage_inertia_rechecks;
-      if (!result.singular && result.negative_eigenvalues == stage_constraint_rows)
-        ++statistics.stage_inertia_corrected;
-    }
     statistics.factor_seconds += SecondsSince(start);
     ++statistics.factorizations;
+    ++statistics.stage_factorizations;
     IW[0] = kMagic;
     IW[1] = IKEEP[1];
     *MAXFRT = 1;
-    if (result.singular) {
+    if (staged.factor.singular) {
       ++statistics.singular_reports;
       INFO[0] = 3;  // as below
-      INFO[1] = result.rank;
+      INFO[1] = staged.factor.rank;
       return;
     }
-    INFO[14] = result.negative_eigenvalues;
+    INFO[14] = staged.factor.negative_eigenvalues;
     return;
   }
   if (!instance->ordered) Analyse(instance);

@@ -32,21 +32,17 @@ class Ma27InstanceScope {
 // While a scope lives, an analysis (ma27ad_) on this thread of a matrix of `partition`'s
 // dimension whose pattern fits it (StageLdlt::Analyse) makes an instance that factors in that
 // stage order (StageLdlt: the exact inertia, singular reports, refinement as below); any other
-// (IPOPT's restoration phase) makes the usual one. `constraint_rows` (IPOPT's multipliers, the
-// negative eigenvalues IPOPT wants; -1: unknown): a stage factorization with another count is
-// redone by the threshold-pivoting factorization, whose inertia and solves IPOPT then gets.
+// (IPOPT's restoration phase) makes the usual one.
 class Ma27StageOrderScope {
  public:
-  explicit Ma27StageOrderScope(StagePartition partition, int constraint_rows = -1);
+  explicit Ma27StageOrderScope(StagePartition partition);
   ~Ma27StageOrderScope();
   Ma27StageOrderScope(const Ma27StageOrderScope&) = delete;
   Ma27StageOrderScope& operator=(const Ma27StageOrderScope&) = delete;
 
  private:
   StagePartition partition_;
-  int constraint_rows_;
   const StagePartition* outer_;
-  int outer_constraint_rows_;
 };
 
 // What the MA27-API solver did on this thread since the last reset (for benchmarks).
@@ -56,13 +52,8 @@ struct Ma27Statistics {
   // Of those, redone with threshold pivoting (a fixed pivot failed the test).
   int pivoting_factorizations = 0;
   int stage_factorizations = 0;  // by StageLdlt (Ma27StageOrderScope)
-  // Of those, whose solves went to the pivoting factorization (a refined residual above 1e-10,
-  // or an inertia IPOPT would correct, below).
+  // Of those, whose solves went to the pivoting factorization (a refined residual above 1e-10).
   int stage_replacements = 0;
-  // Stage factorizations whose inertia was not the one IPOPT wants, redone by the pivoting one;
-  // and of those, where the pivoting one found IPOPT's inertia (StageLdlt's count was wrong).
-  int stage_inertia_rechecks = 0;
-  int stage_inertia_corrected = 0;
   int singular_reports = 0;
   int solves = 0;
   int refinement_steps = 0;

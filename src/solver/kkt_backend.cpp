@@ -35,7 +35,7 @@ KktSolverSession::KktSolverSession(Backend backend, const nlp::Problem& problem)
   state_ = std::make_unique<State>();
   if (backend != Backend::kIpoptStage) return;
   if (std::optional<KktStageOrder> order = IpoptKktStageOrder(problem))
-    state_->stages.emplace(std::move(order->partition), order->equalities + order->inequalities);
+    state_->stages.emplace(std::move(order->partition));
 }
 
 KktSolverSession::~KktSolverSession() = default;
