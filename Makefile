@@ -8,7 +8,8 @@ STSOPT := $(BUILD_DIR)/stsopt
 COMPILER_LAUNCHER ?= $(shell command -v ccache 2>/dev/null)
 CMAKE_LAUNCHER_FLAG := $(if $(COMPILER_LAUNCHER),-DCMAKE_CXX_COMPILER_LAUNCHER=$(COMPILER_LAUNCHER))
 
-.PHONY: deps configure build cli demo demo-real test test-sanitize fuzz bench study-random figures \
+.PHONY: deps configure build cli demo demo-real test test-sanitize fuzz bench study-random \
+  compare-backends figures \
   install clean
 
 deps:
@@ -96,6 +97,17 @@ study-random: configure
 	python3 bench/random_study.py --stsopt $(STSOPT) \
 	  --generator $(BUILD_DIR)/bench/stsopt_random_scenarios --seed $(SEED) --count $(COUNT) \
 	  --alphas $(ALPHAS) --time-limit $(TIME_LIMIT) --out $(STUDY_OUT)
+
+# Every scenario of the test suite cold at ALPHAS with both backends (issue 10): CANDIDATE
+# against REFERENCE, the relative objective within 1e-6 and nothing REFERENCE converges failing
+# (bench/backend_comparison.py; exits 1 otherwise). Writes COMPARE_OUT/report.md and report.csv.
+COMPARE_ALPHAS ?= 0.01,0.5,0.99
+REFERENCE ?= ipopt-mumps
+CANDIDATE ?= ipopt-stage
+COMPARE_OUT ?= results/backend-comparison
+compare-backends: cli
+	python3 bench/backend_comparison.py --stsopt $(STSOPT) --alphas $(COMPARE_ALPHAS) \
+	  --reference $(REFERENCE) --candidate $(CANDIDATE) --jobs 2 --out $(COMPARE_OUT)
 
 clean:
 	rm -rf $(BUILD_DIR) $(SANITIZE_BUILD_DIR) build-fuzz

@@ -51,7 +51,8 @@ void BindPareto(py::module_& module) {
   module.def("default_alphas", &DefaultParetoAlphas, "The sweep's default alphas (0.01..0.99).");
   module.def("pareto", &Pareto, py::arg("scenario"), py::arg("alphas") = py::none(),
              py::kw_only(), py::arg("jobs") = 1, py::arg("continuation") = true,
-             py::arg("verify") = true, py::arg("backend") = "ipopt-mumps",
+             py::arg("verify") = true,
+             py::arg("backend") = std::string(ToString(SolveOptions().backend)),
              py::arg("time_limit") = 0.0,
              py::arg("ipopt_options") = std::map<std::string, py::object>{},
              "Sweeps alpha as `stsopt pareto` does and returns one dict per alpha (ascending), "

@@ -79,7 +79,7 @@ SolveOptions SolveOptionsFrom(const std::string& backend, double time_limit,
   std::string error;
   if (!BackendFromString(backend, &options.backend))
     throw py::value_error("backend: unknown backend \"" + backend +
-                          "\" (expected \"ipopt-mumps\" or \"ipopt-ldl\")");
+                          "\" (expected \"ipopt-mumps\", \"ipopt-ldl\" or \"ipopt-stage\")");
   options.time_limit = time_limit;
   for (const auto& [name, value] : ipopt_options)
     options.ipopt_options[name] = py::str(value).cast<std::string>();
@@ -137,7 +137,8 @@ void BindSolve(py::module_& module) {
       });
 
   module.def("solve", &SolveMove, py::arg("scenario"), py::arg("alpha") = py::none(),
-             py::kw_only(), py::arg("verify") = true, py::arg("backend") = "ipopt-mumps",
+             py::kw_only(), py::arg("verify") = true,
+             py::arg("backend") = std::string(ToString(SolveOptions().backend)),
              py::arg("time_limit") = 0.0,
              py::arg("ipopt_options") = std::map<std::string, py::object>{},
              "Solves one move, as `stsopt solve`, and returns a Solution. Keywords override "

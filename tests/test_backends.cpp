@@ -1,6 +1,8 @@
 // The backends (stsopt::Backend) against each other: the same optimum on the paper (ipopt-ldl
-// and ipopt-stage against ipopt-mumps), IPOPT's delta_c regularization on a rank-deficient
-// Jacobian with ipopt-ldl, and --backend on the command line.
+// and ipopt-stage against ipopt-mumps) and on two real cranes (ipopt-stage), IPOPT's delta_c
+// regularization on a rank-deficient Jacobian with ipopt-ldl and, on a staged chain against its
+// closed form, with both; ipopt-stage through IPOPT's restoration phase; and
+// --backend on the command line.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,11 +14,18 @@
 #include "linear_solver/ma27_api.h"
 #include "nlp/problem.h"
 #include "solver/ipopt_solver.h"
+#include "stsopt/io.h"
 #include "stsopt/scenario.h"
 #include "stsopt/solve.h"
 
 namespace stsopt {
 namespace {
+
+Solution SolveWith(const Scenario& scenario, Backend backend) {
+  SolveOptions options;
+  options.backend = backend;
+  return Solve(scenario, options);
+}
 
 TEST(Backends, NamesReadBack) {
   for (Backend backend : AllBackends()) {
@@ -58,6 +67,30 @@ TEST(Backends, SameOptimumOnThePaperAtBothEndsAndTheMiddleOfTheFront) {
       else
         EXPECT_EQ(statistics.stage_factorizations, 0);
     }
+  }
+}
+
+// Beyond the paper, a few of the cases `make compare-backends` solves (bench/backend_comparison.py,
+// docs/performance.md) where ipopt-stage finds MUMPS's optimum: a real crane as built in and a
+// scenario file, cold. (The whole comparison is not clean yet, which is why it is not here.)
+TEST(Backends, StageFindsMumpsOptimumOnRealCranes) {
+  const struct {
+    std::string scenario;
+    double alpha;
+  } cases[] = {{"post-panamax-discharge", 0.01},
+               {STSOPT_SOURCE_DIR "/tests/data/real40t.json", 0.5}};
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.scenario + ", alpha " + std::to_string(c.alpha));
+    Scenario scenario;
+    std::string error;
+    ASSERT_TRUE(LoadScenario(c.scenario, &scenario, &error)) << error;
+    scenario.alpha = c.alpha;
+    const Solution reference = SolveWith(scenario, Backend::kIpoptMumps);
+    ASSERT_TRUE(reference.summary.converged()) << reference.summary.FullReport();
+    const Solution ours = SolveWith(scenario, Backend::kIpoptStage);
+    ASSERT_TRUE(ours.summary.converged()) << ours.summary.FullReport();
+    EXPECT_NEAR(ours.summary.objective, reference.summary.objective,
+                1e-6 * std::abs(reference.summary.objective));
   }
 }
 
@@ -114,6 +147,132 @@ TEST(Backends, LdlReportsTheSingularJacobianAndIpoptRegularizesIt) {
   EXPECT_NEAR(result.solution.x[0], 0.5, 1e-8);
   EXPECT_NEAR(result.solution.x[1], 0.5, 1e-8);
   EXPECT_NEAR(result.solution.x[2], 0.0, 1e-8);
+}
+
+// A chain x_k+1 = x_k + u_k (k < n), x_0 = 1, min sum u_k^2 + x_n^2, each dynamics row given
+// twice (once doubled): the Jacobian has rank n + 1 of 2 n + 1 rows, so every KKT matrix with
+// delta_c = 0 is singular and IPOPT must regularize it (delta_c). It declares its stages (stage k:
+// x_k, u_k and its rows; the last x_n alone), so ipopt-stage factors it with StageLdlt. The
+// optimum in closed form: every u_k = -1 / (n + 1), x_k = 1 - k / (n + 1).
+class ChainWithDuplicatedDynamics : public nlp::Problem {
+ public:
+  static constexpr int kStages = 6;
+  ChainWithDuplicatedDynamics() {
+    // Row 0: x_0 = 1; rows 2k+1, 2k+2: (1, 2) x (x_k+1 - x_k - u_k) = 0.
+    AddEntry(0, X(0));
+    for (int k = 0; k < kStages; ++k)
+      for (int copy = 1; copy <= 2; ++copy) {
+        AddEntry(2 * k + copy, X(k));
+        AddEntry(2 * k + copy, U(k));
+        AddEntry(2 * k + copy, X(k + 1));
+      }
+    for (int k = 0; k < kStages; ++k) hessian_.rows.push_back(U(k)), hessian_.cols.push_back(U(k));
+    hessian_.rows.push_back(X(kStages));
+    hessian_.cols.push_back(X(kStages));
+  }
+  static int X(int k) { return 2 * k; }
+  static int U(int k) { return 2 * k + 1; }
+  int num_variables() const override { return 2 * kStages + 1; }
+  int num_constraints() const override { return 2 * kStages + 1; }
+  void VariableBounds(double* lower, double* upper) const override {
+    for (int i = 0; i < num_variables(); ++i) lower[i] = -INFINITY, upper[i] = INFINITY;
+  }
+  void ConstraintBounds(double* lower, double* upper) const override {
+    for (int i = 0; i < num_constraints(); ++i) lower[i] = upper[i] = 0;
+    lower[0] = upper[0] = 1;
+  }
+  void InitialPoint(double* x) const override {
+    for (int i = 0; i < num_variables(); ++i) x[i] = 0.3 * (i % 3) - 0.2;
+  }
+  double Objective(const double* x) const override {
+    double f = x[X(kStages)] * x[X(kStages)];
+    for (int k = 0; k < kStages; ++k) f += x[U(k)] * x[U(k)];
+    return f;
+  }
+  void ObjectiveGradient(const double* x, double* g) const override {
+    for (int i = 0; i < num_variables(); ++i) g[i] = 0;
+    for (int k = 0; k < kStages; ++k) g[U(k)] = 2 * x[U(k)];
+    g[X(kStages)] = 2 * x[X(kStages)];
+  }
+  void Constraints(const double* x, double* g) const override {
+    g[0] = x[X(0)];
+    for (int k = 0; k < kStages; ++k)
+      for (int copy = 1; copy <= 2; ++copy)
+        g[2 * k + copy] = copy * (x[X(k + 1)] - x[X(k)] - x[U(k)]);
+  }
+  const nlp::SparsityPattern& JacobianPattern() const override { return jacobian_; }
+  void JacobianValues(const double*, double* v) const override {
+    int i = 0;
+    v[i++] = 1;
+    for (int k = 0; k < kStages; ++k)
+      for (int copy = 1; copy <= 2; ++copy) v[i++] = -copy, v[i++] = -copy, v[i++] = copy;
+  }
+  const nlp::SparsityPattern& HessianPattern() const override { return hessian_; }
+  void HessianValues(const double*, double factor, const double*, double* v) const override {
+    for (int i = 0; i <= kStages; ++i) v[i] = 2 * factor;
+  }
+  // Stage k < n: x_k, u_k and the rows of x_k+1 (stage 0 also x_0 = 1); stage n: x_n alone.
+  nlp::StageStructure Stages() const override {
+    nlp::StageStructure stages;
+    for (int k = 0; k <= kStages; ++k) {
+      stages.variable_begin.push_back(X(k));
+      stages.row_begin.push_back(k == 0 ? 0 : 2 * k + 1);
+    }
+    stages.variable_begin.push_back(num_variables());
+    stages.row_begin.push_back(num_constraints());
+    return stages;
+  }
+
+ private:
+  void AddEntry(int row, int col) { jacobian_.rows.push_back(row), jacobian_.cols.push_back(col); }
+  nlp::SparsityPattern jacobian_, hessian_;
+};
+
+TEST(Backends, BothOfOursReportASingularStagedJacobianAndIpoptRegularizesIt) {
+  const ChainWithDuplicatedDynamics problem;
+  const int n = ChainWithDuplicatedDynamics::kStages;
+  for (Backend backend : {Backend::kIpoptLdl, Backend::kIpoptStage}) {
+    SCOPED_TRACE(ToString(backend));
+    solver::IpoptSettings settings;
+    settings.backend = backend;
+    linear_solver::ResetMa27ThreadStatistics();
+    const solver::IpoptResult result = solver::SolveWithIpopt(problem, settings, nullptr);
+    const linear_solver::Ma27Statistics statistics = linear_solver::Ma27ThreadStatistics();
+    ASSERT_EQ(result.status, SolveStatus::kConverged)
+        << result.status_name << " " << result.message;
+    EXPECT_GT(statistics.singular_reports, 0);  // what makes IPOPT set delta_c
+    if (backend == Backend::kIpoptStage)
+      EXPECT_EQ(statistics.stage_factorizations, statistics.factorizations);
+    else
+      EXPECT_EQ(statistics.stage_factorizations, 0);
+    using Chain = ChainWithDuplicatedDynamics;
+    for (int k = 0; k <= n; ++k) {
+      EXPECT_NEAR(result.solution.x[Chain::X(k)], 1.0 - k / (n + 1.0), 1e-7) << "x_" << k;
+      if (k < n) EXPECT_NEAR(result.solution.x[Chain::U(k)], -1.0 / (n + 1.0), 1e-7) << "u_" << k;
+    }
+  }
+}
+
+// IPOPT 3.11's restoration phase reduces its augmented system to one of the main system's size
+// and layout (its AugRestoSystemSolver) before it reaches the linear solver, so with ipopt-stage
+// StageLdlt factors it too: start_with_resto makes IPOPT begin there (iterations 1r and 2r with
+// print_level 5), and the optimum must still be MUMPS's.
+TEST(Backends, StageFactorsTheRestorationPhaseAndFindsTheSameOptimum) {
+  Scenario scenario = PaperScenario(kSpatialPhases);
+  scenario.alpha = 0.5;
+  const Solution reference = SolveWith(scenario, Backend::kIpoptMumps);
+  ASSERT_TRUE(reference.summary.converged()) << reference.summary.FullReport();
+  SolveOptions options;
+  options.backend = Backend::kIpoptStage;
+  options.ipopt_options["start_with_resto"] = "yes";
+  linear_solver::ResetMa27ThreadStatistics();
+  const Solution ours = Solve(scenario, options);
+  const linear_solver::Ma27Statistics statistics = linear_solver::Ma27ThreadStatistics();
+  ASSERT_TRUE(ours.summary.converged()) << ours.summary.FullReport();
+  EXPECT_GT(statistics.stage_factorizations, ours.summary.iterations / 2);
+  EXPECT_EQ(statistics.factorizations, statistics.stage_factorizations);
+  EXPECT_NEAR(ours.summary.objective, reference.summary.objective,
+              1e-6 * std::abs(reference.summary.objective));
 }
 
 // A path under a folder of this run's own: a fixed name in /tmp would be shared by every build
