@@ -131,6 +131,15 @@ add_library(stsopt
   src/solver/ipopt_cold_retry.cpp
   src/solver/kkt_backend.cpp
   src/solver/kkt_stage_order.cpp
+  src/ip_algorithm/slack_form.cpp
+  src/ip_algorithm/augmented_system.cpp
+  src/ip_algorithm/inertia_correction.cpp
+  src/ip_algorithm/ip_iterate.cpp
+  src/ip_algorithm/barrier_update.cpp
+  src/ip_algorithm/filter.cpp
+  src/ip_algorithm/line_search.cpp
+  src/ip_algorithm/optimality_error.cpp
+  src/ip_algorithm/ip_solver.cpp
   src/backend.cpp
   src/linear_solver/symmetric_matrix.cpp
   src/linear_solver/amd_ordering.cpp

@@ -10,13 +10,14 @@ const char* ToString(Backend backend) {
     case Backend::kIpoptMumps: return "ipopt-mumps";
     case Backend::kIpoptLdl: return "ipopt-ldl";
     case Backend::kIpoptStage: return "ipopt-stage";
+    case Backend::kStageIpm: return "stage-ipm";
   }
   return "ipopt-mumps";
 }
 
 const std::vector<Backend>& AllBackends() {
   static const std::vector<Backend> backends{Backend::kIpoptMumps, Backend::kIpoptLdl,
-                                             Backend::kIpoptStage};
+                                             Backend::kIpoptStage, Backend::kStageIpm};
   return backends;
 }
 

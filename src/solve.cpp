@@ -4,6 +4,7 @@
 #include <string>
 
 #include "failure_advice.h"
+#include "ip_algorithm/ip_solver.h"
 #include "nlp/scaled_problem.h"
 #include "stsopt/problem_size_estimate.h"
 #include "solver/ipopt_solver.h"
@@ -47,6 +48,33 @@ std::string GridConflict(const transcription::SolverFrame& frame,
   return message;
 }
 
+// Our own interior point method (Backend::kStageIpm), its result in the IPOPT result's terms
+// (the fields are the backend-neutral ones Solve reads).
+solver::IpoptResult SolveWithStageIpm(const nlp::Problem& problem,
+                                      const solver::IpoptSettings& ipopt,
+                                      const NlpIterate* warm_start) {
+  ip_algorithm::IpSettings settings;
+  settings.max_iterations = ipopt.max_iterations;
+  settings.tolerance = ipopt.tolerance;
+  settings.complementarity_tolerance = ipopt.complementarity_tolerance;
+  settings.print_level = ipopt.print_level;
+  settings.progress = ipopt.progress;
+  settings.deadline = ipopt.deadline;
+  settings.time_limit = ipopt.time_limit;
+  ip_algorithm::IpResult own = ip_algorithm::SolveWithStageIpm(problem, settings, warm_start);
+  solver::IpoptResult result;
+  result.status = own.status;
+  result.status_name = std::move(own.status_name);
+  result.message = std::move(own.message);
+  result.iterations = own.iterations;
+  result.objective = own.objective;
+  result.total_time = own.total_time;
+  result.evaluation_time = own.evaluation_time;
+  result.kkt_time = own.kkt_time;
+  result.solution = std::move(own.solution);
+  return result;
+}
+
 }  // namespace
 
 bool CheckSolvable(const Scenario& scenario, std::string* error) {
@@ -87,6 +115,12 @@ Solution Solve(const Scenario& scenario, const SolveOptions& options,
     summary.status = SolveStatus::kInvalidInput;
     summary.solver_status = "Invalid_Input";
     summary.message = error;
+    return solution;
+  }
+  if (options.backend == Backend::kStageIpm && !options.ipopt_options.empty()) {
+    summary.status = SolveStatus::kInvalidInput;
+    summary.solver_status = "Invalid_Option";
+    summary.message = "ipopt_options: the stage-ipm backend is not IPOPT and takes none";
     return solution;
   }
 
@@ -138,8 +172,10 @@ Solution Solve(const Scenario& scenario, const SolveOptions& options,
   const nlp::ScaledProblem scaled(problem, problem.scaling());
   NlpIterate scaled_warm_start;
   if (warm_start != nullptr) scaled_warm_start = scaled.ToScaled(*warm_start);
-  solver::IpoptResult result =
-      solver::SolveWithIpopt(scaled, settings, warm_start != nullptr ? &scaled_warm_start : nullptr);
+  const NlpIterate* start_from = warm_start != nullptr ? &scaled_warm_start : nullptr;
+  solver::IpoptResult result = options.backend == Backend::kStageIpm
+                                   ? SolveWithStageIpm(scaled, settings, start_from)
+                                   : solver::SolveWithIpopt(scaled, settings, start_from);
   result.solution = scaled.FromScaled(result.solution);
 
   summary.status = result.status;

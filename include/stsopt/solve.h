@@ -19,8 +19,12 @@ namespace stsopt {
 // order (linear_solver/stage_ldlt.h: each stage condensed to its border with sparse threshold
 // pivots, Bunch-Kaufman on the rest); the restoration phase's system, and a problem without
 // stages, go the kIpoptLdl way.
-enum class Backend { kIpoptMumps, kIpoptLdl, kIpoptStage };
-const char* ToString(Backend backend);  // "ipopt-mumps", "ipopt-ldl", "ipopt-stage"
+// kStageIpm (experimental prototype): not IPOPT but our own primal-dual interior point method
+// (src/ip_algorithm/: IPOPT's filter line search in simplified form, no restoration phase)
+// over the same stage-ordered factorization; it takes no ipopt_options and uses a warm
+// start's primal point only.
+enum class Backend { kIpoptMumps, kIpoptLdl, kIpoptStage, kStageIpm };
+const char* ToString(Backend backend);  // "ipopt-mumps", "ipopt-ldl", "ipopt-stage", "stage-ipm"
 const std::vector<Backend>& AllBackends();
 bool BackendFromString(const std::string& name, Backend* backend);
 

@@ -12,6 +12,7 @@ namespace stsopt::solver {
 void ConfigureKktSolver(Backend backend, Ipopt::OptionsList* options) {
   switch (backend) {
     case Backend::kIpoptMumps:
+    case Backend::kStageIpm:  // not IPOPT (ip_algorithm/); IPOPT would fall back to MUMPS
       options->SetStringValue("linear_solver", "mumps");
       return;
     case Backend::kIpoptLdl:

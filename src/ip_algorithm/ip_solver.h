@@ -1,0 +1,50 @@
+// Our own primal-dual interior point method (experimental, Backend::kStageIpm): IPOPT's
+// algorithm (Waechter & Biegler 2006) in simplified form over the stagewise factorization of
+// the NLP's KKT system (augmented_system.h). Bounds with bound multipliers, inequality rows
+// through slacks (slack_form.h); the monotone barrier rule (barrier_update.h); the
+// fraction-to-boundary rule; the filter line search without second-order correction
+// (line_search.h); inertia correction by delta_w / delta_c (inertia_correction.h). There is no
+// restoration phase: where the line search would need one, the solve fails and says so.
+#pragma once
+
+#include <chrono>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "nlp/problem.h"
+#include "stsopt/solve.h"
+
+namespace stsopt::ip_algorithm {
+
+struct IpSettings {
+  int max_iterations = 3000;
+  double tolerance = 1e-8;                 // on the scaled optimality error E_0
+  double complementarity_tolerance = 1e-10;  // on the unscaled complementarity
+  double mu_init = 0.1;
+  // The start's least distance to a bound, relative to max(1, |bound|) (IPOPT's bound_push,
+  // as our IPOPT settings have it), and to the bound range (bound_frac).
+  double bound_push = 1e-4, bound_fraction = 1e-2;
+  int print_level = 0;  // > 0: one line per iteration on stderr
+  std::function<void(const SolveProgress&)> progress;
+  std::optional<std::chrono::steady_clock::time_point> deadline;
+  double time_limit = 0.0;  // [s] what the deadline came from, for the message
+};
+
+struct IpResult {
+  SolveStatus status = SolveStatus::kFailed;
+  std::string status_name;
+  std::string message;
+  int iterations = 0;
+  int factorizations = 0;
+  double objective = 0.0;
+  double total_time = 0.0, evaluation_time = 0.0, kkt_time = 0.0;  // [s]
+  NlpIterate solution;
+};
+
+// `warm_start`: its x (of the problem's size) is the starting point; its multipliers are not
+// used yet (the method estimates its own).
+IpResult SolveWithStageIpm(const nlp::Problem& problem, const IpSettings& settings,
+                           const NlpIterate* warm_start);
+
+}  // namespace stsopt::ip_algorithm
