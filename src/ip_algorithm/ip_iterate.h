@@ -22,4 +22,11 @@ double DualStepToBoundary(const SlackForm& form, const IpIterate& iterate,
                           const std::vector<double>& dz_lower,
                           const std::vector<double>& dz_upper, double tau);
 
+// The mean of z (w - bound) over the bounds, now and after the step (alpha_w dw, alpha_z dz).
+double AverageComplementarity(const SlackForm& form, const IpIterate& iterate);
+double AverageComplementarityAfter(const SlackForm& form, const IpIterate& iterate,
+                                   const std::vector<double>& dw, double alpha_w,
+                                   const std::vector<double>& dz_lower,
+                                   const std::vector<double>& dz_upper, double alpha_z);
+
 }  // namespace stsopt::ip_algorithm

@@ -23,6 +23,10 @@ using Clock = std::chrono::steady_clock;
 
 constexpr double kBoundMultiplierSafeguard = 1e10;  // kappa_Sigma
 constexpr double kLargestStartMultiplier = 1e3;     // IPOPT's constr_mult_init_max
+constexpr double kMonotoneStartFactor = 0.8;  // IPOPT's adaptive_mu_monotone_init_factor
+constexpr size_t kProgressReferences = 4;  // IPOPT's adaptive_mu_kkterror_red_iters
+constexpr double kProgressFactor = 0.9999;   // adaptive_mu_kkterror_red_fact
+constexpr double kLargestBarrierFactor = 1e3;  // IPOPT's mu_max_fact
 constexpr double kDualToleranceUnscaled = 1, kPrimalToleranceUnscaled = 1e-4;
 
 double Seconds(Clock::time_point since) {
@@ -265,8 +269,14 @@ IpResult Run::Solve(const NlpIterate* warm_start) {
 
   std::vector<double> lagrangian(size), barrier_gradient(size), r_w(size), dw(size), dy(m);
   std::vector<double> dz_lower(size, 0.0), dz_upper(size, 0.0), sigma(size, 0.0), w_trial(size);
+  std::vector<double> c_correction(m), dw_correction(size), dy_correction(m);
+  int corrections = 0;
   double delta_w = 0;
   bool force_barrier_decrease = false;
+  // The adaptive rule's free mode, and the KKT errors of its last iterates.
+  bool free_mode = settings_.adaptive_barrier;
+  std::vector<double> progress_references;
+  const double mu_max = kLargestBarrierFactor * std::max(mu_, AverageComplementarity(form_, iterate_));
   for (int iteration = 0;; ++iteration) {
     result.iterations = iteration;
     LagrangianGradient(&lagrangian);
@@ -295,16 +305,43 @@ IpResult Run::Solve(const NlpIterate* warm_start) {
                           settings_.time_limit));
       break;
     }
-    // The barrier problem of mu solved well enough: the next mu (several if it stays solved).
-    for (;;) {
-      const double mu_error =
-          ComputeOptimalityError(form_, iterate_, lagrangian, current_.c, mu_).scaled;
-      if (mu_ <= mu_floor || !(force_barrier_decrease || mu_error <= kBarrierSolvedFactor * mu_))
-        break;
-      force_barrier_decrease = false;
-      mu_ = NextBarrier(mu_, mu_floor);
+    // The free mode's progress: its KKT error must fall below 0.9999 of the largest of the
+    // last four free iterates' (IPOPT's adaptive_mu_globalization kkt-error).
+    const double kkt_error = optimality.dual + optimality.primal + optimality.complementarity;
+    const bool progressed =
+        progress_references.size() < kProgressReferences ||
+        kkt_error <= kProgressFactor * *std::max_element(progress_references.begin(),
+                                                         progress_references.end());
+    if (free_mode && !progressed) {
+      // No progress in the free mode: mu is fixed from here.
+      free_mode = false;
+      mu_ = std::max(mu_floor, kMonotoneStartFactor * AverageComplementarity(form_, iterate_));
       tau = FractionToBoundaryTau(mu_);
       filter_.Clear();
+    }
+    if (free_mode) {
+      progress_references.push_back(kkt_error);
+      if (progress_references.size() > kProgressReferences)
+        progress_references.erase(progress_references.begin());
+    } else {
+      // The barrier problem of mu solved well enough: back to the free mode, or (monotone
+      // rule) the next mu, several if it stays solved.
+      for (;;) {
+        const double mu_error =
+            ComputeOptimalityError(form_, iterate_, lagrangian, current_.c, mu_).scaled;
+        if (mu_ <= mu_floor ||
+            !(force_barrier_decrease || mu_error <= kBarrierSolvedFactor * mu_))
+          break;
+        force_barrier_decrease = false;
+        if (settings_.adaptive_barrier) {
+          free_mode = true;
+          progress_references.clear();
+          break;
+        }
+        mu_ = NextBarrier(mu_, mu_floor);
+        tau = FractionToBoundaryTau(mu_);
+        filter_.Clear();
+      }
     }
 
     // The Newton step of the barrier problem.
@@ -316,14 +353,6 @@ IpResult Run::Solve(const NlpIterate* warm_start) {
       sigma[i] = 0;
       if (form_.HasLower(i)) sigma[i] += iterate_.z_lower[i] / (iterate_.w[i] - form_.lower[i]);
       if (form_.HasUpper(i)) sigma[i] += iterate_.z_upper[i] / (form_.upper[i] - iterate_.w[i]);
-    }
-    BarrierGradient(&barrier_gradient);
-    for (int i = 0; i < size; ++i) r_w[i] = lagrangian[i] + iterate_.z_lower[i] - iterate_.z_upper[i];
-    // r_w = grad phi_mu + J^T y: the Lagrangian's gradient with mu / slack for the z.
-    for (int i = 0; i < size; ++i) {
-      if (i < n && form_.fixed[i]) continue;
-      if (form_.HasLower(i)) r_w[i] -= mu_ / (iterate_.w[i] - form_.lower[i]);
-      if (form_.HasUpper(i)) r_w[i] += mu_ / (form_.upper[i] - iterate_.w[i]);
     }
     {
       const ScopedTimer timer(&kkt_time_);
@@ -337,20 +366,55 @@ IpResult Run::Solve(const NlpIterate* warm_start) {
         break;
       }
       delta_w = factored.delta_w;
+    }
+    // r_w = grad phi_mu + J^T y: the Lagrangian's gradient with mu / slack for the z.
+    const auto barrier_residual = [&](double mu) {
+      for (int i = 0; i < size; ++i) {
+        r_w[i] = lagrangian[i] + iterate_.z_lower[i] - iterate_.z_upper[i];
+        if (i < n && form_.fixed[i]) continue;
+        if (form_.HasLower(i)) r_w[i] -= mu / (iterate_.w[i] - form_.lower[i]);
+        if (form_.HasUpper(i)) r_w[i] += mu / (form_.upper[i] - iterate_.w[i]);
+      }
+    };
+    const auto bound_multiplier_step = [&](const std::vector<double>& step, double mu) {
+      for (int i = 0; i < size; ++i) {
+        if (form_.HasLower(i)) {
+          const double slack = iterate_.w[i] - form_.lower[i];
+          dz_lower[i] = mu / slack - iterate_.z_lower[i] - iterate_.z_lower[i] / slack * step[i];
+        }
+        if (form_.HasUpper(i)) {
+          const double slack = form_.upper[i] - iterate_.w[i];
+          dz_upper[i] = mu / slack - iterate_.z_upper[i] + iterate_.z_upper[i] / slack * step[i];
+        }
+      }
+    };
+    if (free_mode) {
+      // Mehrotra's probing: the affine-scaling step (mu = 0) on the same factors, and how
+      // much complementarity it would leave, set mu = (mu_aff / mu_avg)^3 mu_avg.
+      barrier_residual(0.0);
+      {
+        const ScopedTimer timer(&kkt_time_);
+        system_.Solve(r_w.data(), current_.c.data(), dw.data(), dy.data());
+      }
+      bound_multiplier_step(dw, 0.0);
+      const double alpha_primal = PrimalStepToBoundary(form_, iterate_.w, dw, 1.0);
+      const double alpha_z = DualStepToBoundary(form_, iterate_, dz_lower, dz_upper, 1.0);
+      const double average = AverageComplementarity(form_, iterate_);
+      const double affine = AverageComplementarityAfter(form_, iterate_, dw, alpha_primal,
+                                                        dz_lower, dz_upper, alpha_z);
+      mu_ = ProbingBarrier(average, affine, mu_floor, mu_max);
+      tau = FractionToBoundaryTau(mu_);
+      filter_.Clear();
+    }
+    BarrierGradient(&barrier_gradient);
+    barrier_residual(mu_);
+    {
+      const ScopedTimer timer(&kkt_time_);
       system_.Solve(r_w.data(), current_.c.data(), dw.data(), dy.data());
     }
-    for (int i = 0; i < size; ++i) {
-      if (form_.HasLower(i)) {
-        const double slack = iterate_.w[i] - form_.lower[i];
-        dz_lower[i] = mu_ / slack - iterate_.z_lower[i] - iterate_.z_lower[i] / slack * dw[i];
-      }
-      if (form_.HasUpper(i)) {
-        const double slack = form_.upper[i] - iterate_.w[i];
-        dz_upper[i] = mu_ / slack - iterate_.z_upper[i] + iterate_.z_upper[i] / slack * dw[i];
-      }
-    }
+    bound_multiplier_step(dw, mu_);
     const double alpha_max = PrimalStepToBoundary(form_, iterate_.w, dw, tau);
-    const double alpha_dual = DualStepToBoundary(form_, iterate_, dz_lower, dz_upper, tau);
+    double alpha_dual = DualStepToBoundary(form_, iterate_, dz_lower, dz_upper, tau);
     double directional_derivative = 0, step_size = 0;
     for (int i = 0; i < size; ++i) {
       directional_derivative += barrier_gradient[i] * dw[i];
@@ -376,13 +440,44 @@ IpResult Run::Solve(const NlpIterate* warm_start) {
       input.alpha_max = alpha_max;
       input.theta_max = theta_max;
       input.theta_min = theta_min;
-      const LineSearchOutcome searched =
+      double alpha_correction = 0;
+      LineSearchOutcome searched =
           FilterLineSearch(input, &filter_, [&](double a, LineSearchPoint* point) {
             for (int i = 0; i < size; ++i) w_trial[i] = iterate_.w[i] + a * dw[i];
             if (!Evaluate(w_trial, &trial_)) return false;
             *point = {trial_.theta, Barrier(w_trial, trial_.objective)};
+            if (settings_.print_level > 1)
+              std::fprintf(stderr, "     trial %.3e: theta %.6e phi %.10e (theta %.6e phi %.10e gd %.3e)\n",
+                           a, point->theta, point->phi, input.current.theta, input.current.phi,
+                           input.directional_derivative);
+            return true;
+          },
+          [&](int k, LineSearchPoint* point) {
+            // c_soc = alpha c(w) + c(w_trial), then alpha_soc c_soc + c(w_soc): the step for
+            // the constraints' second-order term (Waechter & Biegler 2006, A-5.5 to ).
+            const double weight = k == 1 ? alpha_max : alpha_correction;
+            const std::vector<double>& base = k == 1 ? current_.c : c_correction;
+            for (int j = 0; j < m; ++j) c_correction[j] = weight * base[j] + trial_.c[j];
+            {
+              const ScopedTimer timer(&kkt_time_);
+              system_.Solve(r_w.data(), c_correction.data(), dw_correction.data(),
+                            dy_correction.data());
+            }
+            alpha_correction = PrimalStepToBoundary(form_, iterate_.w, dw_correction, tau);
+            for (int i = 0; i < size; ++i)
+              w_trial[i] = iterate_.w[i] + alpha_correction * dw_correction[i];
+            if (!Evaluate(w_trial, &trial_)) return false;
+            *point = {trial_.theta, Barrier(w_trial, trial_.objective)};
             return true;
           });
+      if (searched.correction > 0) {
+        dw.swap(dw_correction);
+        dy.swap(dy_correction);
+        bound_multiplier_step(dw, mu_);
+        alpha_dual = DualStepToBoundary(form_, iterate_, dz_lower, dz_upper, tau);
+        searched.alpha = alpha_correction;
+        ++corrections;
+      }
       if (!searched.accepted) {
         Finish(&result, SolveStatus::kFailed, "Restoration_Needed",
                util::Format("stage-ipm: the line search found no acceptable step (%d trials "
@@ -426,6 +521,7 @@ IpResult Run::Solve(const NlpIterate* warm_start) {
     }
   result.objective = current_.objective;
   result.factorizations = factorizations_;
+  result.second_order_corrections = corrections;
   result.evaluation_time = evaluation_time_;
   result.kkt_time = kkt_time_;
   result.total_time = Seconds(start);

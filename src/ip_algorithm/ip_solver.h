@@ -2,7 +2,7 @@
 // algorithm (Waechter & Biegler 2006) in simplified form over the stagewise factorization of
 // the NLP's KKT system (augmented_system.h). Bounds with bound multipliers, inequality rows
 // through slacks (slack_form.h); the monotone barrier rule (barrier_update.h); the
-// fraction-to-boundary rule; the filter line search without second-order correction
+// fraction-to-boundary rule; the filter line search with second-order corrections
 // (line_search.h); inertia correction by delta_w / delta_c (inertia_correction.h). There is no
 // restoration phase: where the line search would need one, the solve fails and says so.
 #pragma once
@@ -22,6 +22,8 @@ struct IpSettings {
   double tolerance = 1e-8;                 // on the scaled optimality error E_0
   double complementarity_tolerance = 1e-10;  // on the unscaled complementarity
   double mu_init = 0.1;
+  // The adaptive barrier rule (barrier_update.h) rather than the monotone one.
+  bool adaptive_barrier = true;
   // The start's least distance to a bound, relative to max(1, |bound|) (IPOPT's bound_push,
   // as our IPOPT settings have it), and to the bound range (bound_frac).
   double bound_push = 1e-4, bound_fraction = 1e-2;
@@ -36,7 +38,8 @@ struct IpResult {
   std::string status_name;
   std::string message;
   int iterations = 0;
-  int factorizations = 0;
+  int factorizations = 0;            // of the KKT matrix, inertia corrections included
+  int second_order_corrections = 0;  // line-search steps taken as a second-order correction
   double objective = 0.0;
   double total_time = 0.0, evaluation_time = 0.0, kkt_time = 0.0;  // [s]
   NlpIterate solution;

@@ -10,12 +10,33 @@ namespace {
 constexpr double kGammaTheta = 1e-5, kGammaPhi = 1e-8, kDelta = 1, kSTheta = 1.1, kSPhi = 2.3;
 constexpr double kEta = 1e-4, kGammaAlpha = 0.05;
 constexpr double kSmallestAlpha = 1e-16;
+constexpr int kMaxCorrections = 4;
+constexpr double kCorrectionProgress = 0.99;  // kappa_soc
+
+enum class Verdict { kRejected, kFType, kHType };
+
+// The acceptance test of a trial at step `alpha`.
+Verdict Judge(const LineSearchInput& input, const Filter& filter, double alpha,
+              const LineSearchPoint& point) {
+  const double theta = input.current.theta, phi = input.current.phi;
+  const double gd = input.directional_derivative;
+  if (point.theta > input.theta_max || !filter.Acceptable(point.theta, point.phi))
+    return Verdict::kRejected;
+  const bool switching =
+      gd < 0 && alpha * std::pow(-gd, kSPhi) > kDelta * std::pow(theta, kSTheta);
+  if (switching && theta <= input.theta_min)
+    return point.phi <= phi + kEta * alpha * gd ? Verdict::kFType : Verdict::kRejected;
+  if (point.theta <= (1 - kGammaTheta) * theta || point.phi <= phi - kGammaPhi * theta)
+    return Verdict::kHType;
+  return Verdict::kRejected;
+}
 
 }  // namespace
 
 LineSearchOutcome FilterLineSearch(
     const LineSearchInput& input, Filter* filter,
-    const std::function<bool(double alpha, LineSearchPoint* point)>& trial) {
+    const std::function<bool(double alpha, LineSearchPoint* point)>& trial,
+    const std::function<bool(int k, LineSearchPoint* point)>& correction) {
   const double theta = input.current.theta, phi = input.current.phi;
   const double gd = input.directional_derivative;
   double alpha_min = kGammaTheta;
@@ -27,27 +48,34 @@ LineSearchOutcome FilterLineSearch(
   alpha_min = std::max(kGammaAlpha * alpha_min, kSmallestAlpha);
 
   LineSearchOutcome outcome;
+  const auto accept = [&](Verdict verdict, double alpha) {
+    outcome.accepted = true;
+    outcome.alpha = alpha;
+    if (verdict == Verdict::kHType) {
+      filter->Add((1 - kGammaTheta) * theta, phi - kGammaPhi * theta);
+      outcome.filter_augmented = true;
+    }
+    return outcome;
+  };
   for (double alpha = input.alpha_max; alpha >= alpha_min; alpha *= 0.5) {
     ++outcome.trials;
     LineSearchPoint point;
     if (!trial(alpha, &point)) continue;
-    if (point.theta > input.theta_max || !filter->Acceptable(point.theta, point.phi)) continue;
-    const bool switching =
-        gd < 0 && alpha * std::pow(-gd, kSPhi) > kDelta * std::pow(theta, kSTheta);
-    if (switching && theta <= input.theta_min) {
-      if (point.phi <= phi + kEta * alpha * gd) {  // f-type: Armijo on phi
-        outcome.accepted = true;
-        outcome.alpha = alpha;
-        return outcome;
+    const Verdict verdict = Judge(input, *filter, alpha, point);
+    if (verdict != Verdict::kRejected) return accept(verdict, alpha);
+    if (alpha != input.alpha_max || !correction || point.theta < theta) continue;
+    // Second-order corrections of the full step, while they keep reducing theta.
+    double previous_theta = point.theta;
+    for (int k = 1; k <= kMaxCorrections; ++k) {
+      LineSearchPoint corrected;
+      if (!correction(k, &corrected)) break;
+      const Verdict corrected_verdict = Judge(input, *filter, alpha, corrected);
+      if (corrected_verdict != Verdict::kRejected) {
+        outcome.correction = k;
+        return accept(corrected_verdict, alpha);
       }
-      continue;
-    }
-    if (point.theta <= (1 - kGammaTheta) * theta || point.phi <= phi - kGammaPhi * theta) {
-      filter->Add((1 - kGammaTheta) * theta, phi - kGammaPhi * theta);
-      outcome.accepted = true;
-      outcome.alpha = alpha;
-      outcome.filter_augmented = true;
-      return outcome;
+      if (corrected.theta > kCorrectionProgress * previous_theta) break;
+      previous_theta = corrected.theta;
     }
   }
   return outcome;
