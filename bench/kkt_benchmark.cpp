@@ -1,6 +1,7 @@
 // The backends side by side on the paper solve (alpha 0.5, d 1), N 100 to 400: ms per
 // iteration split into the KKT solve, evaluations and the rest of IPOPT, and (ipopt-ldl and
-// ipopt-stage, whose factorizations we count) factorizations per iteration.
+// ipopt-stage, whose factorizations we count) factorizations per iteration; and stage-ipm, our
+// own interior point method.
 // Run: make bench BENCH_FILTER=Kkt
 #include <benchmark/benchmark.h>
 
@@ -37,7 +38,7 @@ void KktPaperSolve(benchmark::State& state, stsopt::Backend backend) {
   state.counters["eval_ms_per_iter"] = last.evaluation_time * per_iteration;
   state.counters["rest_ms_per_iter"] =
       (last.solver_time - last.kkt_time) * per_iteration;
-  if (backend != stsopt::Backend::kIpoptMumps) {
+  if (backend == stsopt::Backend::kIpoptLdl || backend == stsopt::Backend::kIpoptStage) {
     state.counters["factor_per_iter"] = ldl.factorizations * per_iteration / 1e3;
     state.counters["factor_ms"] = 1e3 * ldl.factor_seconds / std::max(1, ldl.factorizations);
     state.counters["pivoting_share"] =
@@ -59,10 +60,14 @@ void BM_KktIpoptLdl(benchmark::State& state) { KktPaperSolve(state, stsopt::Back
 void BM_KktIpoptStage(benchmark::State& state) {
   KktPaperSolve(state, stsopt::Backend::kIpoptStage);
 }
+// Our own interior point method (ip_algorithm/) on the same stage-ordered factorization; "rest"
+// is then its own vector work, not IPOPT's.
+void BM_KktStageIpm(benchmark::State& state) { KktPaperSolve(state, stsopt::Backend::kStageIpm); }
 // MUMPS is not run at N 400: there its regularization climbs to 1e16 and the solve crawls
 // through memory reallocations (more than 10 minutes, not converging); ipopt-ldl converges.
 BENCHMARK(BM_KktIpoptMumps)->Arg(100)->Arg(200)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_KktIpoptLdl)->Arg(100)->Arg(200)->Arg(400)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_KktIpoptStage)->Arg(100)->Arg(200)->Arg(400)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_KktStageIpm)->Arg(100)->Arg(200)->Arg(400)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -1,0 +1,169 @@
+// Our own interior point method (src/ip_algorithm/, Backend::kStageIpm): exact on a small QP
+// whose optimum and multipliers are known in closed form, the same optimum as ipopt-mumps on
+// the paper at both ends and the middle of the front, and a failure reported as one.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "ip_algorithm/ip_solver.h"
+#include "nlp/problem.h"
+#include "stsopt/scenario.h"
+#include "stsopt/solve.h"
+#include "stsopt/verify.h"
+
+namespace stsopt {
+namespace {
+
+// min sum_i (x_i - a_i)^2 over three stages of two variables, a = (2, -3, 0, 0, 0, 0), with
+//   0 <= x0 <= 1 (x0 = 1, its upper bound active, z_U = 2),
+//   -1 <= x1 <= 1 (x1 = -1, its lower bound active, z_L = 4),
+//   x2 = 0.3 fixed by its bounds,
+//   row 0 (stage 1): x3 + x4 = 1 (x3 = x4 = 0.5, y0 = -1),
+//   row 1 (stage 2): x5 >= 2 (x5 = 2, y1 = -4; in f + y^T g a lower bound's y is negative).
+// f* = 1 + 4 + 0.09 + 0.25 + 0.25 + 4 = 9.59.
+class StagedQp : public nlp::Problem {
+ public:
+  explicit StagedQp(bool infeasible = false) : infeasible_(infeasible) {
+    jacobian_.rows = {0, 0, 1};
+    jacobian_.cols = {3, 4, 5};
+    for (int i = 0; i < 6; ++i) hessian_.rows.push_back(i), hessian_.cols.push_back(i);
+  }
+  int num_variables() const override { return 6; }
+  int num_constraints() const override { return 2; }
+  void VariableBounds(double* lower, double* upper) const override {
+    const double l[6] = {0, -1, 0.3, -INFINITY, -INFINITY, -INFINITY};
+    const double u[6] = {1, 1, 0.3, INFINITY, INFINITY, INFINITY};
+    for (int i = 0; i < 6; ++i) lower[i] = l[i], upper[i] = u[i];
+    // Infeasible: x3, x4 in [0, 0.1] cannot sum to 1.
+    if (infeasible_) lower[3] = lower[4] = 0, upper[3] = upper[4] = 0.1;
+  }
+  void ConstraintBounds(double* lower, double* upper) const override {
+    lower[0] = upper[0] = 1;
+    lower[1] = 2, upper[1] = INFINITY;
+  }
+  void InitialPoint(double* x) const override {
+    for (int i = 0; i < 6; ++i) x[i] = 0.05;
+  }
+  double Objective(const double* x) const override {
+    double f = 0;
+    for (int i = 0; i < 6; ++i) f += (x[i] - kTarget[i]) * (x[i] - kTarget[i]);
+    return f;
+  }
+  void ObjectiveGradient(const double* x, double* gradient) const override {
+    for (int i = 0; i < 6; ++i) gradient[i] = 2 * (x[i] - kTarget[i]);
+  }
+  void Constraints(const double* x, double* g) const override {
+    g[0] = x[3] + x[4];
+    g[1] = x[5];
+  }
+  const nlp::SparsityPattern& JacobianPattern() const override { return jacobian_; }
+  void JacobianValues(const double*, double* values) const override {
+    values[0] = values[1] = values[2] = 1;
+  }
+  const nlp::SparsityPattern& HessianPattern() const override { return hessian_; }
+  void HessianValues(const double*, double objective_factor, const double*,
+                     double* values) const override {
+    for (int i = 0; i < 6; ++i) values[i] = 2 * objective_factor;
+  }
+  nlp::StageStructure Stages() const override { return {{0, 2, 4, 6}, {0, 0, 1, 2}}; }
+
+ private:
+  static constexpr double kTarget[6] = {2, -3, 0, 0, 0, 0};
+  bool infeasible_;
+  nlp::SparsityPattern jacobian_, hessian_;
+};
+
+TEST(StageIpm, SolvesABoundConstrainedQpExactly) {
+  const StagedQp problem;
+  ip_algorithm::IpSettings settings;
+  const ip_algorithm::IpResult result = ip_algorithm::SolveWithStageIpm(problem, settings, nullptr);
+  ASSERT_EQ(result.status, SolveStatus::kConverged) << result.message;
+  const std::vector<double>& x = result.solution.x;
+  // The bounds are relaxed by 1e-8 of max(1, |bound|) (IPOPT's bound_relax_factor; a fixed
+  // variable's are not), so the active ones sit that far out, and f lies 2e-8 + 4e-8 + 8e-8
+  // below 9.59.
+  const double expected[6] = {1 + 1e-8, -1 - 1e-8, 0.3, 0.5, 0.5, 2 - 2e-8};
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(x[i], expected[i], 1e-10) << "x" << i;
+  EXPECT_NEAR(result.objective, 9.59 - 1.4e-7, 1e-9);
+  EXPECT_NEAR(result.solution.bound_multipliers_upper[0], 2, 1e-6);
+  EXPECT_NEAR(result.solution.bound_multipliers_lower[1], 4, 1e-6);
+  EXPECT_NEAR(result.solution.bound_multipliers_lower[0], 0, 1e-6);
+  EXPECT_NEAR(result.solution.constraint_multipliers[0], -1, 1e-6);
+  EXPECT_NEAR(result.solution.constraint_multipliers[1], -4, 1e-6);
+  // The fixed variable's multiplier from the Lagrangian's gradient: 2 (0.3 - 0) pushes down.
+  EXPECT_NEAR(result.solution.bound_multipliers_lower[2], 0.6, 1e-6);
+  EXPECT_GT(result.iterations, 0);
+  EXPECT_GE(result.factorizations, result.iterations);
+}
+
+TEST(StageIpm, ReportsAnInfeasibleProblemAsAFailure) {
+  const StagedQp problem(/*infeasible=*/true);
+  ip_algorithm::IpSettings settings;
+  settings.max_iterations = 300;
+  const ip_algorithm::IpResult result = ip_algorithm::SolveWithStageIpm(problem, settings, nullptr);
+  EXPECT_NE(result.status, SolveStatus::kConverged);
+  EXPECT_FALSE(result.message.empty());
+  EXPECT_NE(result.status_name, "Solve_Succeeded");
+}
+
+// Without a stage structure the augmented system has no stage order: refused, not guessed.
+class Unstaged : public StagedQp {
+ public:
+  nlp::StageStructure Stages() const override { return {}; }
+};
+
+TEST(StageIpm, RefusesAProblemWithoutStages) {
+  const Unstaged problem;
+  const ip_algorithm::IpResult result =
+      ip_algorithm::SolveWithStageIpm(problem, ip_algorithm::IpSettings{}, nullptr);
+  EXPECT_EQ(result.status, SolveStatus::kFailed);
+  EXPECT_NE(result.message.find("stage structure"), std::string::npos) << result.message;
+}
+
+TEST(StageIpm, RefusesIpoptOptions) {
+  Scenario scenario = PaperScenario(kSpatialPhases);
+  SolveOptions options;
+  options.backend = Backend::kStageIpm;
+  options.ipopt_options["max_iter"] = "10";
+  const Solution solution = Solve(scenario, options);
+  EXPECT_EQ(solution.summary.status, SolveStatus::kInvalidInput);
+  EXPECT_NE(solution.summary.message.find("ipopt_options"), std::string::npos);
+}
+
+// The paper (N 100, d 1) at both ends and the middle of the front: the same optimum as
+// ipopt-mumps, a collocation-feasible trajectory, and the same verdict of the replays.
+TEST(StageIpm, SameOptimumAsIpoptMumpsOnThePaper) {
+  for (double alpha : {0.01, 0.5, 0.99}) {
+    SCOPED_TRACE("alpha " + std::to_string(alpha));
+    Scenario scenario = PaperScenario(kSpatialPhases);
+    scenario.alpha = alpha;
+    SolveOptions mumps;
+    mumps.backend = Backend::kIpoptMumps;
+    const Solution reference = Solve(scenario, mumps);
+    ASSERT_TRUE(reference.summary.converged()) << reference.summary.FullReport();
+    SolveOptions options;
+    options.backend = Backend::kStageIpm;
+    const Solution ours = Solve(scenario, options);
+    ASSERT_TRUE(ours.summary.converged()) << ours.summary.FullReport();
+    EXPECT_EQ(ours.summary.backend, Backend::kStageIpm);
+    EXPECT_NEAR(ours.summary.objective, reference.summary.objective,
+                1e-6 * std::abs(reference.summary.objective));
+    EXPECT_NEAR(ours.final_time, reference.final_time, 1e-5 * reference.final_time);
+    EXPECT_GT(ours.summary.iterations, 0);
+    EXPECT_GT(ours.summary.kkt_time, 0);
+    EXPECT_GT(ours.summary.evaluation_time, 0);
+    EXPECT_LE(ours.summary.kkt_time, ours.summary.solver_time);
+    const Verification verification = Verify(ours);
+    const Verification reference_verification = Verify(reference);
+    EXPECT_LT(verification.max_collocation_defect, 1e-6);
+    EXPECT_GT(verification.polynomial_clearance, -1e-6);
+    EXPECT_EQ(verification.verified(), reference_verification.verified())
+        << verification.reason << " / " << reference_verification.reason;
+    EXPECT_NEAR(verification.drive.measures.clearance,
+                reference_verification.drive.measures.clearance, 1e-4);
+  }
+}
+
+}  // namespace
+}  // namespace stsopt
