@@ -283,9 +283,12 @@ IpResult Run::Solve(const NlpIterate* warm_start) {
     const OptimalityError optimality =
         ComputeOptimalityError(form_, iterate_, lagrangian, current_.c, 0.0);
     if (settings_.print_level > 0)
-      std::fprintf(stderr, "%4d %+.10e  pr %.2e  du %.2e  co %.2e  mu %.1e  dw %.1e\n",
+      std::fprintf(stderr,
+                   "%4d %+.10e  pr %.2e  du %.2e  co %.2e  mu %.1e  dw %.1e  %s  factors %d  "
+                   "soc %d\n",
                    iteration, current_.objective, optimality.primal, optimality.dual,
-                   optimality.complementarity, mu_, delta_w);
+                   optimality.complementarity, mu_, delta_w, free_mode ? "free" : "fixed",
+                   factorizations_, corrections);
     if (optimality.scaled <= settings_.tolerance && optimality.dual <= kDualToleranceUnscaled &&
         optimality.primal <= kPrimalToleranceUnscaled &&
         optimality.complementarity <= settings_.complementarity_tolerance) {
