@@ -49,6 +49,7 @@ struct PointValues {
   double objective = 0;
   std::vector<double> g, c;  // per row: g(x), and c(w) (g - g_l, or g - s)
   double theta = 0;          // ||c||_1
+  std::vector<double> gradient, jacobian;  // of f, and of g in the problem's pattern
 };
 
 class Run {
@@ -60,15 +61,16 @@ class Run {
 
  private:
   bool Initialize(const NlpIterate* warm_start);
-  // f and g at w's x, and c, theta; false when not finite.
+  // f, g and their derivatives at w's x, and c, theta; false when any is not finite (then the
+  // line search treats the point as it treats one outside the functions' domain).
   bool Evaluate(const std::vector<double>& w, PointValues* values);
-  void EvaluateDerivatives();  // gradient and Jacobian at the current point
   void EstimateMultipliers();
   void LagrangianGradient(std::vector<double>* gradient) const;  // per entry of w
   void BarrierGradient(std::vector<double>* gradient) const;     // grad phi_mu, per entry of w
   double Barrier(const std::vector<double>& w, double objective) const;
   void Push(int i, double* value) const;  // into the bounds of entry i of w
   void SafeguardBoundMultipliers();
+  void MoveBoundsOffTinySlacks();
   bool Finish(IpResult* result, SolveStatus status, const char* name, std::string message);
 
   const nlp::Problem& problem_;
@@ -79,7 +81,7 @@ class Run {
   Filter filter_;
   IpIterate iterate_;
   PointValues current_, trial_;
-  std::vector<double> gradient_, jacobian_, hessian_, jacobian_transpose_y_;
+  std::vector<double> hessian_;
   double mu_ = 0;
   double evaluation_time_ = 0, kkt_time_ = 0;
   int factorizations_ = 0;
@@ -102,13 +104,18 @@ bool Run::Evaluate(const std::vector<double>& w, PointValues* values) {
     values->c[j] = values->g[j] - (slack >= 0 ? w[n + slack] : form_.equality_value[j]);
     values->theta += std::abs(values->c[j]);
   }
+  values->gradient.resize(n);
+  values->jacobian.resize(problem_.JacobianPattern().size());
+  {
+    const ScopedTimer timer(&evaluation_time_);
+    problem_.ObjectiveGradient(w.data(), values->gradient.data());
+    problem_.JacobianValues(w.data(), values->jacobian.data());
+  }
+  for (double v : values->gradient)
+    if (!std::isfinite(v)) return false;
+  for (double v : values->jacobian)
+    if (!std::isfinite(v)) return false;
   return true;
-}
-
-void Run::EvaluateDerivatives() {
-  const ScopedTimer timer(&evaluation_time_);
-  problem_.ObjectiveGradient(iterate_.w.data(), gradient_.data());
-  problem_.JacobianValues(iterate_.w.data(), jacobian_.data());
 }
 
 void Run::LagrangianGradient(std::vector<double>* gradient) const {
@@ -116,9 +123,9 @@ void Run::LagrangianGradient(std::vector<double>* gradient) const {
   const nlp::SparsityPattern& pattern = problem_.JacobianPattern();
   std::vector<double>& out = *gradient;
   out.assign(form_.size(), 0.0);
-  for (int i = 0; i < n; ++i) out[i] = gradient_[i];
+  for (int i = 0; i < n; ++i) out[i] = current_.gradient[i];
   for (int k = 0; k < pattern.size(); ++k)
-    out[pattern.cols[k]] += jacobian_[k] * iterate_.y[pattern.rows[k]];
+    out[pattern.cols[k]] += current_.jacobian[k] * iterate_.y[pattern.rows[k]];
   for (int s = 0; s < form_.num_slacks(); ++s) out[n + s] = -iterate_.y[form_.row_of_slack[s]];
   for (int i = 0; i < form_.size(); ++i) {
     if (i < n && form_.fixed[i]) {
@@ -135,7 +142,7 @@ void Run::BarrierGradient(std::vector<double>* gradient) const {
   out.assign(form_.size(), 0.0);
   for (int i = 0; i < form_.size(); ++i) {
     if (i < n && form_.fixed[i]) continue;
-    if (i < n) out[i] = gradient_[i];
+    if (i < n) out[i] = current_.gradient[i];
     if (form_.HasLower(i)) out[i] -= mu_ / (iterate_.w[i] - form_.lower[i]);
     if (form_.HasUpper(i)) out[i] += mu_ / (form_.upper[i] - iterate_.w[i]);
   }
@@ -181,6 +188,24 @@ void Run::SafeguardBoundMultipliers() {
   }
 }
 
+void Run::MoveBoundsOffTinySlacks() {
+  // A distance to a bound below the bound's rounding (late iterations with a large z, where
+  // w - l ~ mu / z) would round to 0 and make mu / slack infinite: the bound moves out by
+  // eps^(3/4) of its size, as IPOPT's slack_move does.
+  const double epsilon = std::numeric_limits<double>::epsilon();
+  const double move = std::pow(epsilon, 0.75);
+  for (int i = 0; i < form_.size(); ++i) {
+    if (form_.HasLower(i)) {
+      const double size = std::max(1.0, std::abs(form_.lower[i]));
+      if (iterate_.w[i] - form_.lower[i] < epsilon * size) form_.lower[i] -= move * size;
+    }
+    if (form_.HasUpper(i)) {
+      const double size = std::max(1.0, std::abs(form_.upper[i]));
+      if (form_.upper[i] - iterate_.w[i] < epsilon * size) form_.upper[i] += move * size;
+    }
+  }
+}
+
 void Run::EstimateMultipliers() {
   // Least squares (IPOPT's constraint multiplier initialization): [I J^T; J 0] [w; y] =
   // -[grad f - z; 0], as the augmented system with no Hessian, Sigma = 1 and no delta.
@@ -188,11 +213,11 @@ void Run::EstimateMultipliers() {
   std::vector<double> zero_hessian(hessian_.size(), 0.0), ones(size, 1.0);
   iterate_.y.assign(m, 0.0);
   std::vector<double> r(size, 0.0), zero_rows(m, 0.0), dw(size), y(m);
-  for (int i = 0; i < form_.num_variables; ++i) r[i] = gradient_[i];
+  for (int i = 0; i < form_.num_variables; ++i) r[i] = current_.gradient[i];
   for (int i = 0; i < size; ++i) r[i] += -iterate_.z_lower[i] + iterate_.z_upper[i];
   const ScopedTimer timer(&kkt_time_);
   const linear_solver::StageFactorResult factored =
-      system_.Factor(zero_hessian.data(), jacobian_.data(), ones.data(), 0.0, 0.0);
+      system_.Factor(zero_hessian.data(), current_.jacobian.data(), ones.data(), 0.0, 0.0);
   ++factorizations_;
   if (factored.factor.singular) return;
   system_.Solve(r.data(), zero_rows.data(), dw.data(), y.data());
@@ -229,11 +254,8 @@ bool Run::Initialize(const NlpIterate* warm_start) {
     if (form_.HasLower(i)) iterate_.z_lower[i] = mu_ / (iterate_.w[i] - form_.lower[i]);
     if (form_.HasUpper(i)) iterate_.z_upper[i] = mu_ / (form_.upper[i] - iterate_.w[i]);
   }
-  gradient_.assign(n, 0.0);
-  jacobian_.assign(problem_.JacobianPattern().size(), 0.0);
   hessian_.assign(problem_.HessianPattern().size(), 0.0);
   if (!Evaluate(iterate_.w, &current_)) return false;
-  EvaluateDerivatives();
   EstimateMultipliers();
   return true;
 }
@@ -257,7 +279,7 @@ IpResult Run::Solve(const NlpIterate* warm_start) {
   const int n = form_.num_variables, m = form_.num_rows, size = form_.size();
   if (!Initialize(warm_start)) {
     Finish(&result, SolveStatus::kFailed, "Invalid_Number_Detected",
-           "the objective or a constraint is not finite at the starting point");
+           "the objective, a constraint or a derivative is not finite at the starting point");
     result.total_time = Seconds(start);
     return result;
   }
@@ -360,7 +382,7 @@ IpResult Run::Solve(const NlpIterate* warm_start) {
     {
       const ScopedTimer timer(&kkt_time_);
       const InertiaOutcome factored =
-          inertia_.Factor(&system_, hessian_.data(), jacobian_.data(), sigma.data(), mu_);
+          inertia_.Factor(&system_, hessian_.data(), current_.jacobian.data(), sigma.data(), mu_);
       factorizations_ += factored.factorizations;
       if (!factored.ok) {
         Finish(&result, SolveStatus::kFailed, "Error_In_Step_Computation",
@@ -499,8 +521,8 @@ IpResult Run::Solve(const NlpIterate* warm_start) {
       iterate_.z_lower[i] += alpha_dual * dz_lower[i];
       iterate_.z_upper[i] += alpha_dual * dz_upper[i];
     }
+    MoveBoundsOffTinySlacks();
     SafeguardBoundMultipliers();
-    EvaluateDerivatives();
     if (settings_.progress)
       settings_.progress({iteration + 1, current_.objective, optimality.primal, delta_w,
                           Seconds(start)});
@@ -513,10 +535,10 @@ IpResult Run::Solve(const NlpIterate* warm_start) {
   solution.bound_multipliers_upper.assign(iterate_.z_upper.begin(), iterate_.z_upper.begin() + n);
   solution.constraint_multipliers = iterate_.y;
   std::vector<double> stationarity(n);
-  for (int i = 0; i < n; ++i) stationarity[i] = gradient_[i];
+  for (int i = 0; i < n; ++i) stationarity[i] = current_.gradient[i];
   const nlp::SparsityPattern& pattern = problem_.JacobianPattern();
   for (int k = 0; k < pattern.size(); ++k)
-    stationarity[pattern.cols[k]] += jacobian_[k] * iterate_.y[pattern.rows[k]];
+    stationarity[pattern.cols[k]] += current_.jacobian[k] * iterate_.y[pattern.rows[k]];
   for (int i = 0; i < n; ++i)
     if (form_.fixed[i]) {
       solution.bound_multipliers_lower[i] = std::max(0.0, stationarity[i]);
