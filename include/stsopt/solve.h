@@ -21,8 +21,7 @@ namespace stsopt {
 // stages, go the kIpoptLdl way.
 // kStageIpm (experimental prototype): not IPOPT but our own primal-dual interior point method
 // (src/ip_algorithm/: IPOPT's filter line search in simplified form, no restoration phase)
-// over the same stage-ordered factorization; it takes no ipopt_options and uses a warm
-// start's primal point only.
+// over the same stage-ordered factorization; it takes no ipopt_options.
 enum class Backend { kIpoptMumps, kIpoptLdl, kIpoptStage, kStageIpm };
 const char* ToString(Backend backend);  // "ipopt-mumps", "ipopt-ldl", "ipopt-stage", "stage-ipm"
 const std::vector<Backend>& AllBackends();

@@ -68,7 +68,9 @@ class Run {
   void LagrangianGradient(std::vector<double>* gradient) const;  // per entry of w
   void BarrierGradient(std::vector<double>* gradient) const;     // grad phi_mu, per entry of w
   double Barrier(const std::vector<double>& w, double objective) const;
-  void Push(int i, double* value) const;  // into the bounds of entry i of w
+  // Into the bounds of entry i of w, by `push` of max(1, |bound|) and at most `fraction` of
+  // the bounds' range.
+  void Push(int i, double push, double fraction, double* value) const;
   void SafeguardBoundMultipliers();
   void MoveBoundsOffTinySlacks();
   bool Finish(IpResult* result, SolveStatus status, const char* name, std::string message);
@@ -157,18 +159,18 @@ double Run::Barrier(const std::vector<double>& w, double objective) const {
   return objective - mu_ * sum;
 }
 
-void Run::Push(int i, double* value) const {
+void Run::Push(int i, double push, double fraction, double* value) const {
   const double l = form_.lower[i], u = form_.upper[i];
   const double range = u - l;
   if (form_.HasLower(i)) {
-    double push = settings_.bound_push * std::max(1.0, std::abs(l));
-    if (form_.HasUpper(i)) push = std::min(push, settings_.bound_fraction * range);
-    *value = std::max(*value, l + push);
+    double distance = push * std::max(1.0, std::abs(l));
+    if (form_.HasUpper(i)) distance = std::min(distance, fraction * range);
+    *value = std::max(*value, l + distance);
   }
   if (form_.HasUpper(i)) {
-    double push = settings_.bound_push * std::max(1.0, std::abs(u));
-    if (form_.HasLower(i)) push = std::min(push, settings_.bound_fraction * range);
-    *value = std::min(*value, u - push);
+    double distance = push * std::max(1.0, std::abs(u));
+    if (form_.HasLower(i)) distance = std::min(distance, fraction * range);
+    *value = std::min(*value, u - distance);
   }
 }
 
@@ -228,14 +230,20 @@ void Run::EstimateMultipliers() {
 
 bool Run::Initialize(const NlpIterate* warm_start) {
   const int n = form_.num_variables, m = form_.num_rows;
+  const bool warm = warm_start != nullptr && warm_start->x.size() == static_cast<size_t>(n);
+  // A primal-dual warm start (the caller checked the multipliers' sizes) stays where it is:
+  // IPOPT's warm_start_bound_push / _frac as our IPOPT settings have them.
+  const bool primal_dual = warm && !warm_start->constraint_multipliers.empty();
+  const double push = primal_dual ? settings_.warm_start_push : settings_.bound_push;
+  const double fraction = primal_dual ? settings_.warm_start_fraction : settings_.bound_fraction;
   iterate_.w.assign(form_.size(), 0.0);
-  if (warm_start != nullptr && warm_start->x.size() == static_cast<size_t>(n))
+  if (warm)
     std::copy(warm_start->x.begin(), warm_start->x.end(), iterate_.w.begin());
   else
     problem_.InitialPoint(iterate_.w.data());
   for (int i = 0; i < n; ++i) {
     if (form_.fixed[i]) iterate_.w[i] = form_.lower[i];
-    else Push(i, &iterate_.w[i]);
+    else Push(i, push, fraction, &iterate_.w[i]);
   }
   std::vector<double> g(m);
   {
@@ -244,17 +252,31 @@ bool Run::Initialize(const NlpIterate* warm_start) {
   }
   for (int s = 0; s < form_.num_slacks(); ++s) {
     iterate_.w[n + s] = std::isfinite(g[form_.row_of_slack[s]]) ? g[form_.row_of_slack[s]] : 0.0;
-    Push(n + s, &iterate_.w[n + s]);
+    Push(n + s, push, fraction, &iterate_.w[n + s]);
+  }
+  iterate_.z_lower.assign(form_.size(), 0.0);
+  iterate_.z_upper.assign(form_.size(), 0.0);
+  hessian_.assign(problem_.HessianPattern().size(), 0.0);
+  if (primal_dual) {
+    // The neighbour's multipliers, a slack's from its row's (-y = z_L - z_U at a KKT point),
+    // each at least warm_start_multiplier_push; mu starts at their complementarity.
+    iterate_.y = warm_start->constraint_multipliers;
+    for (int i = 0; i < form_.size(); ++i) {
+      const double y = i < n ? 0.0 : iterate_.y[form_.row_of_slack[i - n]];
+      const double lower = i < n ? warm_start->bound_multipliers_lower[i] : std::max(0.0, -y);
+      const double upper = i < n ? warm_start->bound_multipliers_upper[i] : std::max(0.0, y);
+      if (form_.HasLower(i)) iterate_.z_lower[i] = std::max(lower, settings_.warm_start_multiplier_push);
+      if (form_.HasUpper(i)) iterate_.z_upper[i] = std::max(upper, settings_.warm_start_multiplier_push);
+    }
+    mu_ = AverageComplementarity(form_, iterate_);
+    return Evaluate(iterate_.w, &current_);
   }
   mu_ = settings_.mu_init;
   // Bound multipliers mu / slack (IPOPT's bound_mult_init_method mu-based, as ours use).
-  iterate_.z_lower.assign(form_.size(), 0.0);
-  iterate_.z_upper.assign(form_.size(), 0.0);
   for (int i = 0; i < form_.size(); ++i) {
     if (form_.HasLower(i)) iterate_.z_lower[i] = mu_ / (iterate_.w[i] - form_.lower[i]);
     if (form_.HasUpper(i)) iterate_.z_upper[i] = mu_ / (form_.upper[i] - iterate_.w[i]);
   }
-  hessian_.assign(problem_.HessianPattern().size(), 0.0);
   if (!Evaluate(iterate_.w, &current_)) return false;
   EstimateMultipliers();
   return true;
@@ -277,6 +299,24 @@ IpResult Run::Solve(const NlpIterate* warm_start) {
     return result;
   }
   const int n = form_.num_variables, m = form_.num_rows, size = form_.size();
+  if (warm_start != nullptr && warm_start->x.size() != static_cast<size_t>(n))
+    warm_start = nullptr;  // another discretization: start cold
+  if (warm_start != nullptr) {
+    const size_t lower = warm_start->bound_multipliers_lower.size(),
+                 upper = warm_start->bound_multipliers_upper.size(),
+                 rows = warm_start->constraint_multipliers.size();
+    const bool none = lower == 0 && upper == 0 && rows == 0;
+    const bool all = lower == static_cast<size_t>(n) && upper == static_cast<size_t>(n) &&
+                     rows == static_cast<size_t>(m);
+    if (!none && !all) {
+      Finish(&result, SolveStatus::kInvalidInput, "Invalid_Warm_Start",
+             util::Format("warm start: its multipliers must be all three arrays (%d, %d and %d "
+                          "numbers) or none; it has %zu, %zu and %zu",
+                          n, n, m, lower, upper, rows));
+      result.total_time = Seconds(start);
+      return result;
+    }
+  }
   if (!Initialize(warm_start)) {
     Finish(&result, SolveStatus::kFailed, "Invalid_Number_Detected",
            "the objective, a constraint or a derivative is not finite at the starting point");

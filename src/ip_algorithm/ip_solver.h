@@ -27,6 +27,10 @@ struct IpSettings {
   // The start's least distance to a bound, relative to max(1, |bound|) (IPOPT's bound_push,
   // as our IPOPT settings have it), and to the bound range (bound_frac).
   double bound_push = 1e-4, bound_fraction = 1e-2;
+  // The same for a primal-dual warm start, and the least bound multiplier it starts with
+  // (IPOPT's warm_start_bound_push, _bound_frac, _mult_bound_push, as our IPOPT settings).
+  double warm_start_push = 1e-6, warm_start_fraction = 1e-9;
+  double warm_start_multiplier_push = 1e-6;
   int print_level = 0;  // > 0: one line per iteration on stderr
   std::function<void(const SolveProgress&)> progress;
   std::optional<std::chrono::steady_clock::time_point> deadline;
@@ -45,8 +49,9 @@ struct IpResult {
   NlpIterate solution;
 };
 
-// `warm_start`: its x (of the problem's size) is the starting point; its multipliers are not
-// used yet (the method estimates its own).
+// `warm_start`: its x (of the problem's size) is the starting point; with all three multiplier
+// arrays a primal-dual one (mu from its complementarity), with none the primal point alone
+// (multipliers estimated, mu from mu_init); some but not all is kInvalidInput.
 IpResult SolveWithStageIpm(const nlp::Problem& problem, const IpSettings& settings,
                            const NlpIterate* warm_start);
 
