@@ -1,6 +1,7 @@
 // Our own interior point method (src/ip_algorithm/, Backend::kStageIpm): exact on a small QP
 // whose optimum and multipliers are known in closed form, the same optimum as ipopt-mumps on
-// the paper at both ends and the middle of the front, and a failure reported as one.
+// the paper at both ends and the middle of the front, warm starts, and a failure reported as
+// one.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -102,9 +103,11 @@ TEST(StageIpm, ReportsAnInfeasibleProblemAsAFailure) {
   ip_algorithm::IpSettings settings;
   settings.max_iterations = 300;
   const ip_algorithm::IpResult result = ip_algorithm::SolveWithStageIpm(problem, settings, nullptr);
-  EXPECT_NE(result.status, SolveStatus::kConverged);
-  EXPECT_FALSE(result.message.empty());
-  EXPECT_NE(result.status_name, "Solve_Succeeded");
+  // Its least infeasibility is 0.8 (x3 + x4 <= 0.2): the line search finds no acceptable
+  // step, and without a restoration phase that is where the method stops.
+  EXPECT_EQ(result.status, SolveStatus::kFailed);
+  EXPECT_EQ(result.status_name, "Restoration_Needed");
+  EXPECT_NE(result.message.find("no restoration phase"), std::string::npos) << result.message;
 }
 
 // Without a stage structure the augmented system has no stage order: refused, not guessed.
@@ -163,6 +166,44 @@ TEST(StageIpm, SameOptimumAsIpoptMumpsOnThePaper) {
     EXPECT_NEAR(verification.drive.measures.clearance,
                 reference_verification.drive.measures.clearance, 1e-4);
   }
+}
+
+// From its own optimum, primal and dual, the method stays there: a few iterations, the same
+// objective. Some multipliers without the others are refused, not half used.
+TEST(StageIpm, WarmStartsFromAPrimalDualPoint) {
+  const StagedQp problem;
+  const ip_algorithm::IpResult cold =
+      ip_algorithm::SolveWithStageIpm(problem, ip_algorithm::IpSettings{}, nullptr);
+  ASSERT_EQ(cold.status, SolveStatus::kConverged) << cold.message;
+  const ip_algorithm::IpResult warm =
+      ip_algorithm::SolveWithStageIpm(problem, ip_algorithm::IpSettings{}, &cold.solution);
+  ASSERT_EQ(warm.status, SolveStatus::kConverged) << warm.message;
+  EXPECT_NEAR(warm.objective, cold.objective, 1e-9);
+  EXPECT_LT(warm.iterations, cold.iterations);
+
+  NlpIterate partial = cold.solution;
+  partial.constraint_multipliers.clear();
+  const ip_algorithm::IpResult refused =
+      ip_algorithm::SolveWithStageIpm(problem, ip_algorithm::IpSettings{}, &partial);
+  EXPECT_EQ(refused.status, SolveStatus::kInvalidInput);
+  EXPECT_NE(refused.message.find("multipliers"), std::string::npos) << refused.message;
+}
+
+TEST(StageIpm, WarmStartOnThePaperFromTheNeighbouringAlpha) {
+  Scenario scenario = PaperScenario(kSpatialPhases);
+  scenario.alpha = 0.5;
+  SolveOptions options;
+  options.backend = Backend::kStageIpm;
+  const Solution neighbour = Solve(scenario, options);
+  ASSERT_TRUE(neighbour.summary.converged()) << neighbour.summary.FullReport();
+  scenario.alpha = 0.51;
+  const Solution cold = Solve(scenario, options);
+  const Solution warm = Solve(scenario, options, &neighbour.iterate);
+  ASSERT_TRUE(cold.summary.converged()) << cold.summary.FullReport();
+  ASSERT_TRUE(warm.summary.converged()) << warm.summary.FullReport();
+  EXPECT_NEAR(warm.summary.objective, cold.summary.objective,
+              1e-6 * std::abs(cold.summary.objective));
+  EXPECT_LT(warm.summary.iterations, cold.summary.iterations / 2);
 }
 
 }  // namespace
