@@ -7,6 +7,7 @@
 #include <cmath>
 #include <string>
 
+#include "duplicated_row_problem.h"
 #include "ip_algorithm/ip_solver.h"
 #include "nlp/problem.h"
 #include "stsopt/scenario.h"
@@ -170,6 +171,22 @@ TEST(StageIpm, SameOptimumAsIpoptMumpsOnThePaper) {
 
 // From its own optimum, primal and dual, the method stays there: a few iterations, the same
 // objective. Some multipliers without the others are refused, not half used.
+// DuplicatedRow (duplicated_row_problem.h): two equal rows, so the KKT matrix is singular for
+// delta_c = 0 and the inertia correction must regularize it.
+TEST(StageIpm, RegularizesASingularJacobian) {
+  const DuplicatedRow problem;
+  const ip_algorithm::IpResult result =
+      ip_algorithm::SolveWithStageIpm(problem, ip_algorithm::IpSettings{}, nullptr);
+  ASSERT_EQ(result.status, SolveStatus::kConverged) << result.message;
+  EXPECT_GT(result.singular_iterations, 0);  // delta_c was needed
+  EXPECT_NEAR(result.solution.x[0], 0.5, 1e-8);
+  EXPECT_NEAR(result.solution.x[1], 0.5, 1e-8);
+  EXPECT_NEAR(result.solution.x[2], 0.0, 1e-8);
+  // Only y0 + 2 y1 = -1 is determined.
+  EXPECT_NEAR(result.solution.constraint_multipliers[0] + 2 * result.solution.constraint_multipliers[1],
+              -1, 1e-6);
+}
+
 TEST(StageIpm, WarmStartsFromAPrimalDualPoint) {
   const StagedQp problem;
   const ip_algorithm::IpResult cold =

@@ -431,6 +431,7 @@ IpResult Run::Solve(const NlpIterate* warm_start) {
         break;
       }
       delta_w = factored.delta_w;
+      if (factored.delta_c > 0) ++result.singular_iterations;
     }
     // r_w = grad phi_mu + J^T y: the Lagrangian's gradient with mu / slack for the z.
     const auto barrier_residual = [&](double mu) {

@@ -44,6 +44,7 @@ struct IpResult {
   int iterations = 0;
   int factorizations = 0;            // of the KKT matrix, inertia corrections included
   int second_order_corrections = 0;  // line-search steps taken as a second-order correction
+  int singular_iterations = 0;       // iterations whose KKT matrix needed delta_c > 0
   double objective = 0.0;
   double total_time = 0.0, evaluation_time = 0.0, kkt_time = 0.0;  // [s]
   NlpIterate solution;
