@@ -5,9 +5,11 @@
 // The adaptive rule (IPOPT's mu_strategy adaptive with the probing oracle, Nocedal, Waechter &
 // Waltz 2009) sets mu afresh every iteration, in its free mode, from Mehrotra's probing:
 //   mu = sigma mu_avg,  sigma = min(100, (mu_aff / mu_avg)^3),
-// mu_avg the mean complementarity and mu_aff what the affine-scaling step would leave; a free
-// iterate must pass a filter of the earlier ones' (theta, f), else mu is fixed at 0.8 mu_avg and
-// the monotone rule's test decides when the free mode resumes (ip_solver.cpp).
+// mu_avg the mean complementarity and mu_aff what the affine-scaling step would leave. A free
+// iterate's KKT error must fall below 0.9999 of the largest of the last four (IPOPT's
+// adaptive_mu_globalization kkt-error), else mu is fixed at 0.8 mu_avg until the barrier
+// problem is solved to kappa_epsilon mu, and the free mode resumes (ip_solver.cpp). mu changes
+// every free iteration, and the line search's filter is reset with it, as at every change.
 #pragma once
 
 namespace stsopt::ip_algorithm {

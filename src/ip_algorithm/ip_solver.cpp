@@ -564,9 +564,12 @@ IpResult Run::Solve(const NlpIterate* warm_start) {
     }
     MoveBoundsOffTinySlacks();
     SafeguardBoundMultipliers();
-    if (settings_.progress)
-      settings_.progress({iteration + 1, current_.objective, optimality.primal, delta_w,
+    if (settings_.progress) {
+      double infeasibility = 0;
+      for (double c : current_.c) infeasibility = std::max(infeasibility, std::abs(c));
+      settings_.progress({iteration + 1, current_.objective, infeasibility, delta_w,
                           Seconds(start)});
+    }
   }
 
   // The NLP's multipliers: a fixed variable's from the Lagrangian's gradient.
