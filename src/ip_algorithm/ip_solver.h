@@ -2,9 +2,8 @@
 // algorithm (Waechter & Biegler 2006) in simplified form over the stagewise factorization of
 // the NLP's KKT system (augmented_system.h). Bounds with bound multipliers, inequality rows
 // through slacks (slack_form.h); the adaptive barrier rule, or the monotone one
-// (barrier_update.h); the
-// fraction-to-boundary rule; the filter line search with second-order corrections
-// (line_search.h); inertia correction by delta_w / delta_c (inertia_correction.h). There is no
+// (barrier_update.h); the fraction-to-boundary rule; the filter line search with second-order
+// corrections (line_search.h); inertia correction by delta_w / delta_c (inertia_correction.h). There is no
 // restoration phase: where the line search would need one, the solve fails and says so.
 #pragma once
 
