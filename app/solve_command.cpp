@@ -103,9 +103,9 @@ int RunSolve(const SolveArguments& args) {
   if (solution.summary.status == SolveStatus::kInvalidInput)
     return Fail(kExitBadInput, solution.summary.message);
   if (!solution.summary.converged()) {
-    std::fprintf(stderr, "stsopt: the solve did not converge: %s (IPOPT status %s) after %d "
+    std::fprintf(stderr, "stsopt: the solve did not converge: %s (%s status %s) after %d "
                  "iterations\nstsopt: diagnosis: %s\n", ToString(solution.summary.status),
-                 solution.summary.solver_status.c_str(), solution.summary.iterations,
+                 OptimizerName(solution.summary.backend), solution.summary.solver_status.c_str(), solution.summary.iterations,
                  solution.summary.message.c_str());
     return kExitNotConverged;
   }

@@ -21,6 +21,10 @@ const std::vector<Backend>& AllBackends() {
   return backends;
 }
 
+const char* OptimizerName(Backend backend) {
+  return backend == Backend::kStageIpm ? "stage-ipm" : "IPOPT";
+}
+
 bool BackendFromString(const std::string& name, Backend* backend) {
   return util::EnumFromName(AllBackends(), name, backend);
 }

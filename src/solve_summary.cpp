@@ -40,7 +40,8 @@ std::string SolveSummary::BriefReport() const {
 
 std::string SolveSummary::FullReport() const {
   std::string r;
-  r += Format("Status              %s (IPOPT: %s)\n", ToString(status), solver_status.c_str());
+  r += Format("Status              %s (%s: %s)\n", ToString(status), OptimizerName(backend),
+              solver_status.c_str());
   if (!message.empty()) r += Format("Message             %s\n", message.c_str());
   r += Format("Backend             %s\n", ToString(backend));
   r += Format("Objective           %.10g\n", objective);
@@ -52,8 +53,11 @@ std::string SolveSummary::FullReport() const {
   r += Format("Time                %.4f s\n", wall_time);
   r += Format("  evaluation        %.4f s (%4.1f %%) model, constraints, derivatives\n",
               evaluation_time, evaluation_time * share);
-  r += Format("  solver            %.4f s (%4.1f %%) IPOPT and its linear solver\n", solver_time,
-              solver_time * share);
+  r += Format("  solver            %.4f s (%4.1f %%) %s and its linear solver\n", solver_time,
+              solver_time * share, OptimizerName(backend));
+  if (kkt_time > 0)
+    r += Format("    linear solve    %.4f s (%4.1f %%) factorizations and solves of the KKT system\n",
+                kkt_time, kkt_time * share);
   const double other = wall_time - evaluation_time - solver_time;
   r += Format("  set-up            %.4f s (%4.1f %%) transcription, sparsity\n", other,
               other * share);

@@ -151,6 +151,10 @@ TEST(StageIpm, SameOptimumAsIpoptMumpsOnThePaper) {
     const Solution ours = Solve(scenario, options);
     ASSERT_TRUE(ours.summary.converged()) << ours.summary.FullReport();
     EXPECT_EQ(ours.summary.backend, Backend::kStageIpm);
+    // The status line names the optimizer that ran, not IPOPT.
+    EXPECT_NE(ours.summary.FullReport().find("(stage-ipm: "), std::string::npos);
+    EXPECT_EQ(ours.summary.FullReport().find("IPOPT"), std::string::npos)
+        << ours.summary.FullReport();
     EXPECT_NEAR(ours.summary.objective, reference.summary.objective,
                 1e-6 * std::abs(reference.summary.objective));
     EXPECT_NEAR(ours.final_time, reference.final_time, 1e-5 * reference.final_time);

@@ -26,6 +26,8 @@ enum class Backend { kIpoptMumps, kIpoptLdl, kIpoptStage, kStageIpm };
 const char* ToString(Backend backend);  // "ipopt-mumps", "ipopt-ldl", "ipopt-stage", "stage-ipm"
 const std::vector<Backend>& AllBackends();
 bool BackendFromString(const std::string& name, Backend* backend);
+// The optimizer behind a backend, as a status line names it: "IPOPT", or "stage-ipm".
+const char* OptimizerName(Backend backend);
 
 // One IPOPT iteration, for a progress display (IPOPT's intermediate callback).
 struct SolveProgress {
