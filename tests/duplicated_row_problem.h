@@ -1,8 +1,7 @@
 // A small NLP whose KKT matrix is singular without delta_c, for the backends' regularization:
 //   min x0^2 + x1^2 + x2^2  s.t.  x0 + x1 = 1,  2 x0 + 2 x1 = 2  (the rows are one),
 // optimum x = (0.5, 0.5, 0), where only y0 + 2 y1 = -1 is determined. Two stages (x0, x1 with
-// both rows; x2), for a stage-wise KKT solve. test_backends.cpp has its own copy without the
-// stages (DuplicatedConstraint), which this can replace.
+// both rows; x2), for a stage-wise KKT solve; the backends' tests use it for ipopt-ldl too.
 #pragma once
 
 #include <cmath>

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <string>
 
+#include "duplicated_row_problem.h"
 #include "linear_solver/ma27_api.h"
 #include "nlp/problem.h"
 #include "solver/ipopt_solver.h"
@@ -94,49 +95,8 @@ TEST(Backends, StageFindsMumpsOptimumOnRealCranes) {
   }
 }
 
-// min x0^2 + x1^2 + x2^2  s.t.  x0 + x1 = 1,  2 x0 + 2 x1 = 2,  x2 free: the two constraints
-// are one, so the KKT matrix is singular for delta_c = 0 and IPOPT must regularize it.
-class DuplicatedConstraint : public nlp::Problem {
- public:
-  DuplicatedConstraint() {
-    jacobian_.rows = {0, 0, 1, 1};
-    jacobian_.cols = {0, 1, 0, 1};
-    hessian_.rows = {0, 1, 2};
-    hessian_.cols = {0, 1, 2};
-  }
-  int num_variables() const override { return 3; }
-  int num_constraints() const override { return 2; }
-  void VariableBounds(double* lower, double* upper) const override {
-    for (int i = 0; i < 3; ++i) lower[i] = -INFINITY, upper[i] = INFINITY;
-  }
-  void ConstraintBounds(double* lower, double* upper) const override {
-    lower[0] = upper[0] = 1;
-    lower[1] = upper[1] = 2;
-  }
-  void InitialPoint(double* x) const override { x[0] = 3, x[1] = -1, x[2] = 1; }
-  double Objective(const double* x) const override {
-    return x[0] * x[0] + x[1] * x[1] + x[2] * x[2];
-  }
-  void ObjectiveGradient(const double* x, double* g) const override {
-    for (int i = 0; i < 3; ++i) g[i] = 2 * x[i];
-  }
-  void Constraints(const double* x, double* g) const override {
-    g[0] = x[0] + x[1];
-    g[1] = 2 * x[0] + 2 * x[1];
-  }
-  const nlp::SparsityPattern& JacobianPattern() const override { return jacobian_; }
-  void JacobianValues(const double*, double* v) const override { v[0] = v[1] = 1, v[2] = v[3] = 2; }
-  const nlp::SparsityPattern& HessianPattern() const override { return hessian_; }
-  void HessianValues(const double*, double factor, const double*, double* v) const override {
-    v[0] = v[1] = v[2] = 2 * factor;
-  }
-
- private:
-  nlp::SparsityPattern jacobian_, hessian_;
-};
-
 TEST(Backends, LdlReportsTheSingularJacobianAndIpoptRegularizesIt) {
-  const DuplicatedConstraint problem;
+  const DuplicatedRow problem;  // ipopt-ldl factors the whole matrix, its stages unused
   solver::IpoptSettings settings;
   settings.backend = Backend::kIpoptLdl;
   linear_solver::ResetMa27ThreadStatistics();
