@@ -105,6 +105,8 @@ add_library(stsopt
   src/transcription/time_stages.cpp
   src/transcription/time_phase_rows.cpp
   src/transcription/time_phase_guess.cpp
+  src/transcription/spatial_phase_guess.cpp
+  src/transcription/phase_scales.cpp
   src/transcription/vertical_phase_guess.cpp
   src/transcription/phase_plan.cpp
   src/transcription/term_assembly.cpp

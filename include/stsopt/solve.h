@@ -17,8 +17,9 @@ namespace stsopt {
 // interface (src/linear_solver/).
 // kIpoptStage (experimental): the same, but IPOPT's main system is factored in the NLP's stage
 // order (linear_solver/stage_ldlt.h: each stage condensed to its border with sparse threshold
-// pivots, Bunch-Kaufman on the rest); the restoration phase's system, and a problem without
-// stages, go the kIpoptLdl way.
+// pivots, Bunch-Kaufman on the rest). IPOPT's restoration phase hands the linear solver a
+// system of the main one's size and layout, so StageLdlt factors it too; only a problem without
+// stages goes the kIpoptLdl way.
 // kStageIpm (experimental prototype): not IPOPT but our own primal-dual interior point method
 // (src/ip_algorithm/: IPOPT's filter line search in simplified form, no restoration phase)
 // over the same stage-ordered factorization; it takes no ipopt_options.

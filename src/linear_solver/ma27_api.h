@@ -32,7 +32,8 @@ class Ma27InstanceScope {
 // While a scope lives, an analysis (ma27ad_) on this thread of a matrix of `partition`'s
 // dimension whose pattern fits it (StageLdlt::Analyse) makes an instance that factors in that
 // stage order (StageLdlt: the exact inertia, singular reports, refinement as below); any other
-// (IPOPT's restoration phase) makes the usual one.
+// makes the usual one. IPOPT's restoration phase reduces its system to one of the main system's
+// size and layout before it gets here, so it is factored in stage order too.
 class Ma27StageOrderScope {
  public:
   explicit Ma27StageOrderScope(StagePartition partition);

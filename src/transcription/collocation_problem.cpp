@@ -12,7 +12,9 @@
 #include "transcription/guess_stretch.h"
 #include "transcription/initial_guess.h"
 #include "transcription/interval_duration_rows.h"
+#include "transcription/phase_scales.h"
 #include "transcription/resolution_bound.h"
+#include "transcription/spatial_phase_guess.h"
 #include "transcription/state_bounds.h"
 #include "transcription/time_phase_guess.h"
 #include "transcription/time_phase_rows.h"
@@ -22,7 +24,6 @@ namespace stsopt::transcription {
 namespace {
 
 using model::kNumDrives;
-using model::kNumInputs;
 using model::kNumSpatialStates;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -39,29 +40,6 @@ SpatialStages SpatialPhaseOf(const Scenario& scenario, const PhasePlan& plan) {
   if (!plan.timed_ends) return SpatialStages(scenario);
   return SpatialStages(scenario, plan.spatial_grid,
                        (plan.hoist_lift ? 2 : 1) * TimePhaseSize(scenario));
-}
-
-// The initial guess at the nodes of every stage of the spatial phase, into x.
-void SetSpatialGuess(const SpatialStages& stages, const InitialGuess& guess,
-                     std::vector<double>* point) {
-  const VariableLayout& layout = stages.layout();
-  const std::vector<double>& grid = stages.grid();
-  const LagrangeBasis& aux_basis = stages.aux_basis();
-  std::vector<double>& x = *point;
-  for (int k = 0; k < layout.intervals(); ++k) {
-    const double h = grid[k + 1] - grid[k];
-    for (int r = (k == 0 ? 0 : 1); r < stages.state_basis().size(); ++r) {
-      const GuessPoint g = guess.At(stages.NodePosition(k, r));
-      for (int i = 0; i < kNumSpatialStates; ++i) x[layout.state(layout.node(k, r), i)] = g.state[i];
-    }
-    // Inputs and z from the interval's middle; z's nodes get their own values.
-    const GuessPoint middle = guess.At(grid[k] + 0.5 * h);
-    for (int i = 0; i < kNumInputs; ++i) x[layout.input(k, i)] = middle.input[i];
-    for (int m = 0; m < aux_basis.size(); ++m) {
-      const GuessPoint g = guess.At(grid[k] + h * aux_basis.nodes()[m]);
-      for (int d = 0; d < kNumDrives; ++d) x[layout.aux(k, d, m)] = g.aux[d];
-    }
-  }
 }
 
 // What every phase has at its points: the epigraph, grid power and trolley speed rows, then
@@ -148,14 +126,9 @@ CollocationProblem::CollocationProblem(const Scenario& scenario)
     for (const VariableLayout* layout : {&lift_off_->layout(), &stages_.layout(),
                                          &set_down_->layout()})
       ShiftGuess(*layout, lifted, &initial_point_);
-    if (hoist_lower_) {
-      const VariableLayout& c = set_down_->layout();
-      GuessEnd before;
-      before.time = initial_point_[c.state(c.num_nodes() - 1, model::kTime)];
-      before.trolley_energy = initial_point_[c.state(c.num_nodes() - 1, model::kTrolleyEnergy)];
-      before.hoist_energy = initial_point_[c.state(c.num_nodes() - 1, model::kHoistEnergy)];
-      SetVerticalGuess(scenario_, *hoist_lower_, hoist_speed, before, &initial_point_);
-    }
+    if (hoist_lower_)
+      SetVerticalGuess(scenario_, *hoist_lower_, hoist_speed,
+                       GuessEndOf(set_down_->layout(), initial_point_), &initial_point_);
   }
 
   // In order, so that a piece's guess reads the grid power with the guesses before it.
@@ -386,33 +359,13 @@ double CollocationProblem::GridPowerAt(const double* x, int move_interval, doubl
 }
 
 void CollocationProblem::ComputeVariableScales() {
-  const VariableLayout& layout = stages_.layout();
   std::vector<double>& scales = scaling_.variables;
   scales.assign(num_variables_, 1.0);
-  for (int node = 0; node < layout.num_nodes(); ++node)
-    for (int i = 0; i < kNumSpatialStates; ++i) scales[layout.state(node, i)] = units_.State(i);
-  for (int k = 0; k < layout.intervals(); ++k) {
-    for (int i = 0; i < kNumInputs; ++i) scales[layout.input(k, i)] = units_.Input(i);
-    for (int d = 0; d < kNumDrives; ++d)
-      for (int m = 0; m < layout.aux_size(); ++m) scales[layout.aux(k, d, m)] = units_.Power(d);
-  }
+  SetSpatialPhaseScales(stages_, units_, &scales);
   for (const auto& piece : pieces_) piece->SetScales(units_, &scales);
-  if (!timed_ends()) return;
-  for (Phase each : PhasesInOrder()) {
-    const TimeStages* phase = TimePhase(each);
-    if (phase == nullptr) continue;
-    const VariableLayout& time = phase->layout();
-    for (int node = 0; node < time.num_nodes(); ++node)
-      for (int i = 0; i < kNumTimePhaseStates; ++i)
-        scales[time.state(node, i)] = TimeStateScale(units_, i);
-    for (int k = 0; k < time.intervals(); ++k) {
-      // The guess's own interval (0.04 s on paper) took more iterations (228 against 208).
-      scales[time.duration(k)] = units_.time / time.intervals();
-      for (int i = 0; i < kNumInputs; ++i) scales[time.input(k, i)] = units_.Input(i);
-      for (int d = 0; d < kNumDrives; ++d)
-        for (int m = 0; m < time.aux_size(); ++m) scales[time.aux(k, d, m)] = units_.Power(d);
-    }
-  }
+  for (Phase phase : PhasesInOrder())
+    if (const TimeStages* time_phase = TimePhase(phase))
+      SetTimePhaseScales(*time_phase, units_, &scales);
 }
 
 double CollocationProblem::ObjectiveScale() const {

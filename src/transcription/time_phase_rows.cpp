@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "transcription/phase_plan.h"
+#include "transcription/phase_scales.h"
 #include "transcription/state_bounds.h"
 
 namespace stsopt::transcription {
@@ -34,10 +35,6 @@ struct TimeRatesFunction {
 };
 
 }  // namespace
-
-double TimeStateScale(const CharacteristicScales& units, int component) {
-  return component == kTimePosition ? units.length : units.State(component);
-}
 
 void TimeStateBounds(const Limits& limits, const TimeWindow& window, int component,
                      double* lower, double* upper) {

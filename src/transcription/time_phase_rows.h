@@ -14,9 +14,6 @@
 
 namespace stsopt::transcription {
 
-// The size of time-phase state `component` (0..kNumTimePhaseStates - 1) in its SI unit.
-double TimeStateScale(const CharacteristicScales& units, int component);
-
 // The bounds of time-phase state `component` inside `window` (its depth bound and x_p range).
 void TimeStateBounds(const Limits& limits, const TimeWindow& window, int component,
                      double* lower, double* upper);

@@ -82,6 +82,15 @@ GuessEnd SetVerticalGuess(const Scenario& scenario, const TimeStages& stages, do
   return end;
 }
 
+GuessEnd GuessEndOf(const VariableLayout& layout, const std::vector<double>& x) {
+  const int last = layout.num_nodes() - 1;
+  GuessEnd end;
+  end.time = x[layout.state(last, model::kTime)];
+  end.trolley_energy = x[layout.state(last, model::kTrolleyEnergy)];
+  end.hoist_energy = x[layout.state(last, model::kHoistEnergy)];
+  return end;
+}
+
 void ShiftGuess(const VariableLayout& layout, const GuessEnd& by, std::vector<double>* x) {
   for (int node = 0; node < layout.num_nodes(); ++node) {
     (*x)[layout.state(node, model::kTime)] += by.time;

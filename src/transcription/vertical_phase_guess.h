@@ -30,6 +30,9 @@ struct GuessEnd {
 GuessEnd SetVerticalGuess(const Scenario& scenario, const TimeStages& stages, double hoist_speed,
                           const GuessEnd& before, std::vector<double>* x);
 
+// Where the guess in x ends on `layout`: its last node's time and energies.
+GuessEnd GuessEndOf(const VariableLayout& layout, const std::vector<double>& x);
+
 // Adds `by`'s time and energies to every node of `layout` in x.
 void ShiftGuess(const VariableLayout& layout, const GuessEnd& by, std::vector<double>* x);
 
