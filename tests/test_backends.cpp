@@ -61,7 +61,7 @@ TEST(Backends, SameOptimumOnThePaperAtBothEndsAndTheMiddleOfTheFront) {
       EXPECT_NEAR(ours.summary.objective, reference.summary.objective,
                   1e-6 * std::abs(reference.summary.objective));
       EXPECT_NEAR(ours.final_time, reference.final_time, 1e-5 * reference.final_time);
-      // ipopt-stage's main system went through StageLdlt (the restoration phase need not).
+      // ipopt-stage's main system went through StageLdlt (and a restoration phase's would).
       if (backend == Backend::kIpoptStage)
         EXPECT_GT(statistics.stage_factorizations, ours.summary.iterations / 2);
       else

@@ -20,6 +20,7 @@
 #include "stsopt/solve.h"
 #include "stsopt/verify.h"
 #include "solved_once.h"
+#include "transcription/collocation_problem.h"
 
 namespace stsopt {
 namespace {
@@ -50,6 +51,9 @@ Scenario WithStore(Scenario s, const DcBusStorage& store) {
 
 const Solution& Free() { return Solved("free", Paper()); }
 const Solution& BoundedAlone() { return Solved("bounded", Bounded()); }
+// Lossy (0.9 each way): slowing the lift costs less than its round trip, so it is left idle.
+Scenario BoundedLossyScenario() { return WithStore(Bounded(), Store(1.0, 0.81, 0.5)); }
+const Solution& BoundedLossy() { return Solved("bounded lossy", BoundedLossyScenario()); }
 const Solution& BoundedLossless() {
   return Solved("bounded lossless", WithStore(Bounded(), Store(1.0, 1.0, 0.5)));
 }
@@ -105,13 +109,62 @@ TEST(StorageSolve, ALosslessStoreUnderAPeakBoundShavesThePeakAtNoEnergy) {
 
 TEST(StorageSolve, ALossyStoreUnderAPeakBoundIsNeverWorseThanTheBoundAlone) {
   const Solution& bounded = BoundedAlone();
-  const Solution& s =
-      Solved("bounded lossy", WithStore(Bounded(), Store(1.0, 0.81, 0.5)));
+  const Solution& s = BoundedLossy();
   ASSERT_TRUE(bounded.summary.converged() && s.summary.converged());
   EXPECT_LE(PeakPowersOf(s).grid, kGridLimit * (1 + 1e-6));
   // Left idle the store gives the bound's own solution: the optimum can only be better.
   EXPECT_LE(s.summary.objective, bounded.summary.objective + 1e-8);
   ExpectWithinCapacity(s);
+}
+
+// The idle store's energy is not 0 and is not a rounding: it is the NLP's own q_K at a point
+// inside IPOPT's relaxed bounds. IPOPT moves every bound out by bound_relax_factor (1e-8) of
+// max(1, |bound|) in the scaled NLP, and stsopt keeps the point it converged to
+// (honor_original_bounds no, ipopt_solver.cpp). A negative charging power draws on the store
+// at eta per joule of bus energy rather than discharging's 1 / eta, so with q_K priced the
+// optimum takes what the relaxed bounds of c_k, d_k and final_charge give: a few nJ out of the
+// store and a round trip that "gains". With the bounds exact the same solve keeps c, d >= 0
+// and s_K >= final_charge, and the model's own balance makes q_K and the loss >= 0.
+TEST(StorageSolve, AnIdleStoresEnergyIsTheSolversBoundRelaxationNotARounding) {
+  const Solution& relaxed = BoundedLossy();
+  SolveOptions exact_bounds;
+  exact_bounds.ipopt_options["bound_relax_factor"] = "0";
+  const Solution exact = Solve(BoundedLossyScenario(), exact_bounds);
+  for (const Solution* s : {&relaxed, &exact}) {
+    ASSERT_TRUE(s->summary.converged()) << s->summary.FullReport();
+    // Idle: nothing near what one use of a 1 J store would move.
+    EXPECT_LT(std::fabs(s->storage.energy), 1e-7);
+    EXPECT_LT(std::fabs(s->storage.final_charge - 0.5), 1e-7);
+  }
+  const transcription::CollocationProblem problem(relaxed.scenario);
+  ASSERT_EQ(static_cast<int>(relaxed.iterate.x.size()), problem.num_variables());
+  const transcription::StorageLayout& store = *problem.storage();
+  const std::vector<double>& scale = problem.scaling().variables;
+  const int last = store.intervals();
+  auto relaxation = [&](int variable, double bound) {  // IPOPT's, back in SI
+    return 1e-8 * std::max(1.0, std::fabs(bound / scale[variable])) * scale[variable];
+  };
+  // What is reported is q_K itself.
+  EXPECT_EQ(relaxed.storage.energy, relaxed.iterate.x[store.bus_energy(last)]);
+  // Below the original bounds, but never below the relaxed ones.
+  double lowest_power = 0.0;
+  for (int k = 0; k < last; ++k)
+    for (int variable : {store.charge(k), store.discharge(k)}) {
+      EXPECT_GE(relaxed.iterate.x[variable], -relaxation(variable, 0.0)) << "interval " << k;
+      lowest_power = std::min(lowest_power, relaxed.iterate.x[variable]);
+    }
+  EXPECT_LT(lowest_power, 0.0);
+  EXPECT_GE(relaxed.storage.final_charge, 0.5 - relaxation(store.charge_state(last), 0.5));
+  EXPECT_LT(relaxed.storage.energy, 0.0);
+  EXPECT_LT(relaxed.storage.Loss(), 0.0);
+  // Exact bounds: a lossy round trip from non-negative powers, as the model says.
+  for (int k = 0; k < last; ++k) {
+    EXPECT_GE(exact.iterate.x[store.charge(k)], 0.0) << "interval " << k;
+    EXPECT_GE(exact.iterate.x[store.discharge(k)], 0.0) << "interval " << k;
+  }
+  EXPECT_GE(exact.storage.final_charge, 0.5);
+  EXPECT_GE(exact.storage.energy, 0.0);
+  EXPECT_GE(exact.storage.Loss(), 0.0);
 }
 
 TEST(StorageSolve, TheChargeNeverLeavesZeroToCapacityWhenTheCapacityBinds) {

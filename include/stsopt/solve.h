@@ -153,7 +153,8 @@ struct StorageOutcome {
   double initial_charge = 0.0, final_charge = 0.0;  // its state of charge at start and end
   // The lowest and highest state of charge at the interval ends (where it is extreme).
   double lowest_charge = 0.0, highest_charge = 0.0;
-  // What its round trip lost: energy - (final_charge - initial_charge), >= 0.
+  // What its round trip lost: energy - (final_charge - initial_charge), >= 0 but for IPOPT's
+  // relaxed bounds, which let an idle store's be a few nJ below 0 (README, "DC-bus storage").
   double Loss() const { return energy - (final_charge - initial_charge); }
 };
 

@@ -32,6 +32,8 @@ StorageOutcome StorageOf(const CollocationProblem& problem, const double* x) {
   const StorageLayout* layout = problem.storage();
   if (layout == nullptr) return outcome;
   const int last = layout->intervals();
+  // q_K as the NLP has it: an idle store's is a few nJ off 0, IPOPT's bound relaxation
+  // (README, "DC-bus storage"), and the energy total counts it like the drives' energies.
   outcome.energy = x[layout->bus_energy(last)];
   outcome.initial_charge = x[layout->charge_state(0)];
   outcome.final_charge = x[layout->charge_state(last)];
