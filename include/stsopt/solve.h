@@ -17,8 +17,9 @@ namespace stsopt {
 // interface (src/linear_solver/).
 // kIpoptStage (experimental): the same, but IPOPT's main system is factored in the NLP's stage
 // order (linear_solver/stage_ldlt.h: each stage condensed to its border with sparse threshold
-// pivots, Bunch-Kaufman on the rest); the restoration phase's system, and a problem without
-// stages, go the kIpoptLdl way.
+// pivots, Bunch-Kaufman on the rest). IPOPT's restoration phase hands the linear solver a
+// system of the main one's size and layout, so StageLdlt factors it too; only a problem without
+// stages goes the kIpoptLdl way.
 // kStageIpm (experimental prototype): not IPOPT but our own primal-dual interior point method
 // (src/ip_algorithm/: IPOPT's filter line search in simplified form, no restoration phase)
 // over the same stage-ordered factorization; it takes no ipopt_options.
@@ -154,7 +155,8 @@ struct StorageOutcome {
   double initial_charge = 0.0, final_charge = 0.0;  // its state of charge at start and end
   // The lowest and highest state of charge at the interval ends (where it is extreme).
   double lowest_charge = 0.0, highest_charge = 0.0;
-  // What its round trip lost: energy - (final_charge - initial_charge), >= 0.
+  // What its round trip lost: energy - (final_charge - initial_charge), >= 0 but for IPOPT's
+  // relaxed bounds, which let an idle store's be a few nJ below 0 (README, "DC-bus storage").
   double Loss() const { return energy - (final_charge - initial_charge); }
 };
 
