@@ -130,6 +130,7 @@ add_library(stsopt
   src/transcription/characteristic_scales.cpp
   src/transcription/solver_frame.cpp
   src/nlp/scaled_problem.cpp
+  src/nlp/warm_start.cpp
   src/solver/ipopt_solver.cpp
   src/solver/ipopt_cold_retry.cpp
   src/solver/kkt_backend.cpp

@@ -14,6 +14,7 @@
 #include "ip_algorithm/line_search.h"
 #include "ip_algorithm/optimality_error.h"
 #include "ip_algorithm/slack_form.h"
+#include "nlp/warm_start.h"
 #include "util/format.h"
 
 namespace stsopt::ip_algorithm {
@@ -301,21 +302,11 @@ IpResult Run::Solve(const NlpIterate* warm_start) {
   const int n = form_.num_variables, m = form_.num_rows, size = form_.size();
   if (warm_start != nullptr && warm_start->x.size() != static_cast<size_t>(n))
     warm_start = nullptr;  // another discretization: start cold
-  if (warm_start != nullptr) {
-    const size_t lower = warm_start->bound_multipliers_lower.size(),
-                 upper = warm_start->bound_multipliers_upper.size(),
-                 rows = warm_start->constraint_multipliers.size();
-    const bool none = lower == 0 && upper == 0 && rows == 0;
-    const bool all = lower == static_cast<size_t>(n) && upper == static_cast<size_t>(n) &&
-                     rows == static_cast<size_t>(m);
-    if (!none && !all) {
-      Finish(&result, SolveStatus::kInvalidInput, "Invalid_Warm_Start",
-             util::Format("warm start: its multipliers must be all three arrays (%d, %d and %d "
-                          "numbers) or none; it has %zu, %zu and %zu",
-                          n, n, m, lower, upper, rows));
-      result.total_time = Seconds(start);
-      return result;
-    }
+  if (warm_start != nullptr && !nlp::CheckWarmStartMultipliers(*warm_start, static_cast<size_t>(n),
+                                                                   static_cast<size_t>(m), &error)) {
+    Finish(&result, SolveStatus::kInvalidInput, "Invalid_Warm_Start", error);
+    result.total_time = Seconds(start);
+    return result;
   }
   if (!Initialize(warm_start)) {
     Finish(&result, SolveStatus::kFailed, "Invalid_Number_Detected",

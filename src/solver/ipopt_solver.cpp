@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "nlp/warm_start.h"
 #include "solver/kkt_backend.h"
 #include "util/format.h"
 
@@ -27,10 +28,6 @@ double ToIpoptBound(double value) {
   return value;
 }
 
-bool HasMultipliers(const NlpIterate& iterate) {
-  return !iterate.bound_multipliers_lower.empty() || !iterate.bound_multipliers_upper.empty() ||
-         !iterate.constraint_multipliers.empty();
-}
 
 class TnlpAdapter : public Ipopt::TNLP {
  public:
@@ -73,7 +70,7 @@ class TnlpAdapter : public Ipopt::TNLP {
     // IPOPT asks for multipliers only with warm_start_init_point=yes, which SolveWithIpopt sets
     // only when the warm start has all of them (sizes checked there); an expert option can
     // still force it for a primal-only start.
-    if ((init_z || init_lambda) && !(warm && HasMultipliers(*warm_start_))) {
+    if ((init_z || init_lambda) && !(warm && nlp::HasMultipliers(*warm_start_))) {
       duals_missing_ = true;
       return false;
     }
@@ -294,28 +291,6 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> MakeApplication() {
   return app;
 }
 
-// A warm start has all three multiplier arrays of the problem's sizes (a primal-dual start)
-// or none (a primal-only start: IPOPT then estimates the multipliers itself).
-bool CheckWarmStartMultipliers(const NlpIterate& warm_start, size_t n, size_t m,
-                               std::string* error) {
-  if (!HasMultipliers(warm_start)) return true;
-  const struct {
-    const std::vector<double>& values;
-    const char* name;
-    size_t size;
-    const char* what;
-  } arrays[] = {{warm_start.bound_multipliers_lower, "bound_multipliers_lower", n, "variables"},
-                {warm_start.bound_multipliers_upper, "bound_multipliers_upper", n, "variables"},
-                {warm_start.constraint_multipliers, "constraint_multipliers", m, "constraints"}};
-  for (const auto& array : arrays) {
-    if (array.values.size() == array.size) continue;
-    *error = util::Format("warm start: %s holds %zu numbers, the problem has %zu %s; give all "
-                          "three multiplier arrays, or none to start from the primal point alone",
-                          array.name, array.values.size(), array.size, array.what);
-    return false;
-  }
-  return true;
-}
 
 // A warm point moved off its bounds by at most 1e-6 (absolute) or 1e-9 of the bound's range,
 // its slacks alike: `prefix` "" for a primal-only start, "warm_start_" for a primal-dual one.
@@ -343,12 +318,12 @@ IpoptResult RunIpopt(const nlp::Problem& problem, const IpoptSettings& settings,
   if (warm_start != nullptr && warm_start->x.size() != n)
     warm_start = nullptr;  // a different discretization: start cold
   if (warm_start != nullptr &&
-      !CheckWarmStartMultipliers(*warm_start, n, m, &result.message)) {
+      !nlp::CheckWarmStartMultipliers(*warm_start, n, m, &result.message)) {
     result.status = SolveStatus::kInvalidInput;
     result.status_name = "Invalid_Warm_Start";
     return result;
   }
-  const bool primal_dual_start = warm_start != nullptr && HasMultipliers(*warm_start);
+  const bool primal_dual_start = warm_start != nullptr && nlp::HasMultipliers(*warm_start);
 
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = MakeApplication();
   Ipopt::OptionsList& options = *app->Options();
