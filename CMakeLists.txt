@@ -133,6 +133,9 @@ add_library(stsopt
   src/nlp/warm_start.cpp
   src/solver/ipopt_solver.cpp
   src/solver/ipopt_cold_retry.cpp
+  src/solver/ipopt_nlp_solver.cpp
+  src/solver/stage_ipm_nlp_solver.cpp
+  src/solver/nlp_solver.cpp
   src/solver/kkt_backend.cpp
   src/solver/kkt_stage_order.cpp
   src/ip_algorithm/slack_form.cpp

@@ -1,13 +1,13 @@
 #include "stsopt/solve.h"
 
 #include <chrono>
+#include <memory>
 #include <string>
 
 #include "failure_advice.h"
-#include "ip_algorithm/ip_solver.h"
 #include "nlp/scaled_problem.h"
 #include "stsopt/problem_size_estimate.h"
-#include "solver/ipopt_solver.h"
+#include "solver/nlp_solver.h"
 #include "transcription/collocation_problem.h"
 #include "transcription/energy_breakdown.h"
 #include "transcription/interval_duration_rows.h"
@@ -46,33 +46,6 @@ std::string GridConflict(const transcription::SolverFrame& frame,
   std::string message = problem.grid_conflict();
   if (frame.mirrored()) message += " (positions of the loading move's mirror image, x -> -x)";
   return message;
-}
-
-// Our own interior point method (Backend::kStageIpm), its result in the IPOPT result's terms
-// (the fields are the backend-neutral ones Solve reads).
-solver::IpoptResult SolveWithStageIpm(const nlp::Problem& problem,
-                                      const solver::IpoptSettings& ipopt,
-                                      const NlpIterate* warm_start) {
-  ip_algorithm::IpSettings settings;
-  settings.max_iterations = ipopt.max_iterations;
-  settings.tolerance = ipopt.tolerance;
-  settings.complementarity_tolerance = ipopt.complementarity_tolerance;
-  settings.print_level = ipopt.print_level;
-  settings.progress = ipopt.progress;
-  settings.deadline = ipopt.deadline;
-  settings.time_limit = ipopt.time_limit;
-  ip_algorithm::IpResult own = ip_algorithm::SolveWithStageIpm(problem, settings, warm_start);
-  solver::IpoptResult result;
-  result.status = own.status;
-  result.status_name = std::move(own.status_name);
-  result.message = std::move(own.message);
-  result.iterations = own.iterations;
-  result.objective = own.objective;
-  result.total_time = own.total_time;
-  result.evaluation_time = own.evaluation_time;
-  result.kkt_time = own.kkt_time;
-  result.solution = std::move(own.solution);
-  return result;
 }
 
 }  // namespace
@@ -117,10 +90,12 @@ Solution Solve(const Scenario& scenario, const SolveOptions& options,
     summary.message = error;
     return solution;
   }
-  if (options.backend == Backend::kStageIpm && !options.ipopt_options.empty()) {
+  const std::unique_ptr<solver::NlpSolver> optimizer =
+      solver::MakeNlpSolver(options.backend, options.ipopt_options, &error);
+  if (optimizer == nullptr) {
     summary.status = SolveStatus::kInvalidInput;
     summary.solver_status = "Invalid_Option";
-    summary.message = "ipopt_options: the stage-ipm backend is not IPOPT and takes none";
+    summary.message = error;
     return solution;
   }
 
@@ -138,13 +113,11 @@ Solution Solve(const Scenario& scenario, const SolveOptions& options,
   summary.jacobian_nonzeros = problem.JacobianPattern().size();
   summary.hessian_nonzeros = problem.HessianPattern().size();
 
-  solver::IpoptSettings settings;
-  settings.backend = options.backend;
+  solver::NlpSolverSettings settings;
   settings.max_iterations = options.max_iterations;
   settings.tolerance = options.tolerance;
   settings.complementarity_tolerance = options.complementarity_tolerance;
   settings.print_level = options.print_level;
-  settings.options = options.ipopt_options;
   // A cold start of a slow move (the automatic resolution bound: energy outweighs time) keeps
   // IPOPT's adaptive barrier rule from falling back to its monotone mode, as a warm start
   // does (ipopt_solver.cpp). There the fallback drove mu to 1e-10 with the dual infeasibility
@@ -155,7 +128,7 @@ Solution Solve(const Scenario& scenario, const SolveOptions& options,
   settings.never_monotone_barrier =
       warm_start == nullptr && transcription::HasAutomaticResolutionBound(frame.scenario());
   if (options.progress) {
-    // IPOPT sees the scaled objective; people read the scenario's own J (as in the summary).
+    // The optimizer sees the scaled objective; people read the scenario's J (as in the summary).
     const double objective_scale = problem.scaling().objective;
     settings.progress = [&options, objective_scale](SolveProgress p) {
       p.objective *= objective_scale;
@@ -173,9 +146,7 @@ Solution Solve(const Scenario& scenario, const SolveOptions& options,
   NlpIterate scaled_warm_start;
   if (warm_start != nullptr) scaled_warm_start = scaled.ToScaled(*warm_start);
   const NlpIterate* start_from = warm_start != nullptr ? &scaled_warm_start : nullptr;
-  solver::IpoptResult result = options.backend == Backend::kStageIpm
-                                   ? SolveWithStageIpm(scaled, settings, start_from)
-                                   : solver::SolveWithIpopt(scaled, settings, start_from);
+  solver::NlpSolverResult result = optimizer->Solve(scaled, settings, start_from);
   result.solution = scaled.FromScaled(result.solution);
 
   summary.status = result.status;

@@ -7,20 +7,14 @@
 // restoration phase: where the line search would need one, the solve fails and says so.
 #pragma once
 
-#include <chrono>
-#include <functional>
-#include <optional>
-#include <string>
-
 #include "nlp/problem.h"
+#include "solver/nlp_solver.h"
 #include "stsopt/solve.h"
 
 namespace stsopt::ip_algorithm {
 
-struct IpSettings {
-  int max_iterations = 3000;
-  double tolerance = 1e-8;                 // on the scaled optimality error E_0
-  double complementarity_tolerance = 1e-10;  // on the unscaled complementarity
+// The tolerance is on the scaled optimality error E_0; never_monotone_barrier is not honoured.
+struct IpSettings : solver::NlpSolverSettings {
   double mu_init = 0.1;
   // The adaptive barrier rule (barrier_update.h) rather than the monotone one.
   bool adaptive_barrier = true;
@@ -31,23 +25,12 @@ struct IpSettings {
   // (IPOPT's warm_start_bound_push, _bound_frac, _mult_bound_push, as our IPOPT settings).
   double warm_start_push = 1e-6, warm_start_fraction = 1e-9;
   double warm_start_multiplier_push = 1e-6;
-  int print_level = 0;  // > 0: one line per iteration on stderr
-  std::function<void(const SolveProgress&)> progress;
-  std::optional<std::chrono::steady_clock::time_point> deadline;
-  double time_limit = 0.0;  // [s] what the deadline came from, for the message
 };
 
-struct IpResult {
-  SolveStatus status = SolveStatus::kFailed;
-  std::string status_name;
-  std::string message;
-  int iterations = 0;
+struct IpResult : solver::NlpSolverResult {
   int factorizations = 0;            // of the KKT matrix, inertia corrections included
   int second_order_corrections = 0;  // line-search steps taken as a second-order correction
   int singular_iterations = 0;       // iterations whose KKT matrix needed delta_c > 0
-  double objective = 0.0;
-  double total_time = 0.0, evaluation_time = 0.0, kkt_time = 0.0;  // [s]
-  NlpIterate solution;
 };
 
 // `warm_start`: its x (of the problem's size) is the starting point; with all three multiplier
