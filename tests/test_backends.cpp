@@ -1,23 +1,28 @@
-// The backends (stsopt::Backend) against each other: the same optimum on the paper (ipopt-ldl
-// and ipopt-stage against ipopt-mumps) and on two real cranes (ipopt-stage), IPOPT's delta_c
-// regularization on a rank-deficient Jacobian with ipopt-ldl and, on a staged chain against its
-// closed form, with both; ipopt-stage through IPOPT's restoration phase; and
-// --backend on the command line.
+// The backends (stsopt::Backend) against each other: one optimizer interface with IPOPT and
+// stage-ipm behind it; the same optimum, a feasible trajectory and the same replay verdict on
+// the paper (ipopt-ldl, ipopt-stage and stage-ipm against ipopt-mumps) and the same optimum on
+// two real cranes (ipopt-stage), IPOPT's delta_c regularization on a rank-deficient Jacobian
+// with ipopt-ldl and, on a staged chain against its closed form, with both; ipopt-stage
+// through IPOPT's restoration phase; and --backend on the command line.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <memory>
 #include <string>
 
 #include "duplicated_row_problem.h"
+#include "ip_algorithm/ip_solver.h"
 #include "linear_solver/ma27_api.h"
 #include "nlp/problem.h"
 #include "solver/ipopt_solver.h"
+#include "solver/nlp_solver.h"
 #include "stsopt/io.h"
 #include "stsopt/scenario.h"
 #include "stsopt/solve.h"
+#include "stsopt/verify.h"
 
 namespace stsopt {
 namespace {
@@ -41,7 +46,9 @@ TEST(Backends, NamesReadBack) {
 // The ends of the front are where the 1x1 factorization alone got the inertia wrong near the
 // optimum and IPOPT stopped at its acceptable level; with the threshold-pivoting fallback
 // ipopt-ldl meets tol there too (README, Backends). ipopt-stage factors IPOPT's main system in
-// the stage order (StageLdlt) and must find the same optimum.
+// the stage order (StageLdlt), and stage-ipm is our own interior point method: every backend
+// must find the same optimum, a collocation-feasible trajectory and the same verdict of the
+// replays as ipopt-mumps.
 TEST(Backends, SameOptimumOnThePaperAtBothEndsAndTheMiddleOfTheFront) {
   for (double alpha : {0.01, 0.5, 0.99}) {
     Scenario scenario = PaperScenario(kSpatialPhases);
@@ -50,7 +57,8 @@ TEST(Backends, SameOptimumOnThePaperAtBothEndsAndTheMiddleOfTheFront) {
     mumps.backend = Backend::kIpoptMumps;
     const Solution reference = Solve(scenario, mumps);
     ASSERT_TRUE(reference.summary.converged()) << reference.summary.FullReport();
-    for (Backend backend : {Backend::kIpoptLdl, Backend::kIpoptStage}) {
+    const Verification reference_verification = Verify(reference);
+    for (Backend backend : {Backend::kIpoptLdl, Backend::kIpoptStage, Backend::kStageIpm}) {
       SCOPED_TRACE(std::string(ToString(backend)) + ", alpha " + std::to_string(alpha));
       SolveOptions options;
       options.backend = backend;
@@ -62,11 +70,28 @@ TEST(Backends, SameOptimumOnThePaperAtBothEndsAndTheMiddleOfTheFront) {
       EXPECT_NEAR(ours.summary.objective, reference.summary.objective,
                   1e-6 * std::abs(reference.summary.objective));
       EXPECT_NEAR(ours.final_time, reference.final_time, 1e-5 * reference.final_time);
-      // ipopt-stage's main system went through StageLdlt (and a restoration phase's would).
+      // ipopt-stage's main system went through StageLdlt (and a restoration phase's would);
+      // ipopt-ldl's never does, and stage-ipm factors its own systems, not through MA27's API.
       if (backend == Backend::kIpoptStage)
         EXPECT_GT(statistics.stage_factorizations, ours.summary.iterations / 2);
       else
         EXPECT_EQ(statistics.stage_factorizations, 0);
+      // The status line names the optimizer that ran, and a stage-ipm report never IPOPT.
+      const std::string report = ours.summary.FullReport();
+      EXPECT_NE(report.find("(" + std::string(OptimizerName(backend)) + ": "), std::string::npos)
+          << report;
+      if (backend == Backend::kStageIpm) EXPECT_EQ(report.find("IPOPT"), std::string::npos);
+      EXPECT_GT(ours.summary.iterations, 0);
+      EXPECT_GT(ours.summary.kkt_time, 0);
+      EXPECT_GT(ours.summary.evaluation_time, 0);
+      EXPECT_LE(ours.summary.kkt_time, ours.summary.solver_time);
+      const Verification verification = Verify(ours);
+      EXPECT_LT(verification.max_collocation_defect, 1e-6);
+      EXPECT_GT(verification.polynomial_clearance, -1e-6);
+      EXPECT_EQ(verification.verified(), reference_verification.verified())
+          << verification.reason << " / " << reference_verification.reason;
+      EXPECT_NEAR(verification.drive.measures.clearance,
+                  reference_verification.drive.measures.clearance, 1e-4);
     }
   }
 }
@@ -107,6 +132,61 @@ TEST(Backends, LdlReportsTheSingularJacobianAndIpoptRegularizesIt) {
   EXPECT_NEAR(result.solution.x[0], 0.5, 1e-8);
   EXPECT_NEAR(result.solution.x[1], 0.5, 1e-8);
   EXPECT_NEAR(result.solution.x[2], 0.0, 1e-8);
+}
+
+// One interface, two optimizers: MakeNlpSolver gives each backend its own, named as the
+// summary names it; stage-ipm refuses IPOPT's options. Through the interface a solve is the
+// very one the optimizer makes when called itself (bit for bit), and the settings reach it: an
+// iteration limit of 2 stops it there, and its progress reports come through to the last one.
+// DuplicatedRow with x2 >= 1, so that the barrier takes a few iterations to the optimum
+// (0.5, 0.5, 1).
+class DuplicatedRowWithBound : public DuplicatedRow {
+ public:
+  void VariableBounds(double* lower, double* upper) const override {
+    DuplicatedRow::VariableBounds(lower, upper);
+    lower[2] = 1;
+  }
+};
+
+TEST(Backends, EachIsOneOptimizerBehindTheSameInterface) {
+  const DuplicatedRowWithBound problem;
+  std::string error;
+  for (Backend backend : AllBackends()) {
+    SCOPED_TRACE(ToString(backend));
+    const std::unique_ptr<solver::NlpSolver> optimizer = solver::MakeNlpSolver(backend, {}, &error);
+    ASSERT_NE(optimizer, nullptr) << error;
+    EXPECT_STREQ(optimizer->name(), OptimizerName(backend));
+    solver::NlpSolverResult direct;
+    if (backend == Backend::kStageIpm) {
+      direct = ip_algorithm::SolveWithStageIpm(problem, {}, nullptr);
+    } else {
+      solver::IpoptSettings ipopt;
+      ipopt.backend = backend;
+      direct = solver::SolveWithIpopt(problem, ipopt, nullptr);
+    }
+    const solver::NlpSolverResult ours = optimizer->Solve(problem, {}, nullptr);
+    ASSERT_EQ(ours.status, SolveStatus::kConverged) << ours.status_name << " " << ours.message;
+    EXPECT_EQ(ours.status_name, direct.status_name);
+    EXPECT_EQ(ours.iterations, direct.iterations);
+    EXPECT_EQ(ours.solution.x, direct.solution.x);
+    EXPECT_EQ(ours.solution.constraint_multipliers, direct.solution.constraint_multipliers);
+    EXPECT_NEAR(ours.solution.x[0], 0.5, 1e-8);
+    EXPECT_NEAR(ours.solution.x[2], 1.0, 1e-7);
+    ASSERT_GT(ours.iterations, 2);
+
+    solver::NlpSolverSettings settings;
+    settings.max_iterations = 2;
+    int last_reported = -1;
+    settings.progress = [&last_reported](const SolveProgress& p) { last_reported = p.iteration; };
+    const solver::NlpSolverResult limited = optimizer->Solve(problem, settings, nullptr);
+    EXPECT_EQ(limited.status, SolveStatus::kIterationLimit) << limited.status_name;
+    EXPECT_EQ(limited.iterations, 2);
+    EXPECT_EQ(last_reported, 2);
+  }
+  EXPECT_NE(solver::MakeNlpSolver(Backend::kIpoptLdl, {{"max_iter", "10"}}, &error), nullptr);
+  error.clear();
+  EXPECT_EQ(solver::MakeNlpSolver(Backend::kStageIpm, {{"max_iter", "10"}}, &error), nullptr);
+  EXPECT_NE(error.find("ipopt_options"), std::string::npos) << error;
 }
 
 // A chain x_k+1 = x_k + u_k (k < n), x_0 = 1, min sum u_k^2 + x_n^2, each dynamics row given

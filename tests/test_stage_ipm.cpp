@@ -1,7 +1,7 @@
 // Our own interior point method (src/ip_algorithm/, Backend::kStageIpm): exact on a small QP
-// whose optimum and multipliers are known in closed form, the same optimum as ipopt-mumps on
-// the paper at both ends and the middle of the front, warm starts, and a failure reported as
-// one.
+// whose optimum and multipliers are known in closed form, warm starts, and a failure reported
+// as one. Its optimum on the paper against ipopt-mumps's is test_backends.cpp's, with the
+// other backends'.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,7 +12,6 @@
 #include "nlp/problem.h"
 #include "stsopt/scenario.h"
 #include "stsopt/solve.h"
-#include "stsopt/verify.h"
 
 namespace stsopt {
 namespace {
@@ -135,46 +134,6 @@ TEST(StageIpm, RefusesIpoptOptions) {
   EXPECT_NE(solution.summary.message.find("ipopt_options"), std::string::npos);
 }
 
-// The paper (N 100, d 1) at both ends and the middle of the front: the same optimum as
-// ipopt-mumps, a collocation-feasible trajectory, and the same verdict of the replays.
-TEST(StageIpm, SameOptimumAsIpoptMumpsOnThePaper) {
-  for (double alpha : {0.01, 0.5, 0.99}) {
-    SCOPED_TRACE("alpha " + std::to_string(alpha));
-    Scenario scenario = PaperScenario(kSpatialPhases);
-    scenario.alpha = alpha;
-    SolveOptions mumps;
-    mumps.backend = Backend::kIpoptMumps;
-    const Solution reference = Solve(scenario, mumps);
-    ASSERT_TRUE(reference.summary.converged()) << reference.summary.FullReport();
-    SolveOptions options;
-    options.backend = Backend::kStageIpm;
-    const Solution ours = Solve(scenario, options);
-    ASSERT_TRUE(ours.summary.converged()) << ours.summary.FullReport();
-    EXPECT_EQ(ours.summary.backend, Backend::kStageIpm);
-    // The status line names the optimizer that ran, not IPOPT.
-    EXPECT_NE(ours.summary.FullReport().find("(stage-ipm: "), std::string::npos);
-    EXPECT_EQ(ours.summary.FullReport().find("IPOPT"), std::string::npos)
-        << ours.summary.FullReport();
-    EXPECT_NEAR(ours.summary.objective, reference.summary.objective,
-                1e-6 * std::abs(reference.summary.objective));
-    EXPECT_NEAR(ours.final_time, reference.final_time, 1e-5 * reference.final_time);
-    EXPECT_GT(ours.summary.iterations, 0);
-    EXPECT_GT(ours.summary.kkt_time, 0);
-    EXPECT_GT(ours.summary.evaluation_time, 0);
-    EXPECT_LE(ours.summary.kkt_time, ours.summary.solver_time);
-    const Verification verification = Verify(ours);
-    const Verification reference_verification = Verify(reference);
-    EXPECT_LT(verification.max_collocation_defect, 1e-6);
-    EXPECT_GT(verification.polynomial_clearance, -1e-6);
-    EXPECT_EQ(verification.verified(), reference_verification.verified())
-        << verification.reason << " / " << reference_verification.reason;
-    EXPECT_NEAR(verification.drive.measures.clearance,
-                reference_verification.drive.measures.clearance, 1e-4);
-  }
-}
-
-// From its own optimum, primal and dual, the method stays there: a few iterations, the same
-// objective. Some multipliers without the others are refused, not half used.
 // DuplicatedRow (duplicated_row_problem.h): two equal rows, so the KKT matrix is singular for
 // delta_c = 0 and the inertia correction must regularize it.
 TEST(StageIpm, RegularizesASingularJacobian) {
@@ -191,6 +150,8 @@ TEST(StageIpm, RegularizesASingularJacobian) {
               -1, 1e-6);
 }
 
+// From its own optimum, primal and dual, the method stays there: a few iterations, the same
+// objective. Some multipliers without the others are refused, not half used.
 TEST(StageIpm, WarmStartsFromAPrimalDualPoint) {
   const StagedQp problem;
   const ip_algorithm::IpResult cold =
