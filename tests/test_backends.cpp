@@ -33,6 +33,11 @@ Solution SolveWith(const Scenario& scenario, Backend backend) {
   return Solve(scenario, options);
 }
 
+// An nlp::Problem solved as Solve does, through the one optimizer interface.
+solver::NlpSolverResult SolveNlp(const nlp::Problem& problem, Backend backend) {
+  return solver::MakeNlpSolver(backend, {}, nullptr)->Solve(problem, {}, nullptr);
+}
+
 TEST(Backends, NamesReadBack) {
   for (Backend backend : AllBackends()) {
     Backend read = backend == Backend::kIpoptMumps ? Backend::kIpoptLdl : Backend::kIpoptMumps;
@@ -122,10 +127,8 @@ TEST(Backends, StageFindsMumpsOptimumOnRealCranes) {
 
 TEST(Backends, LdlReportsTheSingularJacobianAndIpoptRegularizesIt) {
   const DuplicatedRow problem;  // ipopt-ldl factors the whole matrix, its stages unused
-  solver::IpoptSettings settings;
-  settings.backend = Backend::kIpoptLdl;
   linear_solver::ResetMa27ThreadStatistics();
-  const solver::IpoptResult result = solver::SolveWithIpopt(problem, settings, nullptr);
+  const solver::NlpSolverResult result = SolveNlp(problem, Backend::kIpoptLdl);
   const linear_solver::Ma27Statistics statistics = linear_solver::Ma27ThreadStatistics();
   ASSERT_EQ(result.status, SolveStatus::kConverged) << result.status_name << " " << result.message;
   EXPECT_GT(statistics.singular_reports, 0);  // what makes IPOPT set delta_c
@@ -273,10 +276,8 @@ TEST(Backends, BothOfOursReportASingularStagedJacobianAndIpoptRegularizesIt) {
   const int n = ChainWithDuplicatedDynamics::kStages;
   for (Backend backend : {Backend::kIpoptLdl, Backend::kIpoptStage}) {
     SCOPED_TRACE(ToString(backend));
-    solver::IpoptSettings settings;
-    settings.backend = backend;
     linear_solver::ResetMa27ThreadStatistics();
-    const solver::IpoptResult result = solver::SolveWithIpopt(problem, settings, nullptr);
+    const solver::NlpSolverResult result = SolveNlp(problem, backend);
     const linear_solver::Ma27Statistics statistics = linear_solver::Ma27ThreadStatistics();
     ASSERT_EQ(result.status, SolveStatus::kConverged)
         << result.status_name << " " << result.message;
