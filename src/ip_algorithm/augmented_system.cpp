@@ -110,4 +110,39 @@ linear_solver::SolveReport AugmentedSystem::Solve(const double* r_w, const doubl
   return report;
 }
 
+void BoundTerms(const SlackForm& form, const IpIterate& iterate, std::vector<double>* sigma) {
+  std::vector<double>& out = *sigma;
+  for (int i = 0; i < form.size(); ++i) {
+    out[i] = 0;
+    if (form.HasLower(i)) out[i] += iterate.z_lower[i] / (iterate.w[i] - form.lower[i]);
+    if (form.HasUpper(i)) out[i] += iterate.z_upper[i] / (form.upper[i] - iterate.w[i]);
+  }
+}
+
+void BarrierResidual(const SlackForm& form, const IpIterate& iterate,
+                     const std::vector<double>& lagrangian, double mu, std::vector<double>* r_w) {
+  std::vector<double>& out = *r_w;
+  for (int i = 0; i < form.size(); ++i) {
+    out[i] = lagrangian[i] + iterate.z_lower[i] - iterate.z_upper[i];
+    if (i < form.num_variables && form.fixed[i]) continue;
+    if (form.HasLower(i)) out[i] -= mu / (iterate.w[i] - form.lower[i]);
+    if (form.HasUpper(i)) out[i] += mu / (form.upper[i] - iterate.w[i]);
+  }
+}
+
+void BoundMultiplierStep(const SlackForm& form, const IpIterate& iterate,
+                         const std::vector<double>& dw, double mu, std::vector<double>* dz_lower,
+                         std::vector<double>* dz_upper) {
+  for (int i = 0; i < form.size(); ++i) {
+    if (form.HasLower(i)) {
+      const double slack = iterate.w[i] - form.lower[i];
+      (*dz_lower)[i] = mu / slack - iterate.z_lower[i] - iterate.z_lower[i] / slack * dw[i];
+    }
+    if (form.HasUpper(i)) {
+      const double slack = form.upper[i] - iterate.w[i];
+      (*dz_upper)[i] = mu / slack - iterate.z_upper[i] + iterate.z_upper[i] / slack * dw[i];
+    }
+  }
+}
+
 }  // namespace stsopt::ip_algorithm

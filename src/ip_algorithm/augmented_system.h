@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "ip_algorithm/ip_iterate.h"
 #include "ip_algorithm/slack_form.h"
 #include "linear_solver/stage_ldlt.h"
 #include "linear_solver/symmetric_matrix.h"
@@ -51,5 +52,20 @@ class AugmentedSystem {
   std::vector<double> slack_q_;  // q per slack, of the last Factor
   mutable std::vector<double> rhs_;
 };
+
+// The rest of the primal-dual Newton system, around the reduced one above. `form` is the
+// solver's own (its bounds move off tiny slacks), not the copy the system keeps.
+// Sigma per entry of w: z_L / (w - l) + z_U / (u - w), the bound terms of the matrix.
+void BoundTerms(const SlackForm& form, const IpIterate& iterate, std::vector<double>* sigma);
+// r_w = grad phi_mu + J^T y: the Lagrangian's gradient (per entry of w) with mu / slack in place
+// of the bound multipliers; 0 for a fixed variable.
+void BarrierResidual(const SlackForm& form, const IpIterate& iterate,
+                     const std::vector<double>& lagrangian, double mu, std::vector<double>* r_w);
+// The bound multipliers' step that the reduced system leaves out, from the linearized
+// complementarity z (w - l) = mu: dz_L = mu / (w - l) - z_L - z_L / (w - l) dw, and the upper
+// bounds' alike (u - w, +dw). Entries without the bound are left as they are.
+void BoundMultiplierStep(const SlackForm& form, const IpIterate& iterate,
+                         const std::vector<double>& dw, double mu, std::vector<double>* dz_lower,
+                         std::vector<double>* dz_upper);
 
 }  // namespace stsopt::ip_algorithm

@@ -24,10 +24,6 @@ using Clock = std::chrono::steady_clock;
 
 constexpr double kBoundMultiplierSafeguard = 1e10;  // kappa_Sigma
 constexpr double kLargestStartMultiplier = 1e3;     // IPOPT's constr_mult_init_max
-constexpr double kMonotoneStartFactor = 0.8;  // IPOPT's adaptive_mu_monotone_init_factor
-constexpr size_t kProgressReferences = 4;  // IPOPT's adaptive_mu_kkterror_red_iters
-constexpr double kProgressFactor = 0.9999;   // adaptive_mu_kkterror_red_fact
-constexpr double kLargestBarrierFactor = 1e3;  // IPOPT's mu_max_fact
 constexpr double kDualToleranceUnscaled = 1, kPrimalToleranceUnscaled = 1e-4;
 
 double Seconds(Clock::time_point since) {
@@ -53,7 +49,7 @@ struct PointValues {
   std::vector<double> gradient, jacobian;  // of f, and of g in the problem's pattern
 };
 
-class Run {
+class Run : private TrialPoints {
  public:
   Run(const nlp::Problem& problem, const IpSettings& settings)
       : problem_(problem), settings_(settings) {}
@@ -61,6 +57,9 @@ class Run {
   IpResult Solve(const NlpIterate* warm_start);
 
  private:
+  // The slack form, the system's analysis and the starting point; false (and `result`'s
+  // status) when the solve cannot start.
+  bool Start(const NlpIterate* warm_start, IpResult* result);
   bool Initialize(const NlpIterate* warm_start);
   // f, g and their derivatives at w's x, and c, theta; false when any is not finite (then the
   // line search treats the point as it treats one outside the functions' domain).
@@ -72,9 +71,32 @@ class Run {
   // Into the bounds of entry i of w, by `push` of max(1, |bound|) and at most `fraction` of
   // the bounds' range.
   void Push(int i, double push, double fraction, double* value) const;
+  void PrintIteration(int iteration, const OptimalityError& optimality) const;
+  // Converged, or out of iterations or time: true (and `result`'s status) when the loop ends.
+  bool Stopped(int iteration, const OptimalityError& optimality, IpResult* result) const;
+  void UpdateBarrier(const OptimalityError& optimality);
+  void BarrierChanged();  // tau and the filter follow mu
+  // The Hessian, Sigma and the inertia-corrected factors; false (and `result`) when none.
+  bool FactorNewtonSystem(IpResult* result);
+  // dw, dy and dz of the barrier problem of mu on the last factors.
+  void ComputeNewtonStep(double mu);
+  void ProbeBarrier();  // the free mode's mu
+  // The filter line search along the Newton step into w_trial_ and trial_, and the dual
+  // step; false (and `result`) when it found none.
+  bool SearchStep(IpResult* result, double* alpha, double* alpha_dual);
+  void TakeStep(double alpha, double alpha_dual);
   void SafeguardBoundMultipliers();
   void MoveBoundsOffTinySlacks();
-  bool Finish(IpResult* result, SolveStatus status, const char* name, std::string message);
+  NlpIterate NlpSolution() const;  // the NLP's x and multipliers at the iterate
+  // Sets `result`'s status; true (`return Finish(...)` where the loop ends, `return !Finish(...)`
+  // where a step fails).
+  bool Finish(IpResult* result, SolveStatus status, const char* name, std::string message) const;
+
+  // TrialPoints, for the line search.
+  bool Evaluate(const std::vector<double>& w, LineSearchPoint* point) override;
+  const std::vector<double>& LastConstraints() const override { return trial_.c; }
+  void SolveForConstraints(const std::vector<double>& c, std::vector<double>* dw,
+                           std::vector<double>* dy) override;
 
   const nlp::Problem& problem_;
   const IpSettings& settings_;
@@ -82,12 +104,18 @@ class Run {
   AugmentedSystem system_;
   InertiaCorrection inertia_;
   Filter filter_;
+  BarrierMode barrier_;
   IpIterate iterate_;
   PointValues current_, trial_;
   std::vector<double> hessian_;
-  double mu_ = 0;
+  double mu_ = 0, tau_ = 0;
+  double theta_max_ = 0, theta_min_ = 0;  // of the line search, from the start's theta
+  // The Newton step: r_w, the bound terms and the directions, per entry of w or per row.
+  std::vector<double> lagrangian_, barrier_gradient_, r_w_, sigma_, dw_, dy_, dz_lower_, dz_upper_;
+  std::vector<double> w_trial_;
+  double delta_w_ = 0;
   double evaluation_time_ = 0, kkt_time_ = 0;
-  int factorizations_ = 0;
+  int factorizations_ = 0, corrections_ = 0;
 };
 
 bool Run::Evaluate(const std::vector<double>& w, PointValues* values) {
@@ -283,288 +311,183 @@ bool Run::Initialize(const NlpIterate* warm_start) {
   return true;
 }
 
-bool Run::Finish(IpResult* result, SolveStatus status, const char* name, std::string message) {
+bool Run::Finish(IpResult* result, SolveStatus status, const char* name,
+                 std::string message) const {
   result->status = status;
   result->status_name = name;
   result->message = std::move(message);
   return true;
 }
 
-IpResult Run::Solve(const NlpIterate* warm_start) {
-  const Clock::time_point start = Clock::now();
-  IpResult result;
+bool Run::Evaluate(const std::vector<double>& w, LineSearchPoint* point) {
+  if (!Evaluate(w, &trial_)) return false;
+  *point = {trial_.theta, Barrier(w, trial_.objective)};
+  return true;
+}
+
+void Run::SolveForConstraints(const std::vector<double>& c, std::vector<double>* dw,
+                              std::vector<double>* dy) {
+  const ScopedTimer timer(&kkt_time_);
+  system_.Solve(r_w_.data(), c.data(), dw->data(), dy->data());
+}
+
+bool Run::Start(const NlpIterate* warm_start, IpResult* result) {
   std::string error;
-  if (!BuildSlackForm(problem_, &form_, &error) || !system_.Initialize(problem_, form_, &error)) {
-    Finish(&result, SolveStatus::kFailed, "Invalid_Problem_Definition", error);
-    result.total_time = Seconds(start);
-    return result;
-  }
+  if (!BuildSlackForm(problem_, &form_, &error) || !system_.Initialize(problem_, form_, &error))
+    return !Finish(result, SolveStatus::kFailed, "Invalid_Problem_Definition", error);
   const int n = form_.num_variables, m = form_.num_rows, size = form_.size();
   if (warm_start != nullptr && warm_start->x.size() != static_cast<size_t>(n))
     warm_start = nullptr;  // another discretization: start cold
   if (warm_start != nullptr && !nlp::CheckWarmStartMultipliers(*warm_start, static_cast<size_t>(n),
-                                                                   static_cast<size_t>(m), &error)) {
-    Finish(&result, SolveStatus::kInvalidInput, "Invalid_Warm_Start", error);
-    result.total_time = Seconds(start);
-    return result;
+                                                                   static_cast<size_t>(m), &error))
+    return !Finish(result, SolveStatus::kInvalidInput, "Invalid_Warm_Start", error);
+  if (!Initialize(warm_start))
+    return !Finish(result, SolveStatus::kFailed, "Invalid_Number_Detected",
+                   "the objective, a constraint or a derivative is not finite at the starting "
+                   "point");
+  barrier_.Start(settings_.adaptive_barrier, settings_.tolerance,
+                 settings_.complementarity_tolerance, mu_, AverageComplementarity(form_, iterate_));
+  tau_ = FractionToBoundaryTau(mu_);
+  theta_max_ = 1e4 * std::max(1.0, current_.theta);
+  theta_min_ = 1e-4 * std::max(1.0, current_.theta);
+  for (auto* v : {&lagrangian_, &r_w_, &dw_, &w_trial_}) v->resize(size);
+  for (auto* v : {&sigma_, &dz_lower_, &dz_upper_}) v->assign(size, 0.0);
+  dy_.resize(m);
+  return true;
+}
+
+void Run::PrintIteration(int iteration, const OptimalityError& optimality) const {
+  if (settings_.print_level <= 0) return;
+  std::fprintf(stderr,
+               "%4d %+.10e  pr %.2e  du %.2e  co %.2e  mu %.1e  dw %.1e  %s  factors %d  "
+               "soc %d\n",
+               iteration, current_.objective, optimality.primal, optimality.dual,
+               optimality.complementarity, mu_, delta_w_, barrier_.free() ? "free" : "fixed",
+               factorizations_, corrections_);
+}
+
+bool Run::Stopped(int iteration, const OptimalityError& optimality, IpResult* result) const {
+  if (optimality.scaled <= settings_.tolerance && optimality.dual <= kDualToleranceUnscaled &&
+      optimality.primal <= kPrimalToleranceUnscaled &&
+      optimality.complementarity <= settings_.complementarity_tolerance)
+    return Finish(result, SolveStatus::kConverged, "Solve_Succeeded", "");
+  if (iteration >= settings_.max_iterations)
+    return Finish(result, SolveStatus::kIterationLimit, "Maximum_Iterations_Exceeded",
+                  util::Format("stage-ipm: iteration limit (%d) reached before convergence",
+                               settings_.max_iterations));
+  if (settings_.deadline.has_value() && Clock::now() >= *settings_.deadline)
+    return Finish(result, SolveStatus::kTimeLimit, "Maximum_WallTime_Exceeded",
+                  util::Format("stopped at the time limit of %g s (--time-limit) before "
+                               "converging: not a solution",
+                               settings_.time_limit));
+  return false;
+}
+
+void Run::BarrierChanged() {
+  tau_ = FractionToBoundaryTau(mu_);
+  filter_.Clear();
+}
+
+void Run::UpdateBarrier(const OptimalityError& optimality) {
+  const double kkt_error = optimality.dual + optimality.primal + optimality.complementarity;
+  const auto barrier_error = [&](double mu) {
+    return ComputeOptimalityError(form_, iterate_, lagrangian_, current_.c, mu).scaled;
+  };
+  if (barrier_.Update(form_, iterate_, kkt_error, barrier_error, &mu_)) BarrierChanged();
+}
+
+bool Run::FactorNewtonSystem(IpResult* result) {
+  {
+    const ScopedTimer timer(&evaluation_time_);
+    problem_.HessianValues(iterate_.w.data(), 1.0, iterate_.y.data(), hessian_.data());
   }
-  if (!Initialize(warm_start)) {
-    Finish(&result, SolveStatus::kFailed, "Invalid_Number_Detected",
-           "the objective, a constraint or a derivative is not finite at the starting point");
-    result.total_time = Seconds(start);
-    return result;
+  BoundTerms(form_, iterate_, &sigma_);
+  const ScopedTimer timer(&kkt_time_);
+  const InertiaOutcome factored =
+      inertia_.Factor(&system_, hessian_.data(), current_.jacobian.data(), sigma_.data(), mu_);
+  factorizations_ += factored.factorizations;
+  if (!factored.ok)
+    return !Finish(result, SolveStatus::kFailed, "Error_In_Step_Computation",
+                   "stage-ipm: no Hessian regularization up to 1e40 gave the KKT matrix the "
+                   "inertia of a descent step");
+  delta_w_ = factored.delta_w;
+  if (factored.delta_c > 0) ++result->singular_iterations;
+  return true;
+}
+
+void Run::ComputeNewtonStep(double mu) {
+  BarrierResidual(form_, iterate_, lagrangian_, mu, &r_w_);
+  {
+    const ScopedTimer timer(&kkt_time_);
+    system_.Solve(r_w_.data(), current_.c.data(), dw_.data(), dy_.data());
   }
-  const double mu_floor =
-      std::min(settings_.tolerance, settings_.complementarity_tolerance) / (kBarrierSolvedFactor + 1);
-  double tau = FractionToBoundaryTau(mu_);
-  const double theta_max = 1e4 * std::max(1.0, current_.theta);
-  const double theta_min = 1e-4 * std::max(1.0, current_.theta);
+  BoundMultiplierStep(form_, iterate_, dw_, mu, &dz_lower_, &dz_upper_);
+}
 
-  std::vector<double> lagrangian(size), barrier_gradient(size), r_w(size), dw(size), dy(m);
-  std::vector<double> dz_lower(size, 0.0), dz_upper(size, 0.0), sigma(size, 0.0), w_trial(size);
-  std::vector<double> c_correction(m), dw_correction(size), dy_correction(m);
-  int corrections = 0;
-  double delta_w = 0;
-  bool force_barrier_decrease = false;
-  // The adaptive rule's free mode, and the KKT errors of its last iterates.
-  bool free_mode = settings_.adaptive_barrier;
-  std::vector<double> progress_references;
-  const double mu_max = kLargestBarrierFactor * std::max(mu_, AverageComplementarity(form_, iterate_));
-  for (int iteration = 0;; ++iteration) {
-    result.iterations = iteration;
-    LagrangianGradient(&lagrangian);
-    const OptimalityError optimality =
-        ComputeOptimalityError(form_, iterate_, lagrangian, current_.c, 0.0);
-    if (settings_.print_level > 0)
-      std::fprintf(stderr,
-                   "%4d %+.10e  pr %.2e  du %.2e  co %.2e  mu %.1e  dw %.1e  %s  factors %d  "
-                   "soc %d\n",
-                   iteration, current_.objective, optimality.primal, optimality.dual,
-                   optimality.complementarity, mu_, delta_w, free_mode ? "free" : "fixed",
-                   factorizations_, corrections);
-    if (optimality.scaled <= settings_.tolerance && optimality.dual <= kDualToleranceUnscaled &&
-        optimality.primal <= kPrimalToleranceUnscaled &&
-        optimality.complementarity <= settings_.complementarity_tolerance) {
-      Finish(&result, SolveStatus::kConverged, "Solve_Succeeded", "");
-      break;
-    }
-    if (iteration >= settings_.max_iterations) {
-      Finish(&result, SolveStatus::kIterationLimit, "Maximum_Iterations_Exceeded",
-             util::Format("stage-ipm: iteration limit (%d) reached before convergence",
-                          settings_.max_iterations));
-      break;
-    }
-    if (settings_.deadline.has_value() && Clock::now() >= *settings_.deadline) {
-      Finish(&result, SolveStatus::kTimeLimit, "Maximum_WallTime_Exceeded",
-             util::Format("stopped at the time limit of %g s (--time-limit) before converging: "
-                          "not a solution",
-                          settings_.time_limit));
-      break;
-    }
-    // The free mode's progress: its KKT error must fall below 0.9999 of the largest of the
-    // last four free iterates' (IPOPT's adaptive_mu_globalization kkt-error).
-    const double kkt_error = optimality.dual + optimality.primal + optimality.complementarity;
-    const bool progressed =
-        progress_references.size() < kProgressReferences ||
-        kkt_error <= kProgressFactor * *std::max_element(progress_references.begin(),
-                                                         progress_references.end());
-    if (free_mode && !progressed) {
-      // No progress in the free mode: mu is fixed from here.
-      free_mode = false;
-      mu_ = std::max(mu_floor, kMonotoneStartFactor * AverageComplementarity(form_, iterate_));
-      tau = FractionToBoundaryTau(mu_);
-      filter_.Clear();
-    }
-    if (free_mode) {
-      progress_references.push_back(kkt_error);
-      if (progress_references.size() > kProgressReferences)
-        progress_references.erase(progress_references.begin());
-    } else {
-      // The barrier problem of mu solved well enough: back to the free mode, or (monotone
-      // rule) the next mu, several if it stays solved.
-      for (;;) {
-        const double mu_error =
-            ComputeOptimalityError(form_, iterate_, lagrangian, current_.c, mu_).scaled;
-        if (mu_ <= mu_floor ||
-            !(force_barrier_decrease || mu_error <= kBarrierSolvedFactor * mu_))
-          break;
-        force_barrier_decrease = false;
-        if (settings_.adaptive_barrier) {
-          free_mode = true;
-          progress_references.clear();
-          break;
-        }
-        mu_ = NextBarrier(mu_, mu_floor);
-        tau = FractionToBoundaryTau(mu_);
-        filter_.Clear();
-      }
-    }
+void Run::ProbeBarrier() {
+  // Mehrotra's probing: the affine-scaling step (mu = 0) on the same factors, and how much
+  // complementarity it would leave, set mu = (mu_aff / mu_avg)^3 mu_avg.
+  ComputeNewtonStep(0.0);
+  const double alpha_primal = PrimalStepToBoundary(form_, iterate_.w, dw_, 1.0);
+  const double alpha_z = DualStepToBoundary(form_, iterate_, dz_lower_, dz_upper_, 1.0);
+  const double average = AverageComplementarity(form_, iterate_);
+  const double affine = AverageComplementarityAfter(form_, iterate_, dw_, alpha_primal,
+                                                    dz_lower_, dz_upper_, alpha_z);
+  mu_ = barrier_.Probed(average, affine);
+  BarrierChanged();
+}
 
-    // The Newton step of the barrier problem.
-    {
-      const ScopedTimer timer(&evaluation_time_);
-      problem_.HessianValues(iterate_.w.data(), 1.0, iterate_.y.data(), hessian_.data());
-    }
-    for (int i = 0; i < size; ++i) {
-      sigma[i] = 0;
-      if (form_.HasLower(i)) sigma[i] += iterate_.z_lower[i] / (iterate_.w[i] - form_.lower[i]);
-      if (form_.HasUpper(i)) sigma[i] += iterate_.z_upper[i] / (form_.upper[i] - iterate_.w[i]);
-    }
-    {
-      const ScopedTimer timer(&kkt_time_);
-      const InertiaOutcome factored =
-          inertia_.Factor(&system_, hessian_.data(), current_.jacobian.data(), sigma.data(), mu_);
-      factorizations_ += factored.factorizations;
-      if (!factored.ok) {
-        Finish(&result, SolveStatus::kFailed, "Error_In_Step_Computation",
-               "stage-ipm: no Hessian regularization up to 1e40 gave the KKT matrix the "
-               "inertia of a descent step");
-        break;
-      }
-      delta_w = factored.delta_w;
-      if (factored.delta_c > 0) ++result.singular_iterations;
-    }
-    // r_w = grad phi_mu + J^T y: the Lagrangian's gradient with mu / slack for the z.
-    const auto barrier_residual = [&](double mu) {
-      for (int i = 0; i < size; ++i) {
-        r_w[i] = lagrangian[i] + iterate_.z_lower[i] - iterate_.z_upper[i];
-        if (i < n && form_.fixed[i]) continue;
-        if (form_.HasLower(i)) r_w[i] -= mu / (iterate_.w[i] - form_.lower[i]);
-        if (form_.HasUpper(i)) r_w[i] += mu / (form_.upper[i] - iterate_.w[i]);
-      }
-    };
-    const auto bound_multiplier_step = [&](const std::vector<double>& step, double mu) {
-      for (int i = 0; i < size; ++i) {
-        if (form_.HasLower(i)) {
-          const double slack = iterate_.w[i] - form_.lower[i];
-          dz_lower[i] = mu / slack - iterate_.z_lower[i] - iterate_.z_lower[i] / slack * step[i];
-        }
-        if (form_.HasUpper(i)) {
-          const double slack = form_.upper[i] - iterate_.w[i];
-          dz_upper[i] = mu / slack - iterate_.z_upper[i] + iterate_.z_upper[i] / slack * step[i];
-        }
-      }
-    };
-    if (free_mode) {
-      // Mehrotra's probing: the affine-scaling step (mu = 0) on the same factors, and how
-      // much complementarity it would leave, set mu = (mu_aff / mu_avg)^3 mu_avg.
-      barrier_residual(0.0);
-      {
-        const ScopedTimer timer(&kkt_time_);
-        system_.Solve(r_w.data(), current_.c.data(), dw.data(), dy.data());
-      }
-      bound_multiplier_step(dw, 0.0);
-      const double alpha_primal = PrimalStepToBoundary(form_, iterate_.w, dw, 1.0);
-      const double alpha_z = DualStepToBoundary(form_, iterate_, dz_lower, dz_upper, 1.0);
-      const double average = AverageComplementarity(form_, iterate_);
-      const double affine = AverageComplementarityAfter(form_, iterate_, dw, alpha_primal,
-                                                        dz_lower, dz_upper, alpha_z);
-      mu_ = ProbingBarrier(average, affine, mu_floor, mu_max);
-      tau = FractionToBoundaryTau(mu_);
-      filter_.Clear();
-    }
-    BarrierGradient(&barrier_gradient);
-    barrier_residual(mu_);
-    {
-      const ScopedTimer timer(&kkt_time_);
-      system_.Solve(r_w.data(), current_.c.data(), dw.data(), dy.data());
-    }
-    bound_multiplier_step(dw, mu_);
-    const double alpha_max = PrimalStepToBoundary(form_, iterate_.w, dw, tau);
-    double alpha_dual = DualStepToBoundary(form_, iterate_, dz_lower, dz_upper, tau);
-    double directional_derivative = 0, step_size = 0;
-    for (int i = 0; i < size; ++i) {
-      directional_derivative += barrier_gradient[i] * dw[i];
-      step_size = std::max(step_size, std::abs(dw[i]) / (1 + std::abs(iterate_.w[i])));
-    }
-
-    // The filter line search (a tiny step is taken whole, as IPOPT does, and ends the barrier
-    // problem of this mu).
-    double alpha = alpha_max;
-    const bool tiny = step_size < 10 * std::numeric_limits<double>::epsilon();
-    if (tiny) {
-      for (int i = 0; i < size; ++i) w_trial[i] = iterate_.w[i] + alpha * dw[i];
-      if (!Evaluate(w_trial, &trial_)) {
-        Finish(&result, SolveStatus::kFailed, "Invalid_Number_Detected",
-               "stage-ipm: the functions are not finite at a tiny step");
-        break;
-      }
-      force_barrier_decrease = true;
-    } else {
-      LineSearchInput input;
-      input.current = {current_.theta, Barrier(iterate_.w, current_.objective)};
-      input.directional_derivative = directional_derivative;
-      input.alpha_max = alpha_max;
-      input.theta_max = theta_max;
-      input.theta_min = theta_min;
-      double alpha_correction = 0;
-      LineSearchOutcome searched =
-          FilterLineSearch(input, &filter_, [&](double a, LineSearchPoint* point) {
-            for (int i = 0; i < size; ++i) w_trial[i] = iterate_.w[i] + a * dw[i];
-            if (!Evaluate(w_trial, &trial_)) return false;
-            *point = {trial_.theta, Barrier(w_trial, trial_.objective)};
-            if (settings_.print_level > 1)
-              std::fprintf(stderr, "     trial %.3e: theta %.6e phi %.10e (theta %.6e phi %.10e gd %.3e)\n",
-                           a, point->theta, point->phi, input.current.theta, input.current.phi,
-                           input.directional_derivative);
-            return true;
-          },
-          [&](int k, LineSearchPoint* point) {
-            // c_soc = alpha c(w) + c(w_trial), then alpha_soc c_soc + c(w_soc): the step for
-            // the constraints' second-order term (Waechter & Biegler 2006, A-5.5 to ).
-            const double weight = k == 1 ? alpha_max : alpha_correction;
-            const std::vector<double>& base = k == 1 ? current_.c : c_correction;
-            for (int j = 0; j < m; ++j) c_correction[j] = weight * base[j] + trial_.c[j];
-            {
-              const ScopedTimer timer(&kkt_time_);
-              system_.Solve(r_w.data(), c_correction.data(), dw_correction.data(),
-                            dy_correction.data());
-            }
-            alpha_correction = PrimalStepToBoundary(form_, iterate_.w, dw_correction, tau);
-            for (int i = 0; i < size; ++i)
-              w_trial[i] = iterate_.w[i] + alpha_correction * dw_correction[i];
-            if (!Evaluate(w_trial, &trial_)) return false;
-            *point = {trial_.theta, Barrier(w_trial, trial_.objective)};
-            return true;
-          });
-      if (searched.correction > 0) {
-        dw.swap(dw_correction);
-        dy.swap(dy_correction);
-        bound_multiplier_step(dw, mu_);
-        alpha_dual = DualStepToBoundary(form_, iterate_, dz_lower, dz_upper, tau);
-        searched.alpha = alpha_correction;
-        ++corrections;
-      }
-      if (!searched.accepted) {
-        Finish(&result, SolveStatus::kFailed, "Restoration_Needed",
-               util::Format("stage-ipm: the line search found no acceptable step (%d trials "
-                            "down to alpha_min; constraint violation %.3g, mu %.1e) and this "
-                            "prototype has no restoration phase",
-                            searched.trials, current_.theta, mu_));
-        break;
-      }
-      alpha = searched.alpha;
-      // The accepted trial is the last one evaluated, so trial_ and w_trial hold it.
-    }
-    iterate_.w.swap(w_trial);
-    std::swap(current_, trial_);
-    for (int j = 0; j < m; ++j) iterate_.y[j] += alpha * dy[j];
-    for (int i = 0; i < size; ++i) {
-      iterate_.z_lower[i] += alpha_dual * dz_lower[i];
-      iterate_.z_upper[i] += alpha_dual * dz_upper[i];
-    }
-    MoveBoundsOffTinySlacks();
-    SafeguardBoundMultipliers();
-    if (settings_.progress) {
-      double infeasibility = 0;
-      for (double c : current_.c) infeasibility = std::max(infeasibility, std::abs(c));
-      settings_.progress({iteration + 1, current_.objective, infeasibility, delta_w,
-                          Seconds(start)});
-    }
+bool Run::SearchStep(IpResult* result, double* alpha, double* alpha_dual) {
+  BarrierGradient(&barrier_gradient_);
+  LineSearchInput input;
+  input.current = {current_.theta, Barrier(iterate_.w, current_.objective)};
+  for (int i = 0; i < form_.size(); ++i)
+    input.directional_derivative += barrier_gradient_[i] * dw_[i];
+  input.alpha_max = PrimalStepToBoundary(form_, iterate_.w, dw_, tau_);
+  input.theta_max = theta_max_;
+  input.theta_min = theta_min_;
+  *alpha_dual = DualStepToBoundary(form_, iterate_, dz_lower_, dz_upper_, tau_);
+  const SearchDirection direction{&iterate_.w, &current_.c, &dw_, &dy_, tau_};
+  const LineSearchOutcome searched = SearchAlongStep(
+      input, direction, form_, settings_.print_level > 1, &filter_, this, &w_trial_);
+  if (searched.tiny && !searched.accepted)
+    return !Finish(result, SolveStatus::kFailed, "Invalid_Number_Detected",
+                   "stage-ipm: the functions are not finite at a tiny step");
+  if (!searched.accepted)
+    return !Finish(result, SolveStatus::kFailed, "Restoration_Needed",
+                   util::Format("stage-ipm: the line search found no acceptable step (%d trials "
+                                "down to alpha_min; constraint violation %.3g, mu %.1e) and "
+                                "this prototype has no restoration phase",
+                                searched.trials, current_.theta, mu_));
+  // A tiny step ends the barrier problem of this mu, as in IPOPT.
+  if (searched.tiny) barrier_.EndBarrierProblem();
+  if (searched.correction > 0) {
+    // The step is the correction's now: its dz, and its dual step.
+    BoundMultiplierStep(form_, iterate_, dw_, mu_, &dz_lower_, &dz_upper_);
+    *alpha_dual = DualStepToBoundary(form_, iterate_, dz_lower_, dz_upper_, tau_);
+    ++corrections_;
   }
+  *alpha = searched.alpha;
+  return true;
+}
 
+void Run::TakeStep(double alpha, double alpha_dual) {
+  // The accepted trial is the last one evaluated, so trial_ and w_trial_ hold it.
+  iterate_.w.swap(w_trial_);
+  std::swap(current_, trial_);
+  for (int j = 0; j < form_.num_rows; ++j) iterate_.y[j] += alpha * dy_[j];
+  for (int i = 0; i < form_.size(); ++i) {
+    iterate_.z_lower[i] += alpha_dual * dz_lower_[i];
+    iterate_.z_upper[i] += alpha_dual * dz_upper_[i];
+  }
+  MoveBoundsOffTinySlacks();
+  SafeguardBoundMultipliers();
+}
+
+NlpIterate Run::NlpSolution() const {
   // The NLP's multipliers: a fixed variable's from the Lagrangian's gradient.
-  NlpIterate& solution = result.solution;
+  const int n = form_.num_variables;
+  NlpIterate solution;
   solution.x.assign(iterate_.w.begin(), iterate_.w.begin() + n);
   solution.bound_multipliers_lower.assign(iterate_.z_lower.begin(), iterate_.z_lower.begin() + n);
   solution.bound_multipliers_upper.assign(iterate_.z_upper.begin(), iterate_.z_upper.begin() + n);
@@ -579,9 +502,42 @@ IpResult Run::Solve(const NlpIterate* warm_start) {
       solution.bound_multipliers_lower[i] = std::max(0.0, stationarity[i]);
       solution.bound_multipliers_upper[i] = std::max(0.0, -stationarity[i]);
     }
+  return solution;
+}
+
+// The outline of Waechter & Biegler 2006's Algorithm A (without its restoration phase).
+IpResult Run::Solve(const NlpIterate* warm_start) {
+  const Clock::time_point start = Clock::now();
+  IpResult result;
+  if (!Start(warm_start, &result)) {
+    result.total_time = Seconds(start);
+    return result;
+  }
+  for (int iteration = 0;; ++iteration) {
+    result.iterations = iteration;
+    LagrangianGradient(&lagrangian_);
+    const OptimalityError optimality =
+        ComputeOptimalityError(form_, iterate_, lagrangian_, current_.c, 0.0);
+    PrintIteration(iteration, optimality);
+    if (Stopped(iteration, optimality, &result)) break;
+    UpdateBarrier(optimality);
+    if (!FactorNewtonSystem(&result)) break;
+    if (barrier_.free()) ProbeBarrier();
+    ComputeNewtonStep(mu_);
+    double alpha = 0, alpha_dual = 0;
+    if (!SearchStep(&result, &alpha, &alpha_dual)) break;
+    TakeStep(alpha, alpha_dual);
+    if (settings_.progress) {
+      double infeasibility = 0;
+      for (double c : current_.c) infeasibility = std::max(infeasibility, std::abs(c));
+      settings_.progress({iteration + 1, current_.objective, infeasibility, delta_w_,
+                          Seconds(start)});
+    }
+  }
+  result.solution = NlpSolution();
   result.objective = current_.objective;
   result.factorizations = factorizations_;
-  result.second_order_corrections = corrections;
+  result.second_order_corrections = corrections_;
   result.evaluation_time = evaluation_time_;
   result.kkt_time = kkt_time_;
   result.total_time = Seconds(start);

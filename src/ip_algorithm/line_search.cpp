@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "ip_algorithm/ip_iterate.h"
 
 namespace stsopt::ip_algorithm {
 namespace {
@@ -79,6 +83,60 @@ LineSearchOutcome FilterLineSearch(
     }
   }
   return outcome;
+}
+
+LineSearchOutcome SearchAlongStep(const LineSearchInput& input, const SearchDirection& direction,
+                                  const SlackForm& form, bool print_trials, Filter* filter,
+                                  TrialPoints* points, std::vector<double>* w_trial) {
+  const std::vector<double>& w = *direction.w;
+  std::vector<double>& dw = *direction.dw;
+  const int size = form.size();
+  double step_size = 0;
+  for (int i = 0; i < size; ++i)
+    step_size = std::max(step_size, std::abs(dw[i]) / (1 + std::abs(w[i])));
+  if (step_size < 10 * std::numeric_limits<double>::epsilon()) {
+    LineSearchOutcome outcome;
+    outcome.tiny = true;
+    outcome.alpha = input.alpha_max;
+    for (int i = 0; i < size; ++i) (*w_trial)[i] = w[i] + outcome.alpha * dw[i];
+    LineSearchPoint point;
+    outcome.accepted = points->Evaluate(*w_trial, &point);
+    return outcome;
+  }
+  const int m = static_cast<int>(direction.c->size());
+  std::vector<double> c_correction, dw_correction, dy_correction;
+  double alpha_correction = 0;
+  LineSearchOutcome searched = FilterLineSearch(
+      input, filter,
+      [&](double a, LineSearchPoint* point) {
+        for (int i = 0; i < size; ++i) (*w_trial)[i] = w[i] + a * dw[i];
+        if (!points->Evaluate(*w_trial, point)) return false;
+        if (print_trials)
+          std::fprintf(stderr,
+                       "     trial %.3e: theta %.6e phi %.10e (theta %.6e phi %.10e gd %.3e)\n", a,
+                       point->theta, point->phi, input.current.theta, input.current.phi,
+                       input.directional_derivative);
+        return true;
+      },
+      [&](int k, LineSearchPoint* point) {
+        // c_soc = alpha c(w) + c(w_trial), then alpha_soc c_soc + c(w_soc): the step for
+        // the constraints' second-order term (Waechter & Biegler 2006, A-5.5 to ).
+        if (k == 1) c_correction.resize(m), dw_correction.resize(size), dy_correction.resize(m);
+        const double weight = k == 1 ? input.alpha_max : alpha_correction;
+        const std::vector<double>& base = k == 1 ? *direction.c : c_correction;
+        const std::vector<double>& trial_c = points->LastConstraints();
+        for (int j = 0; j < m; ++j) c_correction[j] = weight * base[j] + trial_c[j];
+        points->SolveForConstraints(c_correction, &dw_correction, &dy_correction);
+        alpha_correction = PrimalStepToBoundary(form, w, dw_correction, direction.tau);
+        for (int i = 0; i < size; ++i) (*w_trial)[i] = w[i] + alpha_correction * dw_correction[i];
+        return points->Evaluate(*w_trial, point);
+      });
+  if (searched.correction > 0) {
+    dw.swap(dw_correction);
+    direction.dy->swap(dy_correction);
+    searched.alpha = alpha_correction;
+  }
+  return searched;
 }
 
 }  // namespace stsopt::ip_algorithm

@@ -10,8 +10,10 @@
 #pragma once
 
 #include <functional>
+#include <vector>
 
 #include "ip_algorithm/filter.h"
+#include "ip_algorithm/slack_form.h"
 
 namespace stsopt::ip_algorithm {
 
@@ -33,6 +35,7 @@ struct LineSearchOutcome {
   int trials = 0;
   bool filter_augmented = false;
   int correction = 0;  // the second-order correction taken (1..4), 0 for none
+  bool tiny = false;   // SearchAlongStep: a tiny step, taken whole without the search
 };
 
 // `trial(alpha, &point)` evaluates w + alpha dw; false when the functions are not finite there.
@@ -42,5 +45,39 @@ LineSearchOutcome FilterLineSearch(
     const LineSearchInput& input, Filter* filter,
     const std::function<bool(double alpha, LineSearchPoint* point)>& trial,
     const std::function<bool(int k, LineSearchPoint* point)>& correction = {});
+
+// The barrier problem as the trial loop along a Newton step sees it.
+class TrialPoints {
+ public:
+  virtual ~TrialPoints() = default;
+  // theta and phi at w; false when the functions are not finite there.
+  virtual bool Evaluate(const std::vector<double>& w, LineSearchPoint* point) = 0;
+  // c(w) (per row) of the last point evaluated.
+  virtual const std::vector<double>& LastConstraints() const = 0;
+  // The step (dw, dy) of the factored Newton system for its own r_w and the constraint
+  // residual `c` in place of c(w).
+  virtual void SolveForConstraints(const std::vector<double>& c, std::vector<double>* dw,
+                                   std::vector<double>* dy) = 0;
+};
+
+// The Newton step the trial loop searches along, from w with c(w) = c.
+struct SearchDirection {
+  const std::vector<double>* w = nullptr;
+  const std::vector<double>* c = nullptr;
+  std::vector<double>* dw = nullptr;  // with dy: a second-order correction's, when one is taken
+  std::vector<double>* dy = nullptr;
+  double tau = 1;  // of the fraction-to-boundary rule, for a correction's step
+};
+
+// The trial loop of the interior point method: FilterLineSearch along w + alpha dw, its
+// second-order corrections the step of c_soc = alpha c(w) + c(w_trial), then
+// alpha_soc c_soc + c(w_soc) (Waechter & Biegler 2006, A-5.5 to ), each taken with its
+// own fraction-to-boundary alpha_soc (then outcome.alpha). A tiny step (every |dw_i| below
+// 10 eps (1 + |w_i|)) is taken whole, as IPOPT does: accepted when the functions are finite
+// there. `w_trial` holds the point accepted, the last one evaluated. `print_trials`: one line
+// per trial step on stderr.
+LineSearchOutcome SearchAlongStep(const LineSearchInput& input, const SearchDirection& direction,
+                                  const SlackForm& form, bool print_trials, Filter* filter,
+                                  TrialPoints* points, std::vector<double>* w_trial);
 
 }  // namespace stsopt::ip_algorithm
