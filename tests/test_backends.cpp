@@ -6,6 +6,7 @@
 // through IPOPT's restoration phase; and --backend on the command line.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -140,7 +141,9 @@ TEST(Backends, LdlReportsTheSingularJacobianAndIpoptRegularizesIt) {
 // One interface, two optimizers: MakeNlpSolver gives each backend its own, named as the
 // summary names it; stage-ipm refuses IPOPT's options. Through the interface a solve is the
 // very one the optimizer makes when called itself (bit for bit), and the settings reach it: an
-// iteration limit of 2 stops it there, and its progress reports come through to the last one.
+// iteration limit of 2 stops it there, its progress reports come through to the last one, a
+// deadline already past stops it at its start with the time limit in the message, and a looser
+// tolerance ends it sooner.
 // DuplicatedRow with x2 >= 1, so that the barrier takes a few iterations to the optimum
 // (0.5, 0.5, 1).
 class DuplicatedRowWithBound : public DuplicatedRow {
@@ -185,6 +188,22 @@ TEST(Backends, EachIsOneOptimizerBehindTheSameInterface) {
     EXPECT_EQ(limited.status, SolveStatus::kIterationLimit) << limited.status_name;
     EXPECT_EQ(limited.iterations, 2);
     EXPECT_EQ(last_reported, 2);
+    // The deadline and its time limit reach it too: one already past stops the solve at its
+    // start as kTimeLimit, with the limit in the message. A looser tolerance (both of them)
+    // stops it earlier than the default one.
+    solver::NlpSolverSettings timed;
+    timed.deadline = std::chrono::steady_clock::now() - std::chrono::seconds(1);
+    timed.time_limit = 7.25;
+    const solver::NlpSolverResult stopped = optimizer->Solve(problem, timed, nullptr);
+    EXPECT_EQ(stopped.status, SolveStatus::kTimeLimit) << stopped.status_name;
+    EXPECT_EQ(stopped.iterations, 0);
+    EXPECT_NE(stopped.message.find("7.25 s"), std::string::npos) << stopped.message;
+    solver::NlpSolverSettings loose;
+    loose.tolerance = 1e-2;
+    loose.complementarity_tolerance = 1e-2;
+    const solver::NlpSolverResult early = optimizer->Solve(problem, loose, nullptr);
+    EXPECT_EQ(early.status, SolveStatus::kConverged) << early.status_name;
+    EXPECT_LT(early.iterations, ours.iterations);
   }
   EXPECT_NE(solver::MakeNlpSolver(Backend::kIpoptLdl, {{"max_iter", "10"}}, &error), nullptr);
   error.clear();
