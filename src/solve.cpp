@@ -113,7 +113,7 @@ Solution Solve(const Scenario& scenario, const SolveOptions& options,
   summary.jacobian_nonzeros = problem.JacobianPattern().size();
   summary.hessian_nonzeros = problem.HessianPattern().size();
 
-  solver::NlpSolverSettings settings;
+  nlp::SolverSettings settings;
   settings.max_iterations = options.max_iterations;
   settings.tolerance = options.tolerance;
   settings.complementarity_tolerance = options.complementarity_tolerance;
@@ -146,7 +146,7 @@ Solution Solve(const Scenario& scenario, const SolveOptions& options,
   NlpIterate scaled_warm_start;
   if (warm_start != nullptr) scaled_warm_start = scaled.ToScaled(*warm_start);
   const NlpIterate* start_from = warm_start != nullptr ? &scaled_warm_start : nullptr;
-  solver::NlpSolverResult result = optimizer->Solve(scaled, settings, start_from);
+  nlp::SolverResult result = optimizer->Solve(scaled, settings, start_from);
   result.solution = scaled.FromScaled(result.solution);
 
   summary.status = result.status;

@@ -35,7 +35,7 @@ Solution SolveWith(const Scenario& scenario, Backend backend) {
 }
 
 // An nlp::Problem solved as Solve does, through the one optimizer interface.
-solver::NlpSolverResult SolveNlp(const nlp::Problem& problem, Backend backend) {
+nlp::SolverResult SolveNlp(const nlp::Problem& problem, Backend backend) {
   return solver::MakeNlpSolver(backend, {}, nullptr)->Solve(problem, {}, nullptr);
 }
 
@@ -129,7 +129,7 @@ TEST(Backends, StageFindsMumpsOptimumOnRealCranes) {
 TEST(Backends, LdlReportsTheSingularJacobianAndIpoptRegularizesIt) {
   const DuplicatedRow problem;  // ipopt-ldl factors the whole matrix, its stages unused
   linear_solver::ResetMa27ThreadStatistics();
-  const solver::NlpSolverResult result = SolveNlp(problem, Backend::kIpoptLdl);
+  const nlp::SolverResult result = SolveNlp(problem, Backend::kIpoptLdl);
   const linear_solver::Ma27Statistics statistics = linear_solver::Ma27ThreadStatistics();
   ASSERT_EQ(result.status, SolveStatus::kConverged) << result.status_name << " " << result.message;
   EXPECT_GT(statistics.singular_reports, 0);  // what makes IPOPT set delta_c
@@ -162,7 +162,7 @@ TEST(Backends, EachIsOneOptimizerBehindTheSameInterface) {
     const std::unique_ptr<solver::NlpSolver> optimizer = solver::MakeNlpSolver(backend, {}, &error);
     ASSERT_NE(optimizer, nullptr) << error;
     EXPECT_STREQ(optimizer->name(), OptimizerName(backend));
-    solver::NlpSolverResult direct;
+    nlp::SolverResult direct;
     if (backend == Backend::kStageIpm) {
       direct = ip_algorithm::SolveWithStageIpm(problem, {}, nullptr);
     } else {
@@ -170,7 +170,7 @@ TEST(Backends, EachIsOneOptimizerBehindTheSameInterface) {
       ipopt.backend = backend;
       direct = solver::SolveWithIpopt(problem, ipopt, nullptr);
     }
-    const solver::NlpSolverResult ours = optimizer->Solve(problem, {}, nullptr);
+    const nlp::SolverResult ours = optimizer->Solve(problem, {}, nullptr);
     ASSERT_EQ(ours.status, SolveStatus::kConverged) << ours.status_name << " " << ours.message;
     EXPECT_EQ(ours.status_name, direct.status_name);
     EXPECT_EQ(ours.iterations, direct.iterations);
@@ -180,28 +180,28 @@ TEST(Backends, EachIsOneOptimizerBehindTheSameInterface) {
     EXPECT_NEAR(ours.solution.x[2], 1.0, 1e-7);
     ASSERT_GT(ours.iterations, 2);
 
-    solver::NlpSolverSettings settings;
+    nlp::SolverSettings settings;
     settings.max_iterations = 2;
     int last_reported = -1;
     settings.progress = [&last_reported](const SolveProgress& p) { last_reported = p.iteration; };
-    const solver::NlpSolverResult limited = optimizer->Solve(problem, settings, nullptr);
+    const nlp::SolverResult limited = optimizer->Solve(problem, settings, nullptr);
     EXPECT_EQ(limited.status, SolveStatus::kIterationLimit) << limited.status_name;
     EXPECT_EQ(limited.iterations, 2);
     EXPECT_EQ(last_reported, 2);
     // The deadline and its time limit reach it too: one already past stops the solve at its
     // start as kTimeLimit, with the limit in the message. A looser tolerance (both of them)
     // stops it earlier than the default one.
-    solver::NlpSolverSettings timed;
+    nlp::SolverSettings timed;
     timed.deadline = std::chrono::steady_clock::now() - std::chrono::seconds(1);
     timed.time_limit = 7.25;
-    const solver::NlpSolverResult stopped = optimizer->Solve(problem, timed, nullptr);
+    const nlp::SolverResult stopped = optimizer->Solve(problem, timed, nullptr);
     EXPECT_EQ(stopped.status, SolveStatus::kTimeLimit) << stopped.status_name;
     EXPECT_EQ(stopped.iterations, 0);
     EXPECT_NE(stopped.message.find("7.25 s"), std::string::npos) << stopped.message;
-    solver::NlpSolverSettings loose;
+    nlp::SolverSettings loose;
     loose.tolerance = 1e-2;
     loose.complementarity_tolerance = 1e-2;
-    const solver::NlpSolverResult early = optimizer->Solve(problem, loose, nullptr);
+    const nlp::SolverResult early = optimizer->Solve(problem, loose, nullptr);
     EXPECT_EQ(early.status, SolveStatus::kConverged) << early.status_name;
     EXPECT_LT(early.iterations, ours.iterations);
   }
@@ -296,7 +296,7 @@ TEST(Backends, BothOfOursReportASingularStagedJacobianAndIpoptRegularizesIt) {
   for (Backend backend : {Backend::kIpoptLdl, Backend::kIpoptStage}) {
     SCOPED_TRACE(ToString(backend));
     linear_solver::ResetMa27ThreadStatistics();
-    const solver::NlpSolverResult result = SolveNlp(problem, backend);
+    const nlp::SolverResult result = SolveNlp(problem, backend);
     const linear_solver::Ma27Statistics statistics = linear_solver::Ma27ThreadStatistics();
     ASSERT_EQ(result.status, SolveStatus::kConverged)
         << result.status_name << " " << result.message;

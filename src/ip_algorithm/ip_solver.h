@@ -8,13 +8,13 @@
 #pragma once
 
 #include "nlp/problem.h"
-#include "solver/nlp_solver.h"
+#include "nlp/solver_types.h"
 #include "stsopt/solve.h"
 
 namespace stsopt::ip_algorithm {
 
 // The tolerance is on the scaled optimality error E_0; never_monotone_barrier is not honoured.
-struct IpSettings : solver::NlpSolverSettings {
+struct IpSettings : nlp::SolverSettings {
   double mu_init = 0.1;
   // The adaptive barrier rule (barrier_update.h) rather than the monotone one.
   bool adaptive_barrier = true;
@@ -27,7 +27,7 @@ struct IpSettings : solver::NlpSolverSettings {
   double warm_start_multiplier_push = 1e-6;
 };
 
-struct IpResult : solver::NlpSolverResult {
+struct IpResult : nlp::SolverResult {
   int factorizations = 0;            // of the KKT matrix, inertia corrections included
   int second_order_corrections = 0;  // line-search steps taken as a second-order correction
   int singular_iterations = 0;       // iterations whose KKT matrix needed delta_c > 0

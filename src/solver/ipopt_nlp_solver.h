@@ -18,8 +18,8 @@ class IpoptNlpSolver : public NlpSolver {
   IpoptNlpSolver(Backend kkt, std::map<std::string, std::string> options)
       : kkt_(kkt), options_(std::move(options)) {}
   const char* name() const override;
-  NlpSolverResult Solve(const nlp::Problem& problem, const NlpSolverSettings& settings,
-                        const NlpIterate* warm_start) const override;
+  nlp::SolverResult Solve(const nlp::Problem& problem, const nlp::SolverSettings& settings,
+                          const NlpIterate* warm_start) const override;
 
  private:
   Backend kkt_;

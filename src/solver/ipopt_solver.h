@@ -10,8 +10,8 @@
 
 namespace stsopt::solver {
 
-// What every optimizer takes (nlp_solver.h) and what only IPOPT does.
-struct IpoptSettings : NlpSolverSettings {
+// What every optimizer takes (nlp/solver_types.h) and what only IPOPT does.
+struct IpoptSettings : nlp::SolverSettings {
   Backend backend = Backend::kIpoptMumps;  // the KKT solve (kkt_backend.h)
   std::map<std::string, std::string> options;  // expert options, applied last
   // Stop (IpoptResult::stalled) once this many iterations have needed a Hessian regularization
@@ -29,7 +29,7 @@ inline constexpr double kStallRegularization = 1e6;
 inline constexpr int kColdStartStallIterations = 5;
 
 // total_time is inside IpoptApplication::OptimizeTNLP, kkt_time IPOPT's PDSystemSolverTotal.
-struct IpoptResult : NlpSolverResult {
+struct IpoptResult : nlp::SolverResult {
   bool stalled = false;  // stopped by IpoptSettings::stall_iterations
 };
 

@@ -8,14 +8,14 @@ namespace stsopt::solver {
 
 const char* StageIpmNlpSolver::name() const { return OptimizerName(Backend::kStageIpm); }
 
-NlpSolverResult StageIpmNlpSolver::Solve(const nlp::Problem& problem,
-                                         const NlpSolverSettings& settings,
-                                         const NlpIterate* warm_start) const {
+nlp::SolverResult StageIpmNlpSolver::Solve(const nlp::Problem& problem,
+                                           const nlp::SolverSettings& settings,
+                                           const NlpIterate* warm_start) const {
   // The method's own settings (mu_init, bound pushes) keep their defaults.
   ip_algorithm::IpSettings own;
-  static_cast<NlpSolverSettings&>(own) = settings;
+  static_cast<nlp::SolverSettings&>(own) = settings;
   // Its counts of factorizations and corrections are for its own tests (test_stage_ipm.cpp).
-  return NlpSolverResult(ip_algorithm::SolveWithStageIpm(problem, own, warm_start));
+  return nlp::SolverResult(ip_algorithm::SolveWithStageIpm(problem, own, warm_start));
 }
 
 }  // namespace stsopt::solver

@@ -8,8 +8,8 @@ namespace stsopt::solver {
 class StageIpmNlpSolver : public NlpSolver {
  public:
   const char* name() const override;
-  NlpSolverResult Solve(const nlp::Problem& problem, const NlpSolverSettings& settings,
-                        const NlpIterate* warm_start) const override;
+  nlp::SolverResult Solve(const nlp::Problem& problem, const nlp::SolverSettings& settings,
+                          const NlpIterate* warm_start) const override;
 };
 
 }  // namespace stsopt::solver
