@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "duplicated_row_problem.h"
 #include "ip_algorithm/ip_solver.h"
@@ -182,12 +183,13 @@ TEST(Backends, EachIsOneOptimizerBehindTheSameInterface) {
 
     nlp::SolverSettings settings;
     settings.max_iterations = 2;
-    int last_reported = -1;
-    settings.progress = [&last_reported](const SolveProgress& p) { last_reported = p.iteration; };
+    std::vector<int> reported;
+    settings.progress = [&reported](const SolveProgress& p) { reported.push_back(p.iteration); };
     const nlp::SolverResult limited = optimizer->Solve(problem, settings, nullptr);
     EXPECT_EQ(limited.status, SolveStatus::kIterationLimit) << limited.status_name;
     EXPECT_EQ(limited.iterations, 2);
-    EXPECT_EQ(last_reported, 2);
+    // Every iterate once, the start included, as the interface says (nlp/solver_types.h).
+    EXPECT_EQ(reported, (std::vector<int>{0, 1, 2}));
     // The deadline and its time limit reach it too: one already past stops the solve at its
     // start as kTimeLimit, with the limit in the message. A looser tolerance (both of them)
     // stops it earlier than the default one.

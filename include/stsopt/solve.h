@@ -30,7 +30,8 @@ bool BackendFromString(const std::string& name, Backend* backend);
 // The optimizer behind a backend, as a status line names it: "IPOPT", or "stage-ipm".
 const char* OptimizerName(Backend backend);
 
-// One IPOPT iteration, for a progress display (IPOPT's intermediate callback).
+// One iterate of the optimizer (0: its start), for a progress display (IPOPT's intermediate
+// callback, or stage-ipm's own at the same points).
 struct SolveProgress {
   int iteration = 0;
   double objective = 0.0;       // the scenario's objective J at this iterate, as in the summary

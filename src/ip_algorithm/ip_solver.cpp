@@ -515,6 +515,13 @@ IpResult Run::Solve(const NlpIterate* warm_start) {
   }
   for (int iteration = 0;; ++iteration) {
     result.iterations = iteration;
+    // Every iterate, the start (0) and the last included, as IPOPT's intermediate callback;
+    // delta_w_ is the regularization of the step that led here (0 at the start).
+    if (settings_.progress) {
+      double infeasibility = 0;
+      for (double c : current_.c) infeasibility = std::max(infeasibility, std::abs(c));
+      settings_.progress({iteration, current_.objective, infeasibility, delta_w_, Seconds(start)});
+    }
     LagrangianGradient(&lagrangian_);
     const OptimalityError optimality =
         ComputeOptimalityError(form_, iterate_, lagrangian_, current_.c, 0.0);
@@ -527,12 +534,6 @@ IpResult Run::Solve(const NlpIterate* warm_start) {
     double alpha = 0, alpha_dual = 0;
     if (!SearchStep(&result, &alpha, &alpha_dual)) break;
     TakeStep(alpha, alpha_dual);
-    if (settings_.progress) {
-      double infeasibility = 0;
-      for (double c : current_.c) infeasibility = std::max(infeasibility, std::abs(c));
-      settings_.progress({iteration + 1, current_.objective, infeasibility, delta_w_,
-                          Seconds(start)});
-    }
   }
   result.solution = NlpSolution();
   result.objective = current_.objective;

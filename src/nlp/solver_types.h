@@ -18,7 +18,10 @@ struct SolverSettings {
   double tolerance = 1e-8;                   // on the scaled optimality error (IPOPT's tol)
   double complementarity_tolerance = 1e-10;  // on the unscaled complementarity
   int print_level = 0;  // 0: silent; IPOPT's print_level, stage-ipm one line an iteration if > 0
-  std::function<void(const SolveProgress&)> progress;  // after each iteration, when set
+  // Called, when set, at every iterate: the starting point (iteration 0), then after each
+  // iteration, the last included. IPOPT's cold retry (ipopt_cold_retry.cpp) is a second run:
+  // its reports start again at iteration 0 and elapsed 0, though the result counts both runs.
+  std::function<void(const SolveProgress&)> progress;
   // Stop after the iteration that passes this instant (SolveOptions::time_limit); shared by a
   // cold retry. Unset: no limit.
   std::optional<std::chrono::steady_clock::time_point> deadline;
