@@ -14,7 +14,8 @@
 namespace stsopt::ip_algorithm {
 namespace {
 
-// w = (x0, x1, x2, s0): x0 in [-1, 2], x1 >= 0.5, x2 fixed at 3, the slack s0 <= 4.
+// w = (x0, x1, x2, s0): x0 in [-1, 2], x1 >= 0.5, x2 fixed at 3, the slack s0 <= 4. x2's bound
+// multipliers, which the solver keeps at 0, are not 0 here, so that a term of them shows.
 struct Point {
   SlackForm form;
   IpIterate iterate;
@@ -29,19 +30,19 @@ struct Point {
     form.upper = {2, INFINITY, 3, 4};
     iterate.w = {0.25, 1.5, 3, 3.5};
     iterate.y = {0.7};
-    iterate.z_lower = {0.3, 0.8, 0, 0};
-    iterate.z_upper = {0.6, 0, 0, 0.2};
+    iterate.z_lower = {0.3, 0.8, 0.9, 0};
+    iterate.z_upper = {0.6, 0, 0.35, 0.2};
   }
 };
 
 constexpr double kMu = 0.05;
 const std::vector<double> kObjectiveGradient = {1.5, -2, 0.4, 0};  // of a linear f; s has none
 
-// phi_mu(w) = g^T w - mu sum log(distance to each bound), the fixed variable without its.
+// phi_mu(w) = g^T w - mu sum log(distance to each bound); the fixed variable has no bounds in
+// the barrier problem, so only its linear term.
 double BarrierFunction(const Point& p, const std::vector<double>& w) {
   double phi = 0;
   for (int i = 0; i < p.form.size(); ++i) {
-    if (i < p.form.num_variables && p.form.fixed[i]) continue;
     phi += kObjectiveGradient[i] * w[i];
     if (p.form.HasLower(i)) phi -= kMu * std::log(w[i] - p.form.lower[i]);
     if (p.form.HasUpper(i)) phi -= kMu * std::log(p.form.upper[i] - w[i]);
@@ -49,13 +50,13 @@ double BarrierFunction(const Point& p, const std::vector<double>& w) {
   return phi;
 }
 
-// With no constraint term (y's part of the Lagrangian gradient left out), r_w is grad phi_mu.
+// With no constraint term (y's part of the Lagrangian gradient left out), r_w is grad phi_mu,
+// the fixed variable's entry included: its multipliers cancel and no mu term is added.
 TEST(IpNewtonStep, BarrierResidualIsTheBarrierFunctionsGradient) {
   const Point p;
   std::vector<double> lagrangian(4);
   for (int i = 0; i < 4; ++i)
-    lagrangian[i] =
-        i == 2 ? 0.0 : kObjectiveGradient[i] - p.iterate.z_lower[i] + p.iterate.z_upper[i];
+    lagrangian[i] = kObjectiveGradient[i] - p.iterate.z_lower[i] + p.iterate.z_upper[i];
   std::vector<double> r_w(4, NAN);
   BarrierResidual(p.form, p.iterate, lagrangian, kMu, &r_w);
   const double h = 1e-6;
@@ -66,7 +67,6 @@ TEST(IpNewtonStep, BarrierResidualIsTheBarrierFunctionsGradient) {
     const double difference = (BarrierFunction(p, plus) - BarrierFunction(p, minus)) / (2 * h);
     EXPECT_NEAR(r_w[i], difference, 1e-8) << "entry " << i;
   }
-  EXPECT_EQ(r_w[2], 0);  // the fixed variable
 }
 
 // z_L dw + (w - l) dz_L = mu - (w - l) z_L and -z_U dw + (u - w) dz_U = mu - (u - w) z_U,

@@ -124,7 +124,6 @@ void BarrierResidual(const SlackForm& form, const IpIterate& iterate,
   std::vector<double>& out = *r_w;
   for (int i = 0; i < form.size(); ++i) {
     out[i] = lagrangian[i] + iterate.z_lower[i] - iterate.z_upper[i];
-    if (i < form.num_variables && form.fixed[i]) continue;
     if (form.HasLower(i)) out[i] -= mu / (iterate.w[i] - form.lower[i]);
     if (form.HasUpper(i)) out[i] += mu / (form.upper[i] - iterate.w[i]);
   }

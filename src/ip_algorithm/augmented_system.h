@@ -58,7 +58,8 @@ class AugmentedSystem {
 // Sigma per entry of w: z_L / (w - l) + z_U / (u - w), the bound terms of the matrix.
 void BoundTerms(const SlackForm& form, const IpIterate& iterate, std::vector<double>* sigma);
 // r_w = grad phi_mu + J^T y: the Lagrangian's gradient (per entry of w) with mu / slack in place
-// of the bound multipliers; 0 for a fixed variable.
+// of the bound multipliers. A fixed variable has no bounds (SlackForm::HasLower), so no barrier
+// term; the reduced system ignores its entry, as it takes no step.
 void BarrierResidual(const SlackForm& form, const IpIterate& iterate,
                      const std::vector<double>& lagrangian, double mu, std::vector<double>* r_w);
 // The bound multipliers' step that the reduced system leaves out, from the linearized
