@@ -139,10 +139,10 @@ TEST(Backends, LdlReportsTheSingularJacobianAndIpoptRegularizesIt) {
   EXPECT_NEAR(result.solution.x[2], 0.0, 1e-8);
 }
 
-// One interface, two optimizers: MakeNlpSolver gives each backend its own, named as the
-// summary names it; stage-ipm refuses IPOPT's options. Through the interface a solve is the
-// very one the optimizer makes when called itself (bit for bit), and the settings reach it: an
-// iteration limit of 2 stops it there, its progress reports come through to the last one, a
+// One interface, two optimizers: MakeNlpSolver gives each backend its own; stage-ipm refuses
+// IPOPT's options. Through the interface a solve is the very one the optimizer makes when
+// called itself (bit for bit), and the settings reach it: an iteration limit of 2 stops it
+// there, its progress reports come through for every iterate, the start included, a
 // deadline already past stops it at its start with the time limit in the message, and a looser
 // tolerance ends it sooner.
 // DuplicatedRow with x2 >= 1, so that the barrier takes a few iterations to the optimum
@@ -162,7 +162,6 @@ TEST(Backends, EachIsOneOptimizerBehindTheSameInterface) {
     SCOPED_TRACE(ToString(backend));
     const std::unique_ptr<solver::NlpSolver> optimizer = solver::MakeNlpSolver(backend, {}, &error);
     ASSERT_NE(optimizer, nullptr) << error;
-    EXPECT_STREQ(optimizer->name(), OptimizerName(backend));
     nlp::SolverResult direct;
     if (backend == Backend::kStageIpm) {
       direct = ip_algorithm::SolveWithStageIpm(problem, {}, nullptr);

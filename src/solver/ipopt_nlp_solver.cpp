@@ -6,8 +6,6 @@
 
 namespace stsopt::solver {
 
-const char* IpoptNlpSolver::name() const { return OptimizerName(kkt_); }
-
 nlp::SolverResult IpoptNlpSolver::Solve(const nlp::Problem& problem,
                                         const nlp::SolverSettings& settings,
                                         const NlpIterate* warm_start) const {

@@ -17,7 +17,6 @@ class IpoptNlpSolver : public NlpSolver {
   // applied last.
   IpoptNlpSolver(Backend kkt, std::map<std::string, std::string> options)
       : kkt_(kkt), options_(std::move(options)) {}
-  const char* name() const override;
   nlp::SolverResult Solve(const nlp::Problem& problem, const nlp::SolverSettings& settings,
                           const NlpIterate* warm_start) const override;
 

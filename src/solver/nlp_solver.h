@@ -17,8 +17,6 @@ namespace stsopt::solver {
 class NlpSolver {
  public:
   virtual ~NlpSolver() = default;
-  // The optimizer's name for people (OptimizerName of its backend).
-  virtual const char* name() const = 0;
   // `warm_start`, if not null and its x of the problem's size, is where the solve starts:
   // primal and dual with all three multiplier arrays, primal only with none; anything else is
   // kInvalidInput (nlp/warm_start.h).

@@ -6,8 +6,6 @@
 
 namespace stsopt::solver {
 
-const char* StageIpmNlpSolver::name() const { return OptimizerName(Backend::kStageIpm); }
-
 nlp::SolverResult StageIpmNlpSolver::Solve(const nlp::Problem& problem,
                                            const nlp::SolverSettings& settings,
                                            const NlpIterate* warm_start) const {

@@ -7,7 +7,6 @@ namespace stsopt::solver {
 
 class StageIpmNlpSolver : public NlpSolver {
  public:
-  const char* name() const override;
   nlp::SolverResult Solve(const nlp::Problem& problem, const nlp::SolverSettings& settings,
                           const NlpIterate* warm_start) const override;
 };
