@@ -19,7 +19,7 @@ class Parabola : public TrialPoints {
  public:
   explicit Parabola(std::vector<double> w) : w_(std::move(w)) {}
   double C(const std::vector<double>& w) const { return w[1] - w[0] * w[0]; }
-  bool Evaluate(const std::vector<double>& w, LineSearchPoint* point) override {
+  bool EvaluateTrial(const std::vector<double>& w, LineSearchPoint* point) override {
     ++evaluations;
     if (w[0] > domain_end) return false;
     last_c_ = {C(w)};

@@ -88,12 +88,11 @@ class Run : private TrialPoints {
   void SafeguardBoundMultipliers();
   void MoveBoundsOffTinySlacks();
   NlpIterate NlpSolution() const;  // the NLP's x and multipliers at the iterate
-  // Sets `result`'s status; true (`return Finish(...)` where the loop ends, `return !Finish(...)`
-  // where a step fails).
-  bool Finish(IpResult* result, SolveStatus status, const char* name, std::string message) const;
+  // Sets `result`'s status, name and message.
+  void Finish(IpResult* result, SolveStatus status, const char* name, std::string message) const;
 
   // TrialPoints, for the line search.
-  bool Evaluate(const std::vector<double>& w, LineSearchPoint* point) override;
+  bool EvaluateTrial(const std::vector<double>& w, LineSearchPoint* point) override;
   const std::vector<double>& LastConstraints() const override { return trial_.c; }
   void SolveForConstraints(const std::vector<double>& c, std::vector<double>* dw,
                            std::vector<double>* dy) override;
@@ -311,15 +310,14 @@ bool Run::Initialize(const NlpIterate* warm_start) {
   return true;
 }
 
-bool Run::Finish(IpResult* result, SolveStatus status, const char* name,
+void Run::Finish(IpResult* result, SolveStatus status, const char* name,
                  std::string message) const {
   result->status = status;
   result->status_name = name;
   result->message = std::move(message);
-  return true;
 }
 
-bool Run::Evaluate(const std::vector<double>& w, LineSearchPoint* point) {
+bool Run::EvaluateTrial(const std::vector<double>& w, LineSearchPoint* point) {
   if (!Evaluate(w, &trial_)) return false;
   *point = {trial_.theta, Barrier(w, trial_.objective)};
   return true;
@@ -333,18 +331,24 @@ void Run::SolveForConstraints(const std::vector<double>& c, std::vector<double>*
 
 bool Run::Start(const NlpIterate* warm_start, IpResult* result) {
   std::string error;
-  if (!BuildSlackForm(problem_, &form_, &error) || !system_.Initialize(problem_, form_, &error))
-    return !Finish(result, SolveStatus::kFailed, "Invalid_Problem_Definition", error);
+  if (!BuildSlackForm(problem_, &form_, &error) || !system_.Initialize(problem_, form_, &error)) {
+    Finish(result, SolveStatus::kFailed, "Invalid_Problem_Definition", error);
+    return false;
+  }
   const int n = form_.num_variables, m = form_.num_rows, size = form_.size();
   if (warm_start != nullptr && warm_start->x.size() != static_cast<size_t>(n))
     warm_start = nullptr;  // another discretization: start cold
-  if (warm_start != nullptr && !nlp::CheckWarmStartMultipliers(*warm_start, static_cast<size_t>(n),
-                                                                   static_cast<size_t>(m), &error))
-    return !Finish(result, SolveStatus::kInvalidInput, "Invalid_Warm_Start", error);
-  if (!Initialize(warm_start))
-    return !Finish(result, SolveStatus::kFailed, "Invalid_Number_Detected",
-                   "the objective, a constraint or a derivative is not finite at the starting "
-                   "point");
+  if (warm_start != nullptr &&
+      !nlp::CheckWarmStartMultipliers(*warm_start, static_cast<size_t>(n), static_cast<size_t>(m),
+                                      &error)) {
+    Finish(result, SolveStatus::kInvalidInput, "Invalid_Warm_Start", error);
+    return false;
+  }
+  if (!Initialize(warm_start)) {
+    Finish(result, SolveStatus::kFailed, "Invalid_Number_Detected",
+           "the objective, a constraint or a derivative is not finite at the starting point");
+    return false;
+  }
   barrier_.Start(settings_.adaptive_barrier, settings_.tolerance,
                  settings_.complementarity_tolerance, mu_, AverageComplementarity(form_, iterate_));
   tau_ = FractionToBoundaryTau(mu_);
@@ -369,17 +373,23 @@ void Run::PrintIteration(int iteration, const OptimalityError& optimality) const
 bool Run::Stopped(int iteration, const OptimalityError& optimality, IpResult* result) const {
   if (optimality.scaled <= settings_.tolerance && optimality.dual <= kDualToleranceUnscaled &&
       optimality.primal <= kPrimalToleranceUnscaled &&
-      optimality.complementarity <= settings_.complementarity_tolerance)
-    return Finish(result, SolveStatus::kConverged, "Solve_Succeeded", "");
-  if (iteration >= settings_.max_iterations)
-    return Finish(result, SolveStatus::kIterationLimit, "Maximum_Iterations_Exceeded",
-                  util::Format("stage-ipm: iteration limit (%d) reached before convergence",
-                               settings_.max_iterations));
-  if (settings_.deadline.has_value() && Clock::now() >= *settings_.deadline)
-    return Finish(result, SolveStatus::kTimeLimit, "Maximum_WallTime_Exceeded",
-                  util::Format("stopped at the time limit of %g s (--time-limit) before "
-                               "converging: not a solution",
-                               settings_.time_limit));
+      optimality.complementarity <= settings_.complementarity_tolerance) {
+    Finish(result, SolveStatus::kConverged, "Solve_Succeeded", "");
+    return true;
+  }
+  if (iteration >= settings_.max_iterations) {
+    Finish(result, SolveStatus::kIterationLimit, "Maximum_Iterations_Exceeded",
+           util::Format("stage-ipm: iteration limit (%d) reached before convergence",
+                        settings_.max_iterations));
+    return true;
+  }
+  if (settings_.deadline.has_value() && Clock::now() >= *settings_.deadline) {
+    Finish(result, SolveStatus::kTimeLimit, "Maximum_WallTime_Exceeded",
+           util::Format("stopped at the time limit of %g s (--time-limit) before converging: "
+                        "not a solution",
+                        settings_.time_limit));
+    return true;
+  }
   return false;
 }
 
@@ -406,10 +416,12 @@ bool Run::FactorNewtonSystem(IpResult* result) {
   const InertiaOutcome factored =
       inertia_.Factor(&system_, hessian_.data(), current_.jacobian.data(), sigma_.data(), mu_);
   factorizations_ += factored.factorizations;
-  if (!factored.ok)
-    return !Finish(result, SolveStatus::kFailed, "Error_In_Step_Computation",
-                   "stage-ipm: no Hessian regularization up to 1e40 gave the KKT matrix the "
-                   "inertia of a descent step");
+  if (!factored.ok) {
+    Finish(result, SolveStatus::kFailed, "Error_In_Step_Computation",
+           "stage-ipm: no Hessian regularization up to 1e40 gave the KKT matrix the "
+           "inertia of a descent step");
+    return false;
+  }
   delta_w_ = factored.delta_w;
   if (factored.delta_c > 0) ++result->singular_iterations;
   return true;
@@ -450,15 +462,19 @@ bool Run::SearchStep(IpResult* result, double* alpha, double* alpha_dual) {
   const SearchDirection direction{&iterate_.w, &current_.c, &dw_, &dy_, tau_};
   const LineSearchOutcome searched = SearchAlongStep(
       input, direction, form_, settings_.print_level > 1, &filter_, this, &w_trial_);
-  if (searched.tiny && !searched.accepted)
-    return !Finish(result, SolveStatus::kFailed, "Invalid_Number_Detected",
-                   "stage-ipm: the functions are not finite at a tiny step");
-  if (!searched.accepted)
-    return !Finish(result, SolveStatus::kFailed, "Restoration_Needed",
-                   util::Format("stage-ipm: the line search found no acceptable step (%d trials "
-                                "down to alpha_min; constraint violation %.3g, mu %.1e) and "
-                                "this prototype has no restoration phase",
-                                searched.trials, current_.theta, mu_));
+  if (searched.tiny && !searched.accepted) {
+    Finish(result, SolveStatus::kFailed, "Invalid_Number_Detected",
+           "stage-ipm: the functions are not finite at a tiny step");
+    return false;
+  }
+  if (!searched.accepted) {
+    Finish(result, SolveStatus::kFailed, "Restoration_Needed",
+           util::Format("stage-ipm: the line search found no acceptable step (%d trials "
+                        "down to alpha_min; constraint violation %.3g, mu %.1e) and "
+                        "this prototype has no restoration phase",
+                        searched.trials, current_.theta, mu_));
+    return false;
+  }
   // A tiny step ends the barrier problem of this mu, as in IPOPT.
   if (searched.tiny) barrier_.EndBarrierProblem();
   if (searched.correction > 0) {

@@ -100,7 +100,7 @@ LineSearchOutcome SearchAlongStep(const LineSearchInput& input, const SearchDire
     outcome.alpha = input.alpha_max;
     for (int i = 0; i < size; ++i) (*w_trial)[i] = w[i] + outcome.alpha * dw[i];
     LineSearchPoint point;
-    outcome.accepted = points->Evaluate(*w_trial, &point);
+    outcome.accepted = points->EvaluateTrial(*w_trial, &point);
     return outcome;
   }
   const int m = static_cast<int>(direction.c->size());
@@ -110,7 +110,7 @@ LineSearchOutcome SearchAlongStep(const LineSearchInput& input, const SearchDire
       input, filter,
       [&](double a, LineSearchPoint* point) {
         for (int i = 0; i < size; ++i) (*w_trial)[i] = w[i] + a * dw[i];
-        if (!points->Evaluate(*w_trial, point)) return false;
+        if (!points->EvaluateTrial(*w_trial, point)) return false;
         if (print_trials)
           std::fprintf(stderr,
                        "     trial %.3e: theta %.6e phi %.10e (theta %.6e phi %.10e gd %.3e)\n", a,
@@ -129,7 +129,7 @@ LineSearchOutcome SearchAlongStep(const LineSearchInput& input, const SearchDire
         points->SolveForConstraints(c_correction, &dw_correction, &dy_correction);
         alpha_correction = PrimalStepToBoundary(form, w, dw_correction, direction.tau);
         for (int i = 0; i < size; ++i) (*w_trial)[i] = w[i] + alpha_correction * dw_correction[i];
-        return points->Evaluate(*w_trial, point);
+        return points->EvaluateTrial(*w_trial, point);
       });
   if (searched.correction > 0) {
     dw.swap(dw_correction);

@@ -51,7 +51,7 @@ class TrialPoints {
  public:
   virtual ~TrialPoints() = default;
   // theta and phi at w; false when the functions are not finite there.
-  virtual bool Evaluate(const std::vector<double>& w, LineSearchPoint* point) = 0;
+  virtual bool EvaluateTrial(const std::vector<double>& w, LineSearchPoint* point) = 0;
   // c(w) (per row) of the last point evaluated.
   virtual const std::vector<double>& LastConstraints() const = 0;
   // The step (dw, dy) of the factored Newton system for its own r_w and the constraint
