@@ -9,26 +9,12 @@
 #include <vector>
 
 #include "ip_algorithm/barrier_update.h"
-#include "ip_algorithm/ip_iterate.h"
-#include "ip_algorithm/slack_form.h"
 
 namespace stsopt::ip_algorithm {
 namespace {
 
-// One variable with the lower bound 0 at w = 2, z = 0.05: mean complementarity 0.1.
-struct OneBound {
-  SlackForm form;
-  IpIterate iterate;
-  OneBound() {
-    form.num_variables = 1;
-    form.fixed = {0};
-    form.lower = {0};
-    form.upper = {INFINITY};
-    iterate.w = {2};
-    iterate.z_lower = {0.05};
-    iterate.z_upper = {0};
-  }
-};
+// The iterate's mean complementarity at every update, where the fixed mode starts mu.
+constexpr double kAverage = 0.1;
 
 constexpr double kTolerance = 1e-8, kComplementarityTolerance = 1e-10;
 // min(1e-8, 1e-10) / (kappa_epsilon + 1)
@@ -37,7 +23,6 @@ constexpr double kFloor = 1e-10 / 11;
 // The monotone rule with the barrier problem always solved: mu falls as
 // max(floor, min(0.2 mu, mu^1.5)) within one update down to the floor, 0.1, 0.02, 0.02^1.5 ...
 TEST(BarrierMode, MonotoneRuleFallsToTheFloorWhileSolved) {
-  OneBound p;
   BarrierMode mode;
   mode.Start(false, kTolerance, kComplementarityTolerance, 0.1, 0.1);
   EXPECT_FALSE(mode.free());
@@ -47,7 +32,7 @@ TEST(BarrierMode, MonotoneRuleFallsToTheFloorWhileSolved) {
     tried.push_back(m);
     return 0.0;
   };
-  EXPECT_TRUE(mode.Update(p.form, p.iterate, 1.0, solved, &mu));
+  EXPECT_TRUE(mode.Update(1.0, kAverage, solved, &mu));
   EXPECT_EQ(mu, kFloor);
   std::vector<double> expected = {0.1};
   while (expected.back() > kFloor) {
@@ -63,19 +48,18 @@ TEST(BarrierMode, MonotoneRuleFallsToTheFloorWhileSolved) {
 // Solved to kappa_epsilon mu = 1 at mu = 0.1 (error 0.5) but not at 0.02 (0.5 > 0.2): one step.
 // Unsolved: mu stays, unless a tiny step ended the barrier problem (one step, then not again).
 TEST(BarrierMode, MonotoneRuleStepsOnlyWhileTheBarrierProblemIsSolved) {
-  OneBound p;
   BarrierMode mode;
   mode.Start(false, kTolerance, kComplementarityTolerance, 0.1, 0.1);
   const auto error = [](double) { return 0.5; };
   double mu = 0.1;
-  EXPECT_TRUE(mode.Update(p.form, p.iterate, 1.0, error, &mu));
+  EXPECT_TRUE(mode.Update(1.0, kAverage, error, &mu));
   EXPECT_DOUBLE_EQ(mu, 0.02);
-  EXPECT_FALSE(mode.Update(p.form, p.iterate, 1.0, error, &mu));
+  EXPECT_FALSE(mode.Update(1.0, kAverage, error, &mu));
   EXPECT_DOUBLE_EQ(mu, 0.02);
   mode.EndBarrierProblem();
-  EXPECT_TRUE(mode.Update(p.form, p.iterate, 1.0, error, &mu));
+  EXPECT_TRUE(mode.Update(1.0, kAverage, error, &mu));
   EXPECT_DOUBLE_EQ(mu, std::pow(0.02, 1.5));  // below 0.2 0.02; 0.5 > 10 mu stops it there
-  EXPECT_FALSE(mode.Update(p.form, p.iterate, 1.0, error, &mu));
+  EXPECT_FALSE(mode.Update(1.0, kAverage, error, &mu));
 }
 
 // The adaptive rule starts free and stays free while each KKT error is at most 0.9999 of the
@@ -83,7 +67,6 @@ TEST(BarrierMode, MonotoneRuleStepsOnlyWhileTheBarrierProblemIsSolved) {
 // mean complementarity (0.08), and held while its barrier problem is unsolved (error 1 > 10
 // mu); solved (error 0.8 <= 0.8), the free mode resumes with mu as it is and a fresh memory.
 TEST(BarrierMode, AdaptiveRuleFixesMuWhenTheKktErrorStalls) {
-  OneBound p;
   BarrierMode mode;
   mode.Start(true, kTolerance, kComplementarityTolerance, 0.1, 0.1);
   EXPECT_TRUE(mode.free());
@@ -91,37 +74,36 @@ TEST(BarrierMode, AdaptiveRuleFixesMuWhenTheKktErrorStalls) {
   int asked = 0;
   const auto unsolved = [&](double) { ++asked; return 1.0; };
   for (int k = 0; k < 4; ++k) {
-    EXPECT_FALSE(mode.Update(p.form, p.iterate, 3.0, unsolved, &mu));
+    EXPECT_FALSE(mode.Update(3.0, kAverage, unsolved, &mu));
     EXPECT_TRUE(mode.free());
   }
   // 3 > 0.9999 max(3, 3, 3, 3): no progress.
-  EXPECT_TRUE(mode.Update(p.form, p.iterate, 3.0, unsolved, &mu));
+  EXPECT_TRUE(mode.Update(3.0, kAverage, unsolved, &mu));
   EXPECT_FALSE(mode.free());
   EXPECT_DOUBLE_EQ(mu, 0.08);
   EXPECT_EQ(asked, 1);  // the free mode never asks for the barrier problem's error
-  EXPECT_FALSE(mode.Update(p.form, p.iterate, 3.0, unsolved, &mu));
+  EXPECT_FALSE(mode.Update(3.0, kAverage, unsolved, &mu));
   EXPECT_FALSE(mode.free());
-  EXPECT_FALSE(mode.Update(p.form, p.iterate, 3.0, [](double m) { return 10 * m; }, &mu));
+  EXPECT_FALSE(mode.Update(3.0, kAverage, [](double m) { return 10 * m; }, &mu));
   EXPECT_TRUE(mode.free());
   EXPECT_DOUBLE_EQ(mu, 0.08);
   // A fresh memory: four more stalled errors are taken before it fixes mu again.
-  for (int k = 0; k < 4; ++k) EXPECT_FALSE(mode.Update(p.form, p.iterate, 3.0, unsolved, &mu));
+  for (int k = 0; k < 4; ++k) EXPECT_FALSE(mode.Update(3.0, kAverage, unsolved, &mu));
   EXPECT_TRUE(mode.free());
-  EXPECT_TRUE(mode.Update(p.form, p.iterate, 3.0, unsolved, &mu));
+  EXPECT_TRUE(mode.Update(3.0, kAverage, unsolved, &mu));
   EXPECT_FALSE(mode.free());
 }
 
 // Progress is measured against the largest of the last four only: 10, 1, 1, 1, then 1.0 is
 // below 0.9999 10 (free), but the next 1.0 is measured against 1, 1, 1, 1 (fixed).
 TEST(BarrierMode, AdaptiveRuleRemembersTheLastFourKktErrors) {
-  OneBound p;
   BarrierMode mode;
   mode.Start(true, kTolerance, kComplementarityTolerance, 0.1, 0.1);
   double mu = 0.1;
   const auto unsolved = [](double) { return 1.0; };
-  for (double e : {10.0, 1.0, 1.0, 1.0, 1.0}) mode.Update(p.form, p.iterate, e, unsolved, &mu);
+  for (double e : {10.0, 1.0, 1.0, 1.0, 1.0}) mode.Update(e, kAverage, unsolved, &mu);
   EXPECT_TRUE(mode.free());
-  mode.Update(p.form, p.iterate, 1.0, unsolved, &mu);
+  mode.Update(1.0, kAverage, unsolved, &mu);
   EXPECT_FALSE(mode.free());
 }
 

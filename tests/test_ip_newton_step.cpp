@@ -1,7 +1,8 @@
 // The parts of stage-ipm's Newton step around the reduced system (ip_algorithm/
-// augmented_system.h): r_w against finite differences of the barrier function, the bound
-// multipliers' step against the linearized complementarity it must satisfy, and Sigma
-// against that step's dependence on dw (the elimination the reduced system rests on).
+// augmented_system.h): r_w against finite differences of the barrier function, the mean
+// complementarity by hand, the bound multipliers' step against the linearized complementarity
+// it must satisfy, and Sigma against that step's dependence on dw (the elimination the reduced
+// system rests on).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -67,6 +68,14 @@ TEST(IpNewtonStep, BarrierResidualIsTheBarrierFunctionsGradient) {
     const double difference = (BarrierFunction(p, plus) - BarrierFunction(p, minus)) / (2 * h);
     EXPECT_NEAR(r_w[i], difference, 1e-8) << "entry " << i;
   }
+}
+
+// The mean complementarity (where the barrier rule's fixed mode starts mu) is over the four
+// bounds, (0.25 + 1) 0.3 + (2 - 0.25) 0.6 + (1.5 - 0.5) 0.8 + (4 - 3.5) 0.2 = 2.325, the fixed
+// x2's multipliers left out.
+TEST(IpNewtonStep, AverageComplementarityIsOverTheBounds) {
+  const Point p;
+  EXPECT_DOUBLE_EQ(AverageComplementarity(p.form, p.iterate), 2.325 / 4);
 }
 
 // z_L dw + (w - l) dz_L = mu - (w - l) z_L and -z_U dw + (u - w) dz_U = mu - (u - w) z_U,

@@ -40,7 +40,7 @@ void BarrierMode::Start(bool adaptive, double tolerance, double complementarity_
   progress_references_.clear();
 }
 
-bool BarrierMode::Update(const SlackForm& form, const IpIterate& iterate, double kkt_error,
+bool BarrierMode::Update(double kkt_error, double average_complementarity,
                          const std::function<double(double mu)>& barrier_error, double* mu) {
   bool changed = false;
   // The free mode's progress: its KKT error must fall below 0.9999 of the largest of the
@@ -52,7 +52,7 @@ bool BarrierMode::Update(const SlackForm& form, const IpIterate& iterate, double
   if (free_ && !progressed) {
     // No progress in the free mode: mu is fixed from here.
     free_ = false;
-    *mu = std::max(mu_floor_, kMonotoneStartFactor * AverageComplementarity(form, iterate));
+    *mu = std::max(mu_floor_, kMonotoneStartFactor * average_complementarity);
     changed = true;
   }
   if (free_) {

@@ -15,8 +15,6 @@
 #include <functional>
 #include <vector>
 
-#include "ip_algorithm/ip_iterate.h"
-
 namespace stsopt::ip_algorithm {
 
 inline constexpr double kBarrierSolvedFactor = 10;  // kappa_epsilon
@@ -37,11 +35,12 @@ class BarrierMode {
   // mu and mean complementarity the largest one the probing rule may give.
   void Start(bool adaptive, double tolerance, double complementarity_tolerance, double mu,
              double average_complementarity);
-  // Before an iteration's step, with its KKT error (dual + primal + complementarity, unscaled)
-  // and `barrier_error(mu)`, the scaled optimality error of the barrier problem of mu: switches
-  // the mode and, in the fixed mode, updates `*mu`. True when it set mu (tau and the filter
-  // follow it).
-  bool Update(const SlackForm& form, const IpIterate& iterate, double kkt_error,
+  // Before an iteration's step, with its KKT error (dual + primal + complementarity, unscaled),
+  // its mean complementarity (AverageComplementarity, where the fixed mode starts mu) and
+  // `barrier_error(mu)`, the scaled optimality error of the barrier problem of mu: switches the
+  // mode and, in the fixed mode, updates `*mu`. True when it set mu (tau and the filter follow
+  // it).
+  bool Update(double kkt_error, double average_complementarity,
               const std::function<double(double mu)>& barrier_error, double* mu);
   // A tiny step ends the barrier problem of this mu, solved or not (at the next Update).
   void EndBarrierProblem() { force_decrease_ = true; }

@@ -403,7 +403,8 @@ void Run::UpdateBarrier(const OptimalityError& optimality) {
   const auto barrier_error = [&](double mu) {
     return ComputeOptimalityError(form_, iterate_, lagrangian_, current_.c, mu).scaled;
   };
-  if (barrier_.Update(form_, iterate_, kkt_error, barrier_error, &mu_)) BarrierChanged();
+  if (barrier_.Update(kkt_error, AverageComplementarity(form_, iterate_), barrier_error, &mu_))
+    BarrierChanged();
 }
 
 bool Run::FactorNewtonSystem(IpResult* result) {
