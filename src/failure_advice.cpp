@@ -30,7 +30,7 @@ std::string FailureAdvice(const Scenario& scenario, SolveStatus status, bool war
   std::vector<std::string> advice;
   if (scenario.discretization.phases == kSpatialPhases) {
     advice.push_back("likely cause: the spatial phase starts and ends at rest, where dx_p = 0, "
-                     "which IPOPT finds hardest beside a steep lift or lowering; try the "
+                     "which the optimizer finds hardest beside a steep lift or lowering; try the "
                      "default \"phases\": \"timed_ends\" (--phases timed_ends)");
   }
   if (!ObjectiveScaleWarning(scenario, "").empty()) {

@@ -109,7 +109,7 @@ TEST(BarrierMode, AdaptiveRuleRemembersTheLastFourKktErrors) {
 
 // The probing rule's mu = min(100, (affine / average)^3) average, within [floor, 1e3 max(mu,
 // mean complementarity at the start)] = [1e-10 / 11, 1e3 0.2].
-TEST(BarrierMode, ProbedMuKeepsTheSolvesBounds) {
+TEST(BarrierMode, ProbedMuKeepsTheSolveBounds) {
   BarrierMode mode;
   mode.Start(true, kTolerance, kComplementarityTolerance, 0.1, 0.2);
   EXPECT_DOUBLE_EQ(mode.Probed(2, 1), 0.25);        // (1/2)^3 2

@@ -1,4 +1,5 @@
-// Solves an nlp::Problem with IPOPT. The only file that knows IPOPT exists.
+// Solves an nlp::Problem with IPOPT. Its implementation, with kkt_backend.cpp, is the only
+// code that includes IPOPT's headers.
 #pragma once
 
 #include <map>
