@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "duplicated_row_problem.h"
 #include "ip_algorithm/ip_solver.h"
@@ -35,7 +36,7 @@ Solution SolveWith(const Scenario& scenario, Backend backend) {
 }
 
 // An nlp::Problem solved as Solve does, through the one optimizer interface.
-solver::NlpSolverResult SolveNlp(const nlp::Problem& problem, Backend backend) {
+nlp::SolverResult SolveNlp(const nlp::Problem& problem, Backend backend) {
   return solver::MakeNlpSolver(backend, {}, nullptr)->Solve(problem, {}, nullptr);
 }
 
@@ -129,7 +130,7 @@ TEST(Backends, StageFindsMumpsOptimumOnRealCranes) {
 TEST(Backends, LdlReportsTheSingularJacobianAndIpoptRegularizesIt) {
   const DuplicatedRow problem;  // ipopt-ldl factors the whole matrix, its stages unused
   linear_solver::ResetMa27ThreadStatistics();
-  const solver::NlpSolverResult result = SolveNlp(problem, Backend::kIpoptLdl);
+  const nlp::SolverResult result = SolveNlp(problem, Backend::kIpoptLdl);
   const linear_solver::Ma27Statistics statistics = linear_solver::Ma27ThreadStatistics();
   ASSERT_EQ(result.status, SolveStatus::kConverged) << result.status_name << " " << result.message;
   EXPECT_GT(statistics.singular_reports, 0);  // what makes IPOPT set delta_c
@@ -138,10 +139,10 @@ TEST(Backends, LdlReportsTheSingularJacobianAndIpoptRegularizesIt) {
   EXPECT_NEAR(result.solution.x[2], 0.0, 1e-8);
 }
 
-// One interface, two optimizers: MakeNlpSolver gives each backend its own, named as the
-// summary names it; stage-ipm refuses IPOPT's options. Through the interface a solve is the
-// very one the optimizer makes when called itself (bit for bit), and the settings reach it: an
-// iteration limit of 2 stops it there, its progress reports come through to the last one, a
+// One interface, two optimizers: MakeNlpSolver gives each backend its own; stage-ipm refuses
+// IPOPT's options. Through the interface a solve is the very one the optimizer makes when
+// called itself (bit for bit), and the settings reach it: an iteration limit of 2 stops it
+// there, its progress reports come through for every iterate, the start included, a
 // deadline already past stops it at its start with the time limit in the message, and a looser
 // tolerance ends it sooner.
 // DuplicatedRow with x2 >= 1, so that the barrier takes a few iterations to the optimum
@@ -161,8 +162,7 @@ TEST(Backends, EachIsOneOptimizerBehindTheSameInterface) {
     SCOPED_TRACE(ToString(backend));
     const std::unique_ptr<solver::NlpSolver> optimizer = solver::MakeNlpSolver(backend, {}, &error);
     ASSERT_NE(optimizer, nullptr) << error;
-    EXPECT_STREQ(optimizer->name(), OptimizerName(backend));
-    solver::NlpSolverResult direct;
+    nlp::SolverResult direct;
     if (backend == Backend::kStageIpm) {
       direct = ip_algorithm::SolveWithStageIpm(problem, {}, nullptr);
     } else {
@@ -170,7 +170,7 @@ TEST(Backends, EachIsOneOptimizerBehindTheSameInterface) {
       ipopt.backend = backend;
       direct = solver::SolveWithIpopt(problem, ipopt, nullptr);
     }
-    const solver::NlpSolverResult ours = optimizer->Solve(problem, {}, nullptr);
+    const nlp::SolverResult ours = optimizer->Solve(problem, {}, nullptr);
     ASSERT_EQ(ours.status, SolveStatus::kConverged) << ours.status_name << " " << ours.message;
     EXPECT_EQ(ours.status_name, direct.status_name);
     EXPECT_EQ(ours.iterations, direct.iterations);
@@ -180,28 +180,29 @@ TEST(Backends, EachIsOneOptimizerBehindTheSameInterface) {
     EXPECT_NEAR(ours.solution.x[2], 1.0, 1e-7);
     ASSERT_GT(ours.iterations, 2);
 
-    solver::NlpSolverSettings settings;
+    nlp::SolverSettings settings;
     settings.max_iterations = 2;
-    int last_reported = -1;
-    settings.progress = [&last_reported](const SolveProgress& p) { last_reported = p.iteration; };
-    const solver::NlpSolverResult limited = optimizer->Solve(problem, settings, nullptr);
+    std::vector<int> reported;
+    settings.progress = [&reported](const SolveProgress& p) { reported.push_back(p.iteration); };
+    const nlp::SolverResult limited = optimizer->Solve(problem, settings, nullptr);
     EXPECT_EQ(limited.status, SolveStatus::kIterationLimit) << limited.status_name;
     EXPECT_EQ(limited.iterations, 2);
-    EXPECT_EQ(last_reported, 2);
+    // Every iterate once, the start included, as the interface says (nlp/solver_types.h).
+    EXPECT_EQ(reported, (std::vector<int>{0, 1, 2}));
     // The deadline and its time limit reach it too: one already past stops the solve at its
     // start as kTimeLimit, with the limit in the message. A looser tolerance (both of them)
     // stops it earlier than the default one.
-    solver::NlpSolverSettings timed;
+    nlp::SolverSettings timed;
     timed.deadline = std::chrono::steady_clock::now() - std::chrono::seconds(1);
     timed.time_limit = 7.25;
-    const solver::NlpSolverResult stopped = optimizer->Solve(problem, timed, nullptr);
+    const nlp::SolverResult stopped = optimizer->Solve(problem, timed, nullptr);
     EXPECT_EQ(stopped.status, SolveStatus::kTimeLimit) << stopped.status_name;
     EXPECT_EQ(stopped.iterations, 0);
     EXPECT_NE(stopped.message.find("7.25 s"), std::string::npos) << stopped.message;
-    solver::NlpSolverSettings loose;
+    nlp::SolverSettings loose;
     loose.tolerance = 1e-2;
     loose.complementarity_tolerance = 1e-2;
-    const solver::NlpSolverResult early = optimizer->Solve(problem, loose, nullptr);
+    const nlp::SolverResult early = optimizer->Solve(problem, loose, nullptr);
     EXPECT_EQ(early.status, SolveStatus::kConverged) << early.status_name;
     EXPECT_LT(early.iterations, ours.iterations);
   }
@@ -296,7 +297,7 @@ TEST(Backends, BothOfOursReportASingularStagedJacobianAndIpoptRegularizesIt) {
   for (Backend backend : {Backend::kIpoptLdl, Backend::kIpoptStage}) {
     SCOPED_TRACE(ToString(backend));
     linear_solver::ResetMa27ThreadStatistics();
-    const solver::NlpSolverResult result = SolveNlp(problem, backend);
+    const nlp::SolverResult result = SolveNlp(problem, backend);
     const linear_solver::Ma27Statistics statistics = linear_solver::Ma27ThreadStatistics();
     ASSERT_EQ(result.status, SolveStatus::kConverged)
         << result.status_name << " " << result.message;
