@@ -5,10 +5,8 @@
 
 #include <Eigen/Dense>
 
-#include <algorithm>
 #include <cmath>
 #include <fstream>
-#include <istream>
 #include <random>
 #include <string>
 #include <vector>
@@ -127,8 +125,9 @@ struct StoredKkt {
     return a;
   }
 };
-// The triplets from `in` ("n nz" then "i j value" lines); false if they cannot be read.
-inline bool ReadStoredKkt(std::istream& in, StoredKkt* kkt) {
+// False if the file cannot be read.
+inline bool ReadStoredKkt(const std::string& path, StoredKkt* kkt) {
+  std::ifstream in(path);
   int nz = 0;
   in >> kkt->dimension >> nz;
   kkt->triplets.rows.resize(nz);
@@ -137,32 +136,6 @@ inline bool ReadStoredKkt(std::istream& in, StoredKkt* kkt) {
   for (int t = 0; t < nz; ++t)
     in >> kkt->triplets.rows[t] >> kkt->triplets.cols[t] >> kkt->triplets.values[t];
   return static_cast<bool>(in);
-}
-// False if the file cannot be read.
-inline bool ReadStoredKkt(const std::string& path, StoredKkt* kkt) {
-  std::ifstream in(path);
-  return ReadStoredKkt(in, kkt);
-}
-
-// IPOPT's KKT matrix at iteration ~280 of tests/data/real40t-unit.json, alpha 0.5, with the
-// ipopt-stage backend (the 709th factorization; its stages 0-25 of 44, in stage order): the
-// triplets as kPaperKkt's, then a line "count stage_begin...". A near-null direction of the
-// leading stages (eigenvalue -2.4e-11 of the equilibrated leading blocks from stage 5 to 22)
-// delays rows of stage 3 through 20 stages; at stage 23 the weak pivots cannot be delayed
-// further under a limit of 20 delays, the update carried to stage 24 grows by 2.7e11 and
-// stage 24 counts one negative eigenvalue too many (1125 instead of the dense 1124; the
-// eigenvalues closest to zero of the equilibrated matrix are about 1e-15 to 1e-14).
-constexpr char kReal40tKkt[] = STSOPT_SOURCE_DIR
-    "/tests/data/kkt_real40t_unit_alpha05_rows_delayed_through_21_stages.txt";
-inline bool ReadStoredStageKkt(const std::string& path, StoredKkt* kkt,
-                               std::vector<int>* stage_begin) {
-  std::ifstream in(path);
-  if (!ReadStoredKkt(in, kkt)) return false;
-  int count = 0;
-  in >> count;
-  stage_begin->resize(std::max(count, 0));
-  for (int& b : *stage_begin) in >> b;
-  return static_cast<bool>(in) && count > 1;
 }
 
 // max |x - x_dense| / max |x_dense| for A x = b with a random b, x_dense from a dense LU;

@@ -19,10 +19,6 @@
 #include "solver/kkt_stage_order.h"
 #include "stsopt/scenario.h"
 #include "stsopt/solve.h"
-#include "stsopt/io.h"
-#include "linear_solver/pivoting_ldlt.h"
-#include "linear_solver/amd_ordering.h"
-#include <cstdio>
 #include "transcription/collocation_problem.h"
 #include "transcription/solver_frame.h"
 
@@ -129,70 +125,6 @@ TEST(KktStageOrder, IpoptsMatricesOfThePaperFactorStageByStageWithTheirInertia) 
   }
   EXPECT_GT(compared, 20);
   EXPECT_GT(dense_checked, 0);
-}
-
-
-// Measurement (docs/performance.md, "Bounding the delays"): IPOPT's matrices on real40t-unit at 0.5
-// with ipopt-stage, StageLdlt's negative count under four option sets against PivotingLdlt's.
-TEST(KktStageOrder, MeasureStageLdltInertiaAgainstPivotingOnReal40tUnit) {
-  Scenario scenario;
-  std::string err;
-  ASSERT_TRUE(LoadScenario(STSOPT_SOURCE_DIR "/tests/data/real40t-unit.json", &scenario, &err));
-  scenario.alpha = 0.5;
-  const transcription::SolverFrame frame(scenario);
-  const transcription::CollocationProblem problem(frame.scenario());
-  const std::optional<solver::KktStageOrder> order = solver::IpoptKktStageOrder(problem);
-  ASSERT_TRUE(order.has_value());
-  SolveOptions options;
-  options.backend = Backend::kIpoptStage;
-  Solution solution;
-  {
-    const linear_solver::RecordMa27Calls record;
-    solution = Solve(scenario, options);
-  }
-  const linear_solver::Ma27Recording& recording = linear_solver::TheMa27Recording();
-  std::printf("converged %d\n", solution.summary.converged());
-  int main_system = -1;
-  for (size_t p = 0; p < recording.patterns.size(); ++p)
-    if (recording.patterns[p].dimension == order->dimension()) main_system = p;
-  ASSERT_GE(main_system, 0);
-  const RecordedPattern& pattern = recording.patterns[main_system];
-  linear_solver::SymmetricMatrix matrix;
-  int bad = 0;
-  ASSERT_TRUE(matrix.SetPattern(pattern.dimension, pattern.rows.size(), pattern.rows.data(),
-                                pattern.cols.data(), &bad));
-  linear_solver::StageLdlt ldlt;
-  std::string error;
-  ASSERT_TRUE(ldlt.Analyse(matrix, order->partition, &error)) << error;
-  linear_solver::PivotingLdlt pivoting;
-  struct V { const char* name; double g; int d; } vs[] = {{"1e8/20", 1e8, 20}, {"1e6/20", 1e6, 20}, {"1e7/20", 1e7, 20}, {"1e6/inf", 1e6, 1 << 30}};
-  int total = 0, pivsing = 0;
-  int differs[4] = {0}, unstable[4] = {0}, unstable_differs[4] = {0}, singular[4] = {0};
-  bool analysed = false;
-  for (const RecordedFactorization& f : recording.factorizations) {
-    if (f.pattern != main_system) continue;
-    matrix.SetValues(f.values.data());
-    if (!analysed) {
-      pivoting.Analyse(matrix, linear_solver::Flatten(linear_solver::PairedAmdOrdering(matrix, 1e-6)));
-      analysed = true;
-    }
-    const linear_solver::FactorResult ref = pivoting.Factor(matrix, 1e-6, 1e-14);
-    if (ref.singular) { ++pivsing; continue; }
-    ++total;
-    for (int v = 0; v < 4; ++v) {
-      linear_solver::StageFactorOptions o;
-      o.growth_limit = vs[v].g;
-      o.max_delays = vs[v].d;
-      const linear_solver::StageFactorResult r = ldlt.Factor(matrix, o);
-      if (r.factor.singular) { ++singular[v]; continue; }
-      const bool d = r.factor.negative_eigenvalues != ref.negative_eigenvalues;
-      if (r.factor.unstable) { ++unstable[v]; unstable_differs[v] += d; }
-      else differs[v] += d;
-    }
-  }
-  std::printf("matrices %d (pivoting singular %d)\n", total, pivsing);
-  for (int v = 0; v < 4; ++v)
-    std::printf("%s: differs (not flagged) %d, flagged %d (of which differ %d), singular %d\n", vs[v].name, differs[v], unstable[v], unstable_differs[v], singular[v]);
 }
 
 }  // namespace

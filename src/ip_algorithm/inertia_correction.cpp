@@ -11,9 +11,7 @@ constexpr double kShrink = 1.0 / 3, kGrowFirst = 100, kGrow = 8;
 constexpr double kDeltaC = 1e-8, kDeltaCExponent = 0.25;
 
 bool RightInertia(const linear_solver::StageFactorResult& result, const AugmentedSystem& system) {
-  // Weak pivots kept at the delay limit may have flipped a sign: the Hessian is regularized
-  // until the factorization is clean.
-  return !result.factor.singular && !result.factor.unstable &&
+  return !result.factor.singular &&
          result.factor.negative_eigenvalues == system.expected_negative() &&
          result.factor.positive_eigenvalues == system.expected_positive();
 }

@@ -205,22 +205,13 @@ void stsopt_ma27bd(int* /*N*/, int* /*NZ*/, const int* /*IRN*/, const int* /*ICN
     IW[0] = kMagic;
     IW[1] = IKEEP[1];
     *MAXFRT = 1;
-    FactorResult result = staged.factor;
-    if (!result.singular && result.unstable) {
-      if (!instance->ordered) Analyse(instance);
-      const double threshold =
-          std::max(std::clamp(CNTL[0], kMinThreshold, kMaxThreshold), kSequenceThreshold);
-      result = instance->pivoting.Factor(instance->matrix, threshold, kZeroPivotTolerance);
-      instance->stage_replaced = true;
-      ++statistics.stage_pivoting_factorizations;
-    }
-    if (result.singular) {
+    if (staged.factor.singular) {
       ++statistics.singular_reports;
       INFO[0] = 3;  // as below
-      INFO[1] = result.rank;
+      INFO[1] = staged.factor.rank;
       return;
     }
-    INFO[14] = result.negative_eigenvalues;
+    INFO[14] = staged.factor.negative_eigenvalues;
     return;
   }
   if (!instance->ordered) Analyse(instance);

@@ -55,9 +55,6 @@ struct Ma27Statistics {
   int stage_factorizations = 0;  // by StageLdlt (Ma27StageOrderScope)
   // Of those, whose solves went to the pivoting factorization (a refined residual above 1e-10).
   int stage_replacements = 0;
-  // Of those, factored again with threshold pivoting for their inertia (StageLdlt kept weak
-  // pivots at its delay limit: `unstable`).
-  int stage_pivoting_factorizations = 0;
   int singular_reports = 0;
   int solves = 0;
   int refinement_steps = 0;

@@ -395,17 +395,13 @@ StageFactorResult StageLdlt::Factor(const SymmetricMatrix& matrix,
           if (entry > 0) growth = std::max(growth, reference > 0 ? entry / reference : HUGE_VAL);
         }
       if (growth > options.growth_limit) {
-        bool at_delay_limit = false;
+        bool delay_weak = !last && !inertia.weak_rows.empty();
         for (int r : inertia.weak_rows)
-          at_delay_limit = at_delay_limit || block_delays[eliminated[r]] >= options.max_delays;
-        if (!last && !inertia.weak_rows.empty() && !at_delay_limit) {
+          delay_weak = delay_weak && block_delays[eliminated[r]] < options.max_delays;
+        if (delay_weak) {
           for (int r : inertia.weak_rows) delay_out[eliminated[r]] = 1;
           result.delayed_rows += inertia.weak_rows.size();
           continue;
-        }
-        if (at_delay_limit) {
-          result.factor.unstable = true;
-          result.weak_at_delay_limit += inertia.weak_rows.size();
         }
         ++result.growth_accepted;
       }

@@ -83,13 +83,12 @@ struct StageFactorOptions {
 };
 
 struct StageFactorResult {
-  FactorResult factor;  // singular, rank, inertia; `unstable`: weak pivots at the delay limit
+  FactorResult factor;  // singular, rank, inertia (`unstable` is not used)
   int zero_eigenvalues = 0;  // in the stage that stopped the factorization (when singular)
   int leaf_pivots = 0;       // rows with one off-diagonal entry eliminated before the stages
   int delayed_rows = 0;      // rows delayed into the next stage, counted at each delay
   int refactorizations = 0;  // stage blocks factored again without their delayed rows
   int growth_accepted = 0;   // couplings whose growth exceeded the limit, left as they were
-  int weak_at_delay_limit = 0;  // rows of weak pivots kept at the delay limit (`unstable`)
   double largest_growth = 0; // of the couplings carried, relative to the rows' entries
   int interior_pivots = 0;   // 1x1 and 2x2 pivots of the sparse elimination
   int interior_left = 0;     // rows whose sparse pivot failed, left for the dense blocks
